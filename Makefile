@@ -1,0 +1,50 @@
+# Front end: `make` builds Release into build/, `make test` and `make validate` also install
+# missing Debian packages first. See README.md.
+
+BUILD_DIR := build
+BUILD_TYPE := Release
+JOBS := 2
+DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
+                   nlohmann-json3-dev gnuplot-nox libgtest-dev libbenchmark-dev
+
+.PHONY: all build configure deps test validate bench clean
+
+all: build
+
+# Configure once; afterwards CMake re-runs itself when CMakeLists.txt or a glob changes.
+configure:
+	@if [ ! -f $(BUILD_DIR)/CMakeCache.txt ]; then \
+	  cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE); \
+	fi
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+# Install only the missing packages; apt-get update only when something is missing.
+deps:
+	@missing=""; \
+	for package in $(DEBIAN_PACKAGES); do \
+	  status=$$(dpkg-query -W -f='$${Status}' "$$package" 2>/dev/null || true); \
+	  case "$$status" in *"install ok installed"*) ;; *) missing="$$missing $$package" ;; esac; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing missing Debian packages:$$missing"; \
+	  if [ "$$(id -u)" -eq 0 ]; then as_root=""; else as_root="sudo"; fi; \
+	  $$as_root apt-get update; \
+	  $$as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	fi
+
+# Steps run in sequence inside the recipe, so `make -j` cannot build before deps finish.
+test: deps
+	@$(MAKE) --no-print-directory build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+
+validate: deps
+	@$(MAKE) --no-print-directory build
+	$(BUILD_DIR)/cvs validate --cases cases --out out
+
+bench: build
+	$(BUILD_DIR)/cvs_bench
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,16 @@
+// Position and velocity kinematics of the segment tree: joint transforms, motion subspaces,
+// segment attitudes, positions and spatial velocities, from the generalized coordinates.
+#pragma once
+
+#include "core/model.hpp"
+#include "core/state.hpp"
+
+namespace cvs {
+
+void compute_kinematics(const Model& model, State& state);
+
+// Rotation of the child joint frame against the parent's for an Euler joint's angles:
+// passive_z(spin) * passive_y(nutation) * passive_z(precession).
+Mat3 euler_joint_rotation(const Vec3& precession_nutation_spin);
+
+} // namespace cvs

@@ -1,0 +1,191 @@
+// The immutable description of a simulated system, in SI units (m, kg, s, N, rad).
+// Everything a case file says is converted to this once, at load time (pipeline/case_loader).
+// Axes follow CVS: X forward, Y right, Z down; gravity is (0, 0, +g) in the reference frame.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// Standard gravity in the report's units, 386.088 in/s^2, here in m/s^2.
+inline constexpr double standard_gravity = 9.80665;
+
+// A contact ellipsoid fixed in a segment (report Table 3-3); data only in the engine so far.
+struct Ellipsoid {
+  std::string name;
+  Vec3 semi_axes = Vec3::Zero();       // m
+  Vec3 center = Vec3::Zero();          // m, from the segment CG, segment axes
+  Mat3 orientation = Mat3::Identity(); // rows: ellipsoid axes in segment axes
+};
+
+// A named point of a segment (accelerometer mounts, belt anchors...), from the CG in segment axes.
+struct NamedPoint {
+  std::string name;
+  Vec3 position = Vec3::Zero(); // m
+};
+
+// A rigid body. Its frame has the origin at the CG and the axes of the segment's geometric
+// reference (report Figure 2-2); the principal axes may be rotated against it (Table 3-2).
+struct Segment {
+  std::string name;
+  double mass = 0.0;                        // kg
+  Vec3 principal_moments = Vec3::Zero();    // kg m^2
+  Mat3 principal_axes = Mat3::Identity();   // rows: principal axes in segment axes
+  Mat3 inertia = Mat3::Zero();              // kg m^2 about the CG in segment axes (derived)
+  std::vector<Ellipsoid> ellipsoids;
+  std::vector<NamedPoint> points;
+};
+
+// Spring of one joint axis (report Table 3-6): linear from zero, quadratic and cubic terms on
+// (|angle| - stop) beyond the stop; the energy dissipation coefficient scales the stop torque
+// while the joint unloads (1: no loss, 0: all lost).
+struct JointSpring {
+  double linear = 0.0;             // N m / rad
+  double quadratic = 0.0;          // N m / rad^2
+  double cubic = 0.0;              // N m / rad^3
+  double energy_dissipation = 1.0; // 1 = elastic, 0 = the stop returns nothing
+  double stop = 0.0;               // rad, from the centre of symmetry
+};
+
+// Viscous, Coulomb and lock behaviour of one joint axis (report Table 3-7).
+struct JointDamping {
+  double viscous = 0.0;              // N m s / rad
+  double coulomb = 0.0;              // N m
+  double full_coulomb_speed = 0.0;   // rad/s: the Coulomb torque ramps (parabolically) to full here
+  double locked_max_torque = 0.0;    // N m: a locked joint unlocks above it (0: never unlocks)
+  double unlocked_min_torque = 0.0;  // N m: an unlocked joint locks below it (0: test unused)
+  double unlocked_min_speed = 0.0;   // rad/s: else it locks below this relative speed (0: unused)
+  double restitution = 0.0;          // CVS CREST = (1 + e)/2 of the impulse at a stop; 0: none
+};
+
+struct JointAxis {
+  JointSpring spring;
+  JointDamping damping;
+};
+
+// Kinds of joint. Ball, pin and Euler joints keep their CVS meaning (report Section 3.2);
+// `free` is the six-dof joint of a segment with no joint to the reference.
+enum class JointType { free, ball, pin, euler };
+
+// Reference segment index: a joint whose parent is this connects to the reference frame
+// (the inertial frame, or the vehicle when the case prescribes vehicle motion).
+inline constexpr int reference_frame = -1;
+
+// A joint between a parent (proximal) segment, or the reference, and a child (distal) one.
+// Its frames (YPR1 in the parent, YPR2 in the child) are given as rows of joint axes in the
+// segment's axes. The pin turns about the joint y axis; the ball's flexure is the angle between
+// the two z axes and its torsion the twist about them; the Euler joint is precession about the
+// parent z, nutation about the line of nodes (y), spin about the child z.
+struct Joint {
+  std::string name;
+  JointType type = JointType::ball;
+  int parent = reference_frame;
+  int child = 0;
+  Vec3 location_in_parent = Vec3::Zero(); // m, from the parent's CG, parent axes
+  Vec3 location_in_child = Vec3::Zero();  // m, from the child's CG, child axes
+  Mat3 frame_in_parent = Mat3::Identity();
+  Mat3 frame_in_child = Mat3::Identity();
+  // Ball: [flexure, torsion]; pin: [flexure]; Euler: [precession, nutation, spin].
+  std::array<JointAxis, 3> axes{};
+  // Euler joints: the centre of symmetry of each axis (report Table 3-5, YPR3), rad.
+  Vec3 symmetry_center = Vec3::Zero();
+  // Initially locked: the whole joint (ball, pin) or each Euler axis.
+  std::array<bool, 3> initially_locked{false, false, false};
+  // Euler axes that never move (the report's "spin axis permanently locked").
+  std::array<bool, 3> permanently_locked{false, false, false};
+  // CVS lists a joint to the inertial reference with the segment as its proximal side (report
+  // Appendix B, joint PT). The engine always makes the reference the parent; this flag keeps the
+  // case's sense for outputs: pin angle sign, and force/torque printed as the CVS proximal's.
+  bool proximal_is_child = false;
+};
+
+// Prescribed translational motion of the reference frame (report cards C): none, a half-sine
+// deceleration from a speed over a duration, or a table of deceleration in g.
+struct VehicleMotion {
+  enum class Kind { none, half_sine, table };
+  Kind kind = Kind::none;
+  Vec3 direction = Vec3::UnitX();   // unit vector of travel; deceleration acts against it
+  double initial_speed = 0.0;       // m/s (half_sine)
+  double duration = 0.0;            // s (half_sine)
+  std::vector<double> table_time;   // s (table)
+  std::vector<double> table_deceleration; // m/s^2 along -direction (table)
+};
+
+// Initial state of one joint in its own coordinates. Ball: the child joint frame's rotation
+// relative to the parent joint frame and the relative angular velocity in child joint axes.
+// Pin: angle and rate in [0]. Euler: precession, nutation, spin and their rates.
+// Free: position of the child CG and its rotation in reference axes, velocities in reference axes.
+struct JointInitialState {
+  Mat3 relative_rotation = Mat3::Identity(); // ball/free: rows = child axes in parent axes
+  Vec3 angles = Vec3::Zero();                // pin/euler, rad
+  Vec3 rates = Vec3::Zero();                 // pin/euler rad/s; ball: rel. angular velocity
+  Vec3 position = Vec3::Zero();              // free: m
+  Vec3 linear_velocity = Vec3::Zero();       // free: m/s, reference axes
+  Vec3 angular_velocity = Vec3::Zero();      // free: rad/s, reference axes
+};
+
+enum class IntegrationMethod { adams, bdf };
+
+struct SolverSettings {
+  IntegrationMethod method = IntegrationMethod::adams;
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-10;
+  double initial_step = 0.0; // s; 0 lets CVODE choose
+  double max_step = 0.0;     // s; 0: no limit
+  double end_time = 0.0;     // s
+  double output_interval = 1e-3; // s
+};
+
+// What a result channel measures. Each request expands into one channel per component.
+struct OutputRequest {
+  enum class Kind {
+    segment_position,             // point (or CG) position, reference axes
+    segment_velocity,             // point velocity, reference axes
+    segment_acceleration,         // point acceleration, reference or segment axes
+    accelerometer,                // point acceleration along sensor axes fixed in the segment
+    segment_orientation,          // yaw, pitch, roll of the segment axes
+    segment_angular_velocity,     // reference or segment axes
+    segment_angular_acceleration, // reference or segment axes
+    joint_angle,                  // flexure/azimuth/torsion, or precession/nutation/spin
+    joint_force,                  // force of the parent on the child, reference axes
+    joint_torque,                 // torque on the parent (CVS print convention), reference axes
+    energy                        // kinetic, potential, spring, dissipated, total
+  };
+  std::string name;
+  Kind kind = Kind::segment_position;
+  int segment = -1;
+  int joint = -1;
+  Vec3 point = Vec3::Zero();                // m, from the CG, segment axes
+  bool in_segment_axes = false;
+  Mat3 sensor_axes = Mat3::Identity();      // accelerometer: rows are sensor axes in segment axes
+  std::vector<std::string> components;      // e.g. {"x","z"}, {"pitch"}, {"flexure"}
+  std::string unit = "SI";                  // unit the channel is written in (see units.hpp)
+  double scale = 1.0;                       // SI value times scale = value in `unit`
+};
+
+// The whole system. Joints are stored so that every parent precedes its child (tree order).
+struct Model {
+  std::string name;
+  std::vector<Segment> segments;
+  std::vector<Joint> joints;
+  std::vector<JointInitialState> initial_state; // one per joint
+  Vec3 gravity = Vec3(0.0, 0.0, standard_gravity); // m/s^2 in reference axes (Z down)
+  VehicleMotion vehicle;
+  SolverSettings solver;
+  std::vector<OutputRequest> outputs;
+  // Index of the joint whose child is each segment (every segment has exactly one).
+  std::vector<int> joint_of_segment;
+};
+
+// Fills the derived members (inertia tensors, joint_of_segment) and checks the tree:
+// one joint per segment, parents before children. Throws std::invalid_argument on error.
+void finalize_model(Model& model);
+
+} // namespace cvs

@@ -1,0 +1,184 @@
+#include "core/outputs.hpp"
+
+#include "core/rotation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cvs {
+
+Energies compute_energies(const Model& model, const State& state) {
+  Energies energies;
+  for (std::size_t s = 0; s < model.segments.size(); ++s) {
+    const SegmentWorkspace& segment = state.segments[s];
+    energies.kinetic += 0.5 * segment.velocity.dot(segment.spatial_inertia * segment.velocity);
+    energies.potential -= model.segments[s].mass * model.gravity.dot(segment.position);
+  }
+  for (const auto& joint : state.joints) energies.spring += joint.spring_energy;
+  energies.dissipated = state.dissipated_energy;
+  return energies;
+}
+
+Vec3 point_acceleration(const State& state, int segment_index, const Vec3& point) {
+  const SegmentWorkspace& segment = state.segments[segment_index];
+  const Vec3 angular_velocity = segment.velocity.head<3>();
+  const Vec3 point_velocity = segment.velocity.tail<3>() + angular_velocity.cross(point);
+  // Classical acceleration from the spatial one: a_P = a_O + dw/dt x r + w x v_P.
+  const Vec3 relative = segment.acceleration.tail<3>() + Vec3(segment.acceleration.head<3>()).cross(point) +
+                        angular_velocity.cross(point_velocity);
+  return relative + segment.attitude * state.vehicle_acceleration;
+}
+
+const std::vector<std::string>& output_components(OutputRequest::Kind kind, JointType joint_type) {
+  static const std::vector<std::string> vector4{"x", "y", "z", "r"};
+  static const std::vector<std::string> vector3{"x", "y", "z"};
+  static const std::vector<std::string> orientation{"yaw", "pitch", "roll"};
+  static const std::vector<std::string> ball{"flexure", "azimuth", "torsion"};
+  static const std::vector<std::string> pin{"flexure"};
+  static const std::vector<std::string> euler{"precession", "nutation", "spin"};
+  static const std::vector<std::string> none{};
+  static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total"};
+  using Kind = OutputRequest::Kind;
+  switch (kind) {
+    case Kind::segment_position:
+    case Kind::segment_velocity:
+    case Kind::segment_acceleration:
+    case Kind::accelerometer: return vector4;
+    case Kind::segment_orientation: return orientation;
+    case Kind::segment_angular_velocity:
+    case Kind::segment_angular_acceleration:
+    case Kind::joint_force:
+    case Kind::joint_torque: return vector3;
+    case Kind::joint_angle:
+      return joint_type == JointType::pin ? pin : joint_type == JointType::euler ? euler : joint_type == JointType::ball ? ball : none;
+    case Kind::energy: return energy;
+  }
+  return none;
+}
+
+namespace {
+
+std::string describe(const OutputRequest& request, const std::string& component) {
+  using Kind = OutputRequest::Kind;
+  switch (request.kind) {
+    case Kind::segment_position: return "position " + component + ", reference axes";
+    case Kind::segment_velocity: return "velocity " + component + " relative to the reference, reference axes";
+    case Kind::segment_acceleration:
+      return "inertial acceleration " + component + (request.in_segment_axes ? ", segment axes" : ", reference axes");
+    case Kind::accelerometer: return "accelerometer " + component + ", sensor axes";
+    case Kind::segment_orientation: return component + " of the segment axes";
+    case Kind::segment_angular_velocity: return "angular velocity " + component;
+    case Kind::segment_angular_acceleration: return "angular acceleration " + component;
+    case Kind::joint_angle: return "joint angle, " + component;
+    case Kind::joint_force: return "force of the proximal segment on the distal one, reference axes, " + component;
+    case Kind::joint_torque: return "torque on the proximal segment about the joint, reference axes, " + component;
+    case Kind::energy: return component + " energy";
+  }
+  return component;
+}
+
+double component_of(const Vec3& v, int component) { return component == 3 ? v.norm() : v[component]; }
+
+} // namespace
+
+OutputRecorder::OutputRecorder(const Model& model, Results& results) : results_(results) {
+  for (int r = 0; r < static_cast<int>(model.outputs.size()); ++r) {
+    const OutputRequest& request = model.outputs[r];
+    const JointType joint_type = request.joint >= 0 ? model.joints[request.joint].type : JointType::ball;
+    const auto& names = output_components(request.kind, joint_type);
+    for (const auto& component : request.components) {
+      const auto found = std::find(names.begin(), names.end(), component);
+      if (found == names.end()) throw std::invalid_argument("output " + request.name + ": no component " + component);
+      Channel channel;
+      channel.name = request.name + "." + component;
+      channel.unit = request.unit;
+      channel.description = describe(request, component);
+      if (request.segment >= 0) channel.source = "segment " + model.segments[request.segment].name;
+      if (request.joint >= 0) channel.source = "joint " + model.joints[request.joint].name;
+      if (request.kind == OutputRequest::Kind::energy) channel.source = "system";
+      sources_.push_back({r, static_cast<int>(found - names.begin()), static_cast<int>(results.channels.size())});
+      results.channels.push_back(std::move(channel));
+    }
+  }
+}
+
+void OutputRecorder::record(const Model& model, const State& state, double time) {
+  using Kind = OutputRequest::Kind;
+  results_.time.push_back(time);
+  Energies energies;
+  bool energies_ready = false;
+  for (const Source& source : sources_) {
+    const OutputRequest& request = model.outputs[source.request];
+    double value = 0.0;
+    const int c = source.component;
+    switch (request.kind) {
+      case Kind::segment_position: {
+        const SegmentWorkspace& segment = state.segments[request.segment];
+        value = component_of(segment.position + segment.attitude.transpose() * request.point, c);
+        break;
+      }
+      case Kind::segment_velocity: {
+        const SegmentWorkspace& segment = state.segments[request.segment];
+        const Vec3 velocity = segment.velocity.tail<3>() + Vec3(segment.velocity.head<3>()).cross(request.point);
+        value = component_of(segment.attitude.transpose() * velocity, c);
+        break;
+      }
+      case Kind::segment_acceleration: {
+        const Vec3 acceleration = point_acceleration(state, request.segment, request.point);
+        value = component_of(request.in_segment_axes ? acceleration : Vec3(state.segments[request.segment].attitude.transpose() * acceleration), c);
+        break;
+      }
+      case Kind::accelerometer:
+        value = component_of(request.sensor_axes * point_acceleration(state, request.segment, request.point), c);
+        break;
+      case Kind::segment_orientation:
+        value = ypr_angles(state.segments[request.segment].attitude)[c];
+        break;
+      case Kind::segment_angular_velocity:
+      case Kind::segment_angular_acceleration: {
+        const SegmentWorkspace& segment = state.segments[request.segment];
+        const Vec3 body = request.kind == Kind::segment_angular_velocity ? Vec3(segment.velocity.head<3>())
+                                                                         : Vec3(segment.acceleration.head<3>());
+        value = component_of(request.in_segment_axes ? body : Vec3(segment.attitude.transpose() * body), c);
+        break;
+      }
+      case Kind::joint_angle: {
+        const Joint& joint = model.joints[request.joint];
+        value = state.joints[request.joint].angles[c];
+        if (joint.type == JointType::pin && joint.proximal_is_child) value = -value;
+        break;
+      }
+      case Kind::joint_force:
+      case Kind::joint_torque: {
+        const Joint& joint = model.joints[request.joint];
+        const JointWorkspace& work = state.joints[request.joint];
+        const Mat3& to_reference = state.segments[joint.child].attitude;
+        const Vec3 force_on_child = work.reaction.tail<3>();
+        // CVS prints the force of the proximal segment on the distal one and the torque on the
+        // proximal one about the joint point (report Appendix B).
+        Vec3 vector;
+        if (request.kind == Kind::joint_force) {
+          vector = to_reference.transpose() * force_on_child;
+        } else {
+          const Vec3 moment_on_child = work.reaction.head<3>() - joint.location_in_child.cross(force_on_child);
+          vector = -(to_reference.transpose() * moment_on_child);
+        }
+        if (joint.proximal_is_child) vector = -vector;
+        value = vector[c];
+        break;
+      }
+      case Kind::energy: {
+        if (!energies_ready) {
+          energies = compute_energies(model, state);
+          energies_ready = true;
+        }
+        const double values[] = {energies.kinetic, energies.potential, energies.spring, energies.dissipated, energies.total()};
+        value = values[c];
+        break;
+      }
+    }
+    results_.channels[source.channel].values.push_back(value * request.scale);
+  }
+}
+
+} // namespace cvs

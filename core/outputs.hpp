@@ -1,0 +1,45 @@
+// Sampling of the channels a case asks for (Model::outputs) into Results.
+#pragma once
+
+#include "core/model.hpp"
+#include "core/results.hpp"
+#include "core/state.hpp"
+
+#include <vector>
+
+namespace cvs {
+
+// Total mechanical energies of the system, J (potential of gravity with Z down: -m g . r).
+struct Energies {
+  double kinetic = 0.0;
+  double potential = 0.0;
+  double spring = 0.0;
+  double dissipated = 0.0;
+  double total() const { return kinetic + potential + spring + dissipated; }
+};
+Energies compute_energies(const Model& model, const State& state);
+
+// Acceleration of a point fixed in a segment, inertial (vehicle motion included), segment axes.
+Vec3 point_acceleration(const State& state, int segment, const Vec3& point);
+
+class OutputRecorder {
+public:
+  // Creates one channel per requested component in `results`.
+  OutputRecorder(const Model& model, Results& results);
+  // Appends one sample; the state must have forward_dynamics and compute_joint_reactions done.
+  void record(const Model& model, const State& state, double time);
+
+private:
+  struct Source {
+    int request = 0;
+    int component = 0; // index into the kind's component list
+    int channel = 0;
+  };
+  Results& results_;
+  std::vector<Source> sources_;
+};
+
+// The component names of an output kind, in order (used by the loader to check requests).
+const std::vector<std::string>& output_components(OutputRequest::Kind kind, JointType joint_type = JointType::ball);
+
+} // namespace cvs

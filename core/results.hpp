@@ -1,0 +1,52 @@
+// What a simulation produces: sampled channels and scalars with their units, plus solver
+// statistics. Written to HDF5 by pipeline/results_file.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct Channel {
+  std::string name;        // e.g. "joint.P.force.x"
+  std::string unit;        // e.g. "lb", "deg", "g"
+  std::string description; // what it measures, in words
+  std::string source;      // model element it comes from, e.g. "segment PEND", "joint P"
+  std::vector<double> values; // one per sample of Results::time
+};
+
+struct Scalar {
+  std::string name;
+  double value = 0.0;
+  std::string unit;
+  std::string description;
+};
+
+struct SolverStatistics {
+  std::string method;        // "adams" or "bdf"
+  double relative_tolerance = 0.0;
+  double absolute_tolerance = 0.0;
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long events = 0;           // root-found events handled (locks, unlocks, stop impulses)
+  long reinitializations = 0;
+  double wall_seconds = 0.0;
+};
+
+struct Results {
+  std::string case_name;
+  std::vector<double> time;  // s
+  std::vector<Channel> channels;
+  std::vector<Scalar> scalars;
+  SolverStatistics solver;
+  std::vector<std::string> messages; // warnings the run produced (e.g. inconsistent input)
+
+  const Channel* find_channel(const std::string& name) const {
+    for (const auto& channel : channels)
+      if (channel.name == name) return &channel;
+    return nullptr;
+  }
+};
+
+} // namespace cvs

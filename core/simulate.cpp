@@ -1,0 +1,207 @@
+#include "core/simulate.hpp"
+
+#include "core/forward_dynamics.hpp"
+#include "core/joint_events.hpp"
+#include "core/kinematics.hpp"
+#include "core/outputs.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace cvs {
+
+int flat_state_size(const State& state) { return state.position_size + state.velocity_size + 1; }
+
+void load_state(State& state, double time, const double* y) {
+  state.time = time;
+  state.positions = Eigen::Map<const Eigen::VectorXd>(y, state.position_size);
+  state.velocities = Eigen::Map<const Eigen::VectorXd>(y + state.position_size, state.velocity_size);
+  state.dissipated_energy = y[state.position_size + state.velocity_size];
+}
+
+void store_state(const State& state, double* y) {
+  Eigen::Map<Eigen::VectorXd>(y, state.position_size) = state.positions;
+  Eigen::Map<Eigen::VectorXd>(y + state.position_size, state.velocity_size) = state.velocities;
+  y[state.position_size + state.velocity_size] = state.dissipated_energy;
+}
+
+void state_derivative(const Model& model, State& state, double time, const double* y, double* dydt) {
+  load_state(state, time, y);
+  forward_dynamics(model, state);
+  Eigen::Map<Eigen::VectorXd>(dydt, state.position_size) = state.position_derivatives;
+  Eigen::Map<Eigen::VectorXd>(dydt + state.position_size, state.velocity_size) = state.accelerations;
+  dydt[state.position_size + state.velocity_size] = state.dissipation_power;
+}
+
+namespace {
+
+struct Integration {
+  const Model* model = nullptr;
+  State* state = nullptr;
+  std::vector<JointEvent> events;
+};
+
+int right_hand_side(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* integration = static_cast<Integration*>(user_data);
+  state_derivative(*integration->model, *integration->state, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
+  auto* integration = static_cast<Integration*>(user_data);
+  State& state = *integration->state;
+  load_state(state, t, N_VGetArrayPointer(y));
+  forward_dynamics(*integration->model, state);
+  compute_joint_reactions(*integration->model, state);
+  for (std::size_t i = 0; i < integration->events.size(); ++i)
+    g[i] = joint_event_function(*integration->model, state, integration->events[i]);
+  return 0;
+}
+
+// RAII owner of the SUNDIALS objects of one run.
+struct Cvode {
+  SUNContext context = nullptr;
+  void* memory = nullptr;
+  N_Vector y = nullptr;
+  N_Vector interpolated = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver linear_solver = nullptr;
+  SUNNonlinearSolver nonlinear_solver = nullptr;
+  ~Cvode() {
+    if (nonlinear_solver) SUNNonlinSolFree(nonlinear_solver);
+    if (linear_solver) SUNLinSolFree(linear_solver);
+    if (matrix) SUNMatDestroy(matrix);
+    if (interpolated) N_VDestroy(interpolated);
+    if (y) N_VDestroy(y);
+    if (memory) CVodeFree(&memory);
+    if (context) SUNContext_Free(&context);
+  }
+};
+
+void check(int flag, const char* call, double time) {
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE ") + call + " failed at t = " + std::to_string(time) +
+                             " s: " + CVodeGetReturnFlagName(flag));
+}
+
+void register_events(Cvode& cvode, Integration& integration) {
+  integration.events = possible_joint_events(*integration.model, *integration.state);
+  const int count = static_cast<int>(integration.events.size());
+  check(CVodeRootInit(cvode.memory, count, count > 0 ? event_functions : nullptr), "CVodeRootInit", 0.0);
+  if (count > 0) {
+    std::vector<int> directions(count);
+    for (int i = 0; i < count; ++i) directions[i] = integration.events[i].direction;
+    check(CVodeSetRootDirection(cvode.memory, directions.data()), "CVodeSetRootDirection", 0.0);
+  }
+}
+
+} // namespace
+
+Results simulate(const Model& model) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const SolverSettings& settings = model.solver;
+  State state = make_state(model);
+  Results results;
+  results.case_name = model.name;
+  OutputRecorder recorder(model, results);
+  Integration integration{&model, &state, {}};
+
+  Cvode cvode;
+  check(SUNContext_Create(nullptr, &cvode.context), "SUNContext_Create", 0.0);
+  const int size = flat_state_size(state);
+  cvode.y = N_VNew_Serial(size, cvode.context);
+  cvode.interpolated = N_VNew_Serial(size, cvode.context);
+  store_state(state, N_VGetArrayPointer(cvode.y));
+
+  const bool bdf = settings.method == IntegrationMethod::bdf;
+  cvode.memory = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, cvode.context);
+  check(CVodeInit(cvode.memory, right_hand_side, 0.0, cvode.y), "CVodeInit", 0.0);
+  check(CVodeSetUserData(cvode.memory, &integration), "CVodeSetUserData", 0.0);
+  check(CVodeSStolerances(cvode.memory, settings.relative_tolerance, settings.absolute_tolerance), "CVodeSStolerances", 0.0);
+  if (bdf) {
+    cvode.matrix = SUNDenseMatrix(size, size, cvode.context);
+    cvode.linear_solver = SUNLinSol_Dense(cvode.y, cvode.matrix, cvode.context);
+    check(CVodeSetLinearSolver(cvode.memory, cvode.linear_solver, cvode.matrix), "CVodeSetLinearSolver", 0.0);
+  } else {
+    cvode.nonlinear_solver = SUNNonlinSol_FixedPoint(cvode.y, 0, cvode.context);
+    check(CVodeSetNonlinearSolver(cvode.memory, cvode.nonlinear_solver), "CVodeSetNonlinearSolver", 0.0);
+  }
+  check(CVodeSetMaxNumSteps(cvode.memory, 10000000), "CVodeSetMaxNumSteps", 0.0);
+  if (settings.max_step > 0.0) check(CVodeSetMaxStep(cvode.memory, settings.max_step), "CVodeSetMaxStep", 0.0);
+  if (settings.initial_step > 0.0) check(CVodeSetInitStep(cvode.memory, settings.initial_step), "CVodeSetInitStep", 0.0);
+  check(CVodeSetStopTime(cvode.memory, settings.end_time), "CVodeSetStopTime", 0.0);
+  register_events(cvode, integration);
+
+  // Output times k * interval up to the end time.
+  const double interval = settings.output_interval;
+  const long output_count = static_cast<long>(std::floor(settings.end_time / interval + 1e-9)) + 1;
+  auto record_at = [&](double time, const double* y) {
+    load_state(state, time, y);
+    forward_dynamics(model, state);
+    compute_joint_reactions(model, state);
+    recorder.record(model, state, time);
+  };
+  record_at(0.0, N_VGetArrayPointer(cvode.y));
+  long next_output = 1;
+
+  long events = 0, reinitializations = 0, steps = 0, rhs_evaluations = 0;
+  // CVODE's counters restart at every re-initialisation; add them up.
+  auto add_counters = [&] {
+    long count = 0;
+    CVodeGetNumSteps(cvode.memory, &count);
+    steps += count;
+    CVodeGetNumRhsEvals(cvode.memory, &count);
+    rhs_evaluations += count;
+  };
+  double time = 0.0;
+  while (next_output < output_count) {
+    const int flag = CVode(cvode.memory, settings.end_time, cvode.y, &time, CV_ONE_STEP);
+    check(flag, "CVode", time);
+    while (next_output < output_count && next_output * interval <= time * (1.0 + 1e-12)) {
+      const double output_time = std::min(next_output * interval, time);
+      check(CVodeGetDky(cvode.memory, output_time, 0, cvode.interpolated), "CVodeGetDky", output_time);
+      record_at(output_time, N_VGetArrayPointer(cvode.interpolated));
+      ++next_output;
+    }
+    if (flag == CV_ROOT_RETURN) {
+      std::vector<int> found(integration.events.size());
+      check(CVodeGetRootInfo(cvode.memory, found.data()), "CVodeGetRootInfo", time);
+      load_state(state, time, N_VGetArrayPointer(cvode.y));
+      compute_kinematics(model, state);
+      const std::vector<JointEvent> pending = integration.events;
+      for (std::size_t i = 0; i < pending.size(); ++i) {
+        if (found[i] == 0) continue;
+        apply_joint_event(model, state, pending[i]);
+        ++events;
+      }
+      store_state(state, N_VGetArrayPointer(cvode.y));
+      add_counters();
+      check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
+      register_events(cvode, integration);
+      ++reinitializations;
+    }
+    if (time >= settings.end_time) break;
+  }
+
+  add_counters();
+  results.solver.method = bdf ? "bdf" : "adams";
+  results.solver.relative_tolerance = settings.relative_tolerance;
+  results.solver.absolute_tolerance = settings.absolute_tolerance;
+  results.solver.steps = steps;
+  results.solver.rhs_evaluations = rhs_evaluations;
+  results.solver.events = events;
+  results.solver.reinitializations = reinitializations;
+  results.solver.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return results;
+}
+
+} // namespace cvs

@@ -1,0 +1,26 @@
+// Time integration of a model with CVODE (SUNDIALS): Adams with fixed-point iteration for
+// smooth problems, BDF with Newton and a dense difference-quotient Jacobian for stiff ones.
+// Joint events are roots of the state found by CVODE; at each, the state changes and CVODE is
+// re-initialised. Outputs are interpolated to the output times from CVODE's dense output.
+#pragma once
+
+#include "core/model.hpp"
+#include "core/results.hpp"
+#include "core/state.hpp"
+
+namespace cvs {
+
+// Runs the model from its initial state to solver.end_time. Throws std::runtime_error when
+// CVODE fails (with its flag name and the time reached).
+Results simulate(const Model& model);
+
+// The integrator's right-hand side over a flat state y = [q, v, dissipated energy]:
+// fills dy/dt. Allocation-free; exposed for benchmarks and tests.
+void state_derivative(const Model& model, State& state, double time, const double* y, double* dydt);
+
+// Copies between the flat integrator vector and the State.
+void load_state(State& state, double time, const double* y);
+void store_state(const State& state, double* y);
+int flat_state_size(const State& state);
+
+} // namespace cvs

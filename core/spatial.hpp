@@ -1,0 +1,70 @@
+// Spatial (6-D) vector algebra after Featherstone, "Rigid Body Dynamics Algorithms" (2008).
+// Motion vectors are [angular; linear at the frame origin], force vectors [moment at the origin;
+// force]. A transform from frame A to frame B is a rotation E (x_B = E x_A) and the position r
+// of B's origin in A coordinates.
+#pragma once
+
+#include "core/rotation.hpp"
+
+#include <Eigen/Core>
+
+namespace cvs {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct SpatialTransform {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity(); // E: x_B = E x_A
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // origin of B in A coordinates
+
+  // Motion vector from A to B.
+  Vec6 apply_motion(const Vec6& m) const {
+    Vec6 out;
+    out.head<3>() = rotation * m.head<3>();
+    out.tail<3>() = rotation * (m.tail<3>() - translation.cross(m.head<3>()));
+    return out;
+  }
+  // Force vector from B back to A (the transpose of the motion transform).
+  Vec6 apply_transpose_force(const Vec6& f) const {
+    Vec6 out;
+    const Eigen::Vector3d force = rotation.transpose() * f.tail<3>();
+    out.head<3>() = rotation.transpose() * f.head<3>() + translation.cross(force);
+    out.tail<3>() = force;
+    return out;
+  }
+  // 6x6 matrix of the motion transform.
+  Mat6 motion_matrix() const {
+    Mat6 x;
+    x.topLeftCorner<3, 3>() = rotation;
+    x.topRightCorner<3, 3>().setZero();
+    x.bottomLeftCorner<3, 3>() = -rotation * skew(translation);
+    x.bottomRightCorner<3, 3>() = rotation;
+    return x;
+  }
+};
+
+// v x m for motion vectors.
+inline Vec6 cross_motion(const Vec6& v, const Vec6& m) {
+  Vec6 out;
+  out.head<3>() = v.head<3>().cross(m.head<3>());
+  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
+  return out;
+}
+
+// v x* f for force vectors.
+inline Vec6 cross_force(const Vec6& v, const Vec6& f) {
+  Vec6 out;
+  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = v.head<3>().cross(f.tail<3>());
+  return out;
+}
+
+// Spatial inertia at the CG (frame origin at the CG): diag blocks I_c and m*1.
+inline Mat6 spatial_inertia_at_cg(double mass, const Eigen::Matrix3d& inertia) {
+  Mat6 m = Mat6::Zero();
+  m.topLeftCorner<3, 3>() = inertia;
+  m.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  return m;
+}
+
+} // namespace cvs

@@ -1,0 +1,99 @@
+// The mutable workspace of a simulation (the Data of Pinocchio/MuJoCo): generalized coordinates,
+// lock states, and every intermediate the algorithms fill. Sized once by make_state; the
+// algorithms that run inside the integrator's right-hand side never allocate.
+#pragma once
+
+#include "core/model.hpp"
+#include "core/spatial.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace cvs {
+
+// Where a joint's coordinates sit in q (positions) and v (velocities).
+// Free: q = [CG position (3), quaternion w,x,y,z (4)], v = [angular, CG linear] in segment axes.
+// Ball: q = quaternion of the child joint frame against the parent's, v = relative angular
+// velocity in child joint axes. Pin: angle and rate about the joint y axis. Euler: precession,
+// nutation, spin and their rates.
+struct JointLayout {
+  int position_offset = 0;
+  int position_count = 0;
+  int velocity_offset = 0;
+  int velocity_count = 0;
+};
+
+int position_count_of(JointType type);
+int velocity_count_of(JointType type);
+
+using MotionSubspace = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+struct JointWorkspace {
+  // Kinematics.
+  Mat3 relative_rotation = Mat3::Identity(); // x_child_joint = R x_parent_joint
+  SpatialTransform parent_to_child;           // parent segment frame to child segment frame
+  Eigen::Matrix<double, 6, 6> full_subspace = Eigen::Matrix<double, 6, 6>::Zero(); // all dofs
+  Vec6 subspace_derivative_product = Vec6::Zero(); // c_J = dS/dt * qdot, child frame
+  std::array<int, 6> active_dofs{};           // unlocked dofs (indices into this joint's v)
+  int active_count = 0;
+  Vec6 joint_velocity = Vec6::Zero();         // S * qdot, child frame
+  // Joint angles as CVS reports them: ball [flexure, azimuth, torsion], pin [flexure],
+  // Euler [precession, nutation, spin]; rates of the spring axes.
+  Vec3 angles = Vec3::Zero();
+  Vec3 spring_rates = Vec3::Zero();
+  // Torque of the joint on the child segment, child segment axes (pure couple), and its
+  // generalized force on each of the joint's dofs.
+  Vec3 torque_on_child = Vec3::Zero();
+  Vec6 generalized_force = Vec6::Zero();
+  double spring_energy = 0.0;       // J, loading-curve potential of its springs
+  double dissipation_power = 0.0;   // W, rate at which the joint removes mechanical energy
+  // Articulated-body algorithm.
+  Mat6 articulated_inertia = Mat6::Zero();
+  Vec6 articulated_bias = Vec6::Zero();
+  Vec6 velocity_product = Vec6::Zero(); // c = c_J + v x (S qdot)
+  MotionSubspace subspace;               // active columns of full_subspace
+  MotionSubspace inertia_times_subspace; // U = I^A S
+  SmallMatrix inverse_joint_inertia;     // D^-1 = (S^T U)^-1
+  SmallVector bias_force;                // u = tau - S^T p^A
+  // Force of the parent on the child across the joint, child segment axes, at the child CG.
+  Vec6 reaction = Vec6::Zero();
+};
+
+struct SegmentWorkspace {
+  Mat3 attitude = Mat3::Identity();   // D: rows = segment axes in reference axes
+  Vec3 position = Vec3::Zero();       // CG in reference axes, m
+  Vec6 velocity = Vec6::Zero();       // [angular; CG linear] in segment axes
+  Vec6 acceleration = Vec6::Zero();   // spatial acceleration in segment axes
+  Mat6 spatial_inertia = Mat6::Zero();
+  Vec6 external_force = Vec6::Zero(); // [moment about CG; force] in segment axes
+};
+
+struct State {
+  double time = 0.0;
+  Eigen::VectorXd positions;            // q
+  Eigen::VectorXd velocities;           // v
+  Eigen::VectorXd position_derivatives; // dq/dt
+  Eigen::VectorXd accelerations;        // dv/dt
+  double dissipated_energy = 0.0;       // J, integrated alongside q and v
+  double dissipation_power = 0.0;       // W, total of the joints
+  std::vector<JointLayout> layout;
+  // Locked dofs of each joint: ball and pin use [0] for the whole joint.
+  std::vector<std::array<bool, 3>> locked;
+  std::vector<JointWorkspace> joints;
+  std::vector<SegmentWorkspace> segments;
+  Vec3 vehicle_acceleration = Vec3::Zero(); // m/s^2, reference axes, inertial
+  int position_size = 0;
+  int velocity_size = 0;
+};
+
+// Sizes the workspace for a model and sets q, v and the lock states from its initial state.
+State make_state(const Model& model);
+
+// Number of dofs a joint has when nothing is locked, and which are locked now.
+bool dof_locked(const Model& model, const State& state, int joint, int dof);
+
+} // namespace cvs

@@ -1,0 +1,779 @@
+#include "pipeline/case_loader.hpp"
+
+#include "core/kinematics.hpp"
+#include "core/rotation.hpp"
+#include "pipeline/joint_coordinates.hpp"
+#include "pipeline/json_reader.hpp"
+#include "pipeline/units.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace cvs {
+
+namespace {
+
+using Path = std::filesystem::path;
+
+// Top-level keys of a case, and the subset an included (model) file may use.
+const std::vector<std::string> case_keys{"name",   "description", "notes",         "units",   "include",
+                                         "exclude", "gravity",    "segments",      "joints",  "initial_state",
+                                         "vehicle", "solver",     "outputs"};
+const std::vector<std::string> model_file_keys{"name",    "description", "notes",   "units",
+                                               "include", "exclude",     "segments", "joints"};
+
+const std::string reference_name = "reference";
+
+std::string in_quotes(const std::string& text) { return "\"" + text + "\""; }
+
+// ---- Files, includes, merge patches and exclusions ---------------------------------------------
+
+// A named segment or joint entry with the layers of every file that wrote it (bottom first):
+// the defining file, then each including file that patched it.
+struct Entry {
+  std::string name;
+  std::vector<JsonLayer> layers;
+  JsonObject object() const { return JsonObject(layers); }
+  // Where the entry's name was first written, for "defined twice" errors.
+  JsonValue name_value() const {
+    const JsonLayer& defining = layers.front();
+    return JsonValue({{&(*defining.value)["name"], defining.file, child_pointer(defining.pointer, "name"), false}});
+  }
+};
+
+struct FileEntries {
+  std::vector<Entry> segments;
+  std::vector<Entry> joints;
+};
+
+JsonValue root_of(const std::shared_ptr<JsonFile>& file) { return JsonValue({{&file->document, file, "", false}}); }
+
+UnitSystem read_units(const JsonValue& value) {
+  const JsonObject units = value.object();
+  units.allow_only({"length", "force", "time", "angle"});
+  UnitSystem system;
+  const std::vector<std::pair<std::string, Dimension>> bases{
+      {"length", Dimension::length}, {"force", Dimension::force}, {"time", Dimension::time}, {"angle", Dimension::angle}};
+  std::vector<std::string> names;
+  for (const auto& [key, dimension] : bases) {
+    const JsonValue name = units.at(key);
+    try {
+      base_unit_factor(dimension, name.text());
+    } catch (const std::invalid_argument& error) {
+      name.fail(error.what());
+    }
+    names.push_back(name.text());
+  }
+  return make_unit_system(names[0], names[1], names[2], names[3]);
+}
+
+// The merged "parent" or "child" of a joint entry, if it is a string (checked properly later).
+std::string end_name(const Entry& joint, const std::string& key) {
+  const auto value = joint.object().find(key);
+  return value && value->raw().is_string() ? value->raw().get<std::string>() : std::string();
+}
+
+class CaseFiles {
+ public:
+  explicit CaseFiles(LoadedCase& loaded) : loaded_(loaded) {}
+
+  // Reads and parses one file, recording its bytes for the input hash.
+  std::shared_ptr<JsonFile> read(const Path& path, const JsonValue* included_from) {
+    std::ifstream stream(path, std::ios::binary);
+    if (!stream) {
+      if (included_from) included_from->fail("cannot read included file " + path.string());
+      throw CaseError(path, "", "cannot read file");
+    }
+    std::ostringstream bytes;
+    bytes << stream.rdbuf();
+    auto file = std::make_shared<JsonFile>();
+    file->path = path;
+    const std::string text = bytes.str();
+    loaded_.files_read.push_back(path);
+    loaded_.sha256_input += text;
+    file->document = parse_json_text(text, path);
+    files_.push_back(file);
+    return file;
+  }
+
+  // The segments and joints a file defines, its includes first; sets the file's units.
+  FileEntries entries(const std::shared_ptr<JsonFile>& file, bool is_case) {
+    const JsonObject top = root_of(file).object();
+    if (!is_case)
+      for (const auto& key : top.keys())
+        if (std::find(case_keys.begin(), case_keys.end(), key) != case_keys.end() &&
+            std::find(model_file_keys.begin(), model_file_keys.end(), key) == model_file_keys.end())
+          top.find(key)->fail("only the top-level case may set this (this file is included)");
+    top.allow_only(is_case ? case_keys : model_file_keys);
+    top.text("name");
+    if (auto description = top.find("description")) description->text();
+    if (auto notes = top.find("notes")) notes->check_notes();
+    file->units = read_units(top.at("units"));
+
+    FileEntries included;
+    if (auto includes = top.find("include")) {
+      include_stack_.push_back(std::filesystem::weakly_canonical(file->path));
+      for (const auto& item : includes->elements()) {
+        const Path path = (file->path.parent_path() / item.text()).lexically_normal();
+        const Path canonical = std::filesystem::weakly_canonical(path);
+        if (std::find(include_stack_.begin(), include_stack_.end(), canonical) != include_stack_.end())
+          item.fail("include cycle: " + path.string() + " is already being read");
+        FileEntries sub = entries(read(path, &item), false);
+        append_unique(included.segments, std::move(sub.segments), "segment");
+        append_unique(included.joints, std::move(sub.joints), "joint");
+      }
+      include_stack_.pop_back();
+    }
+    if (auto excludes = top.find("exclude")) exclude(included, *excludes);
+    add_own(included.segments, top.find("segments"), file, "segment");
+    add_own(included.joints, top.find("joints"), file, "joint");
+    return included;
+  }
+
+ private:
+  static void append_unique(std::vector<Entry>& into, std::vector<Entry> more, const std::string& what) {
+    for (auto& entry : more) {
+      for (const auto& existing : into)
+        if (existing.name == entry.name)
+          entry.name_value().fail(what + " " + in_quotes(entry.name) + " is also defined in " +
+                                  existing.layers.front().file->path.string());
+      into.push_back(std::move(entry));
+    }
+  }
+
+  // Drops included entries by name; joints left hanging by a dropped segment go too, with a warning.
+  void exclude(FileEntries& included, const JsonValue& names) {
+    std::map<std::string, std::string> excluded_segments; // name -> pointer of its exclude item
+    for (const auto& item : names.elements()) {
+      const std::string name = item.text();
+      auto named = [&name](const Entry& entry) { return entry.name == name; };
+      const bool segment_found = std::any_of(included.segments.begin(), included.segments.end(), named);
+      const bool joint_found = std::any_of(included.joints.begin(), included.joints.end(), named);
+      if (!segment_found && !joint_found) item.fail("no included segment or joint is named " + in_quotes(name));
+      std::erase_if(included.segments, named);
+      std::erase_if(included.joints, named);
+      if (segment_found) excluded_segments[name] = item.pointer();
+    }
+    std::erase_if(included.joints, [&](const Entry& joint) {
+      const std::string parent = end_name(joint, "parent"), child = end_name(joint, "child");
+      const bool parent_gone = excluded_segments.count(parent) > 0, child_gone = excluded_segments.count(child) > 0;
+      if (!parent_gone && !child_gone) return false;
+      const std::string gone = parent_gone ? parent : child;
+      std::string warning = names.file().string() + ": " + excluded_segments[gone] + ": joint " + in_quotes(joint.name) +
+                            " dropped: its " + (parent_gone ? "parent " : "child ") + in_quotes(gone) + " is excluded";
+      const std::string kept = parent_gone ? child : parent;
+      if (parent_gone && !child_gone && kept != reference_name)
+        warning += "; segment " + in_quotes(kept) + " is left without a joint (it gets a free joint unless one is given)";
+      loaded_.warnings.push_back(warning);
+      return true;
+    });
+  }
+
+  // This file's own entries: a name already included patches that entry, a new name adds one.
+  static void add_own(std::vector<Entry>& entries, const std::optional<JsonValue>& list,
+                      const std::shared_ptr<JsonFile>& file, const std::string& what) {
+    if (!list) return;
+    const std::size_t included_count = entries.size();
+    std::set<std::string> written_here;
+    for (const auto& item : list->elements()) {
+      const JsonObject object = item.object();
+      const JsonValue name_value = object.at("name");
+      const std::string name = name_value.text();
+      if (name == reference_name || name.empty()) name_value.fail("reserved or empty " + what + " name");
+      if (!written_here.insert(name).second) name_value.fail(what + " " + in_quotes(name) + " is given twice in this file");
+      auto existing = std::find_if(entries.begin(), entries.begin() + included_count,
+                                   [&name](const Entry& entry) { return entry.name == name; });
+      if (existing != entries.begin() + included_count) {
+        existing->layers.push_back({&item.raw(), file, item.pointer(), true});
+      } else {
+        entries.push_back({name, {{&item.raw(), file, item.pointer(), false}}});
+      }
+    }
+  }
+
+  LoadedCase& loaded_;
+  std::vector<Path> include_stack_;
+  std::vector<std::shared_ptr<JsonFile>> files_; // keeps every document alive while layers point into it
+};
+
+// ---- Segments ---------------------------------------------------------------------------------
+
+double non_negative_or(const JsonObject& object, const std::string& key, Dimension dimension, double fallback) {
+  const auto value = object.find(key);
+  if (!value) return fallback;
+  const double quantity = value->quantity(dimension);
+  if (quantity < 0.0) value->fail("expected a number >= 0");
+  return quantity;
+}
+
+Vec3 positive_vector(const JsonObject& object, const std::string& key, Dimension dimension) {
+  const JsonValue value = object.at(key);
+  const Vec3 vector = value.vector(dimension);
+  if (!(vector.minCoeff() > 0.0)) value.fail("expected 3 positive numbers");
+  return vector;
+}
+
+Segment read_segment(const Entry& entry) {
+  const JsonObject object = entry.object();
+  object.allow_only({"name", "notes", "weight", "mass", "inertia", "principal_axes_ypr", "ellipsoids", "points"});
+  if (auto notes = object.find("notes")) notes->check_notes();
+  Segment segment;
+  segment.name = entry.name;
+  const auto weight = object.find("weight"), mass = object.find("mass");
+  if (weight && mass) object.fail("give either \"weight\" or \"mass\", not both (a patch can delete one with null)");
+  if (!weight && !mass) object.fail("missing required field \"weight\" (or \"mass\")");
+  if (weight) segment.mass = weight->units().mass_of_weight(weight->number());
+  else segment.mass = mass->quantity(Dimension::mass);
+  if (!(segment.mass > 0.0)) (weight ? *weight : *mass).fail("expected a positive number");
+  segment.principal_moments = positive_vector(object, "inertia", Dimension::moment_of_inertia);
+  segment.principal_axes = object.ypr_or_identity("principal_axes_ypr");
+  if (auto ellipsoids = object.find("ellipsoids")) {
+    std::set<std::string> names;
+    for (const auto& item : ellipsoids->elements()) {
+      const JsonObject fields = item.object();
+      fields.allow_only({"name", "semi_axes", "center", "orientation_ypr"});
+      Ellipsoid ellipsoid;
+      ellipsoid.name = fields.text("name");
+      if (!names.insert(ellipsoid.name).second) fields.at("name").fail("duplicate ellipsoid name");
+      ellipsoid.semi_axes = positive_vector(fields, "semi_axes", Dimension::length);
+      ellipsoid.center = fields.vector_or("center", Dimension::length, Vec3::Zero());
+      ellipsoid.orientation = fields.ypr_or_identity("orientation_ypr");
+      segment.ellipsoids.push_back(ellipsoid);
+    }
+  }
+  if (auto points = object.find("points")) {
+    std::set<std::string> names;
+    for (const auto& item : points->elements()) {
+      const JsonObject fields = item.object();
+      fields.allow_only({"name", "position"});
+      NamedPoint point;
+      point.name = fields.text("name");
+      if (!names.insert(point.name).second) fields.at("name").fail("duplicate point name");
+      point.position = fields.vector("position", Dimension::length);
+      segment.points.push_back(point);
+    }
+  }
+  return segment;
+}
+
+// ---- Joints -----------------------------------------------------------------------------------
+
+JointSpring read_spring(const std::optional<JsonValue>& value) {
+  JointSpring spring;
+  if (!value) return spring;
+  const JsonObject object = value->object();
+  object.allow_only({"linear", "quadratic", "cubic", "energy_dissipation", "stop"});
+  spring.linear = object.quantity_or("linear", Dimension::spring_linear, 0.0);
+  if (spring.linear < 0.0)
+    object.at("linear").fail("expected a number >= 0 (tabular joint functions, CVS's negative SPRING(1), are not supported)");
+  spring.quadratic = object.quantity_or("quadratic", Dimension::spring_quadratic, 0.0);
+  spring.cubic = object.quantity_or("cubic", Dimension::spring_cubic, 0.0);
+  spring.energy_dissipation = non_negative_or(object, "energy_dissipation", Dimension::dimensionless, 1.0);
+  if (spring.energy_dissipation > 1.0) object.at("energy_dissipation").fail("expected a number from 0 to 1");
+  spring.stop = non_negative_or(object, "stop", Dimension::angle, 0.0);
+  return spring;
+}
+
+JointDamping read_damping(const std::optional<JsonValue>& value) {
+  JointDamping damping;
+  if (!value) return damping;
+  const JsonObject object = value->object();
+  object.allow_only({"viscous", "coulomb", "full_coulomb_speed", "locked_max_torque", "unlocked_min_torque",
+                     "unlocked_min_speed", "restitution"});
+  damping.viscous = non_negative_or(object, "viscous", Dimension::viscous, 0.0);
+  damping.coulomb = non_negative_or(object, "coulomb", Dimension::torque, 0.0);
+  damping.full_coulomb_speed = non_negative_or(object, "full_coulomb_speed", Dimension::angular_speed, 0.0);
+  damping.locked_max_torque = non_negative_or(object, "locked_max_torque", Dimension::torque, 0.0);
+  damping.unlocked_min_torque = non_negative_or(object, "unlocked_min_torque", Dimension::torque, 0.0);
+  damping.unlocked_min_speed = non_negative_or(object, "unlocked_min_speed", Dimension::angular_speed, 0.0);
+  damping.restitution = non_negative_or(object, "restitution", Dimension::dimensionless, 0.0);
+  if (damping.restitution > 1.0) object.at("restitution").fail("expected a number from 0 to 1");
+  return damping;
+}
+
+const std::vector<std::string> euler_axis_names{"precession", "nutation", "spin"};
+
+// A joint as written, before its segment names are resolved.
+struct JointEntry {
+  Joint joint;
+  JsonObject object;
+  JsonValue parent_value, child_value;
+  std::string parent_name, child_name; // in the engine's sense (reference first)
+  bool written_reversed = false;       // CVS order: "child": "reference"
+};
+
+JointEntry read_joint(const Entry& entry) {
+  const JsonObject object = entry.object();
+  const std::string type = object.at("type").choice({"ball", "pin", "euler", "free"});
+  std::vector<std::string> allowed{"name", "notes", "type", "parent", "child"};
+  if (type != "free")
+    allowed.insert(allowed.end(),
+                   {"location_in_parent", "location_in_child", "frame_in_parent_ypr", "frame_in_child_ypr", "locked"});
+  if (type == "ball") allowed.insert(allowed.end(), {"flexure", "torsion", "damping"});
+  if (type == "pin") allowed.insert(allowed.end(), {"flexure", "damping"});
+  if (type == "euler") allowed.insert(allowed.end(), euler_axis_names.begin(), euler_axis_names.end());
+  object.allow_only(allowed);
+  if (auto notes = object.find("notes")) notes->check_notes();
+
+  JointEntry result{Joint{}, object, object.at("parent"), object.at("child"), "", "", false};
+  Joint& joint = result.joint;
+  joint.name = entry.name;
+  result.parent_name = result.parent_value.text();
+  result.child_name = result.child_value.text();
+  if (result.parent_name == result.child_name) result.child_value.fail("a joint cannot connect a segment to itself");
+  if (type == "free") {
+    joint.type = JointType::free;
+    if (result.parent_name != reference_name)
+      result.parent_value.fail("a free joint must have \"reference\" as its parent");
+    return result;
+  }
+  joint.location_in_parent = object.vector("location_in_parent", Dimension::length);
+  joint.location_in_child = object.vector("location_in_child", Dimension::length);
+  joint.frame_in_parent = object.ypr_or_identity("frame_in_parent_ypr");
+  joint.frame_in_child = object.ypr_or_identity("frame_in_child_ypr");
+  if (type == "ball" || type == "pin") {
+    joint.type = type == "ball" ? JointType::ball : JointType::pin;
+    joint.axes[0].spring = read_spring(object.find("flexure"));
+    if (joint.type == JointType::ball) joint.axes[1].spring = read_spring(object.find("torsion"));
+    joint.axes[0].damping = read_damping(object.find("damping"));
+    joint.initially_locked[0] = object.boolean_or("locked", false);
+  } else {
+    joint.type = JointType::euler;
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto value = object.find(euler_axis_names[axis]);
+      if (!value) continue;
+      const JsonObject fields = value->object();
+      fields.allow_only({"spring", "damping", "symmetry_center", "permanently_locked"});
+      joint.axes[axis].spring = read_spring(fields.find("spring"));
+      joint.axes[axis].damping = read_damping(fields.find("damping"));
+      joint.symmetry_center[axis] = fields.quantity_or("symmetry_center", Dimension::angle, 0.0);
+      joint.permanently_locked[axis] = fields.boolean_or("permanently_locked", false);
+    }
+    if (auto locked = object.find("locked")) joint.initially_locked = locked->booleans();
+  }
+  // CVS lists a joint to the reference with the segment as its proximal side: store it reversed.
+  if (result.child_name == reference_name) {
+    if (joint.type == JointType::euler)
+      result.child_value.fail("an euler joint to the reference must be written with \"parent\": \"reference\"");
+    std::swap(result.parent_name, result.child_name);
+    std::swap(result.parent_value, result.child_value);
+    std::swap(joint.location_in_parent, joint.location_in_child);
+    std::swap(joint.frame_in_parent, joint.frame_in_child);
+    joint.proximal_is_child = true;
+    result.written_reversed = true;
+  }
+  return result;
+}
+
+// Where a model joint came from: its case entry, or nothing for an implicit free joint.
+struct JointSource {
+  std::optional<JsonObject> object;
+  bool written_reversed = false;
+};
+
+// Resolves segment names, adds the implicit free joints and puts the joints in tree order.
+std::vector<JointSource> connect_joints(Model& model, std::vector<JointEntry> entries) {
+  std::map<std::string, int> segment_index;
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s) segment_index[model.segments[s].name] = s;
+  auto resolve = [&segment_index](const JsonValue& value, const std::string& name) {
+    if (name == reference_name) return reference_frame;
+    const auto found = segment_index.find(name);
+    if (found == segment_index.end()) value.fail("unknown segment " + in_quotes(name));
+    return found->second;
+  };
+  std::vector<int> joint_of_child(model.segments.size(), -1);
+  std::set<std::string> joint_names;
+  for (int j = 0; j < static_cast<int>(entries.size()); ++j) {
+    JointEntry& entry = entries[j];
+    entry.joint.parent = resolve(entry.parent_value, entry.parent_name);
+    entry.joint.child = resolve(entry.child_value, entry.child_name);
+    if (entry.joint.child == reference_frame) entry.child_value.fail("the reference cannot be a joint's child here");
+    int& owner = joint_of_child[entry.joint.child];
+    if (owner != -1)
+      entry.child_value.fail("segment " + in_quotes(entry.child_name) + " already has joint " +
+                             in_quotes(entries[owner].joint.name) + " (each segment has exactly one joint)");
+    owner = j;
+    joint_names.insert(entry.joint.name);
+  }
+  // Candidates in listed order: implicit free joints first, then the case's joints.
+  std::vector<Joint> joints;
+  std::vector<JointSource> sources;
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s) {
+    if (joint_of_child[s] != -1) continue;
+    Joint free_joint;
+    free_joint.name = model.segments[s].name + ".free";
+    free_joint.type = JointType::free;
+    free_joint.parent = reference_frame;
+    free_joint.child = s;
+    if (joint_names.count(free_joint.name))
+      throw CaseError(entries.front().object.file(), "",
+                      "segment " + in_quotes(model.segments[s].name) + " has no joint, and its implicit joint name " +
+                          in_quotes(free_joint.name) + " is taken");
+    joints.push_back(free_joint);
+    sources.push_back({});
+  }
+  for (auto& entry : entries) {
+    joints.push_back(entry.joint);
+    sources.push_back({entry.object, entry.written_reversed});
+  }
+  // Tree order, stable: repeatedly take, in listed order, every joint whose parent is placed.
+  std::vector<bool> segment_placed(model.segments.size(), false), taken(joints.size(), false);
+  std::vector<int> order;
+  for (bool progress = true; progress && order.size() < joints.size();) {
+    progress = false;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      if (taken[j] || (joints[j].parent != reference_frame && !segment_placed[joints[j].parent])) continue;
+      taken[j] = true;
+      segment_placed[joints[j].child] = true;
+      order.push_back(static_cast<int>(j));
+      progress = true;
+    }
+  }
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (!taken[j])
+      sources[j].object->fail("joint " + in_quotes(joints[j].name) +
+                              " is part of a closed loop of segments not connected to the reference");
+  std::vector<JointSource> ordered_sources;
+  for (int j : order) {
+    model.joints.push_back(joints[j]);
+    ordered_sources.push_back(sources[j]);
+  }
+  return ordered_sources;
+}
+
+// ---- Initial state ----------------------------------------------------------------------------
+
+void read_initial_state(const std::optional<JsonValue>& value, Model& model, const std::vector<JointSource>& sources) {
+  const int joint_count = static_cast<int>(model.joints.size());
+  std::map<std::string, int> segment_index, joint_index;
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s) segment_index[model.segments[s].name] = s;
+  for (int j = 0; j < joint_count; ++j) joint_index[model.joints[j].name] = j;
+  std::vector<int> joint_of_segment(model.segments.size(), -1);
+  for (int j = 0; j < joint_count; ++j) joint_of_segment[model.joints[j].child] = j;
+
+  std::vector<std::optional<JsonObject>> segment_entries(model.segments.size()), joint_entries(joint_count);
+  if (value) {
+    const JsonObject object = value->object();
+    object.allow_only({"segments", "joints"});
+    if (auto segments = object.find("segments")) {
+      const JsonObject by_name = segments->object();
+      for (const auto& name : by_name.keys()) {
+        const JsonValue item = *by_name.find(name);
+        const auto found = segment_index.find(name);
+        if (found == segment_index.end()) item.fail("unknown segment " + in_quotes(name));
+        const JsonObject fields = item.object();
+        const Joint& joint = model.joints[joint_of_segment[found->second]];
+        if (joint.type == JointType::free) {
+          fields.allow_only({"orientation_ypr", "angular_velocity", "position", "velocity"});
+        } else {
+          for (const char* key : {"position", "velocity"})
+            if (auto field = fields.find(key))
+              field->fail(std::string(key) + " is only for a segment on a free joint; " + in_quotes(name) +
+                          " is the child of joint " + in_quotes(joint.name));
+          fields.allow_only({"orientation_ypr", "angular_velocity"});
+        }
+        segment_entries[found->second] = fields;
+      }
+    }
+    if (auto joints = object.find("joints")) {
+      const JsonObject by_name = joints->object();
+      for (const auto& name : by_name.keys()) {
+        const JsonValue item = *by_name.find(name);
+        const auto found = joint_index.find(name);
+        if (found == joint_index.end()) item.fail("unknown joint " + in_quotes(name));
+        const JsonObject fields = item.object();
+        const Joint& joint = model.joints[found->second];
+        switch (joint.type) {
+          case JointType::free:
+            item.fail("give the initial state of a free joint's segment under /initial_state/segments/" +
+                      model.segments[joint.child].name);
+          case JointType::ball: fields.allow_only({"rotation_ypr", "angular_velocity"}); break;
+          case JointType::pin: fields.allow_only({"angle", "rate"}); break;
+          case JointType::euler: fields.allow_only({"angles", "rates"}); break;
+        }
+        const auto& segment_entry = segment_entries[joint.child];
+        if (segment_entry && (segment_entry->has("orientation_ypr") || segment_entry->has("angular_velocity")))
+          item.fail("both this joint's coordinates and the attitude of its child segment (" + segment_entry->pointer() +
+                    ") are given; give one");
+        joint_entries[found->second] = fields;
+      }
+    }
+  }
+
+  // Tree order: every parent's absolute motion is known before its children's joints.
+  std::vector<SegmentAttitude> motion(model.segments.size());
+  model.initial_state.assign(joint_count, JointInitialState{});
+  for (int j = 0; j < joint_count; ++j) {
+    const Joint& joint = model.joints[j];
+    const SegmentAttitude parent = joint.parent == reference_frame ? SegmentAttitude{} : motion[joint.parent];
+    const auto& segment_entry = segment_entries[joint.child];
+    const auto& joint_entry = joint_entries[j];
+    JointInitialState& state = model.initial_state[j];
+    const bool absolute = segment_entry && (segment_entry->has("orientation_ypr") ||
+                                            segment_entry->has("angular_velocity") || joint.type == JointType::free);
+    if (absolute) {
+      SegmentAttitude child;
+      child.attitude = segment_entry->ypr_or_identity("orientation_ypr");
+      child.angular_velocity = segment_entry->vector_or("angular_velocity", Dimension::angular_speed, Vec3::Zero());
+      try {
+        state = joint_state_from_segments(joint, parent, child);
+      } catch (const std::invalid_argument& error) {
+        segment_entry->fail(std::string("joint ") + in_quotes(joint.name) + ": " + error.what());
+      }
+      if (joint.type == JointType::free) {
+        state.position = segment_entry->vector_or("position", Dimension::length, Vec3::Zero());
+        state.linear_velocity = segment_entry->vector_or("velocity", Dimension::linear_speed, Vec3::Zero());
+      }
+    } else {
+      // The joint's own coordinates, in the case's sense; absent ones are zero (Euler: the centre).
+      const bool reversed = sources[j].written_reversed;
+      switch (joint.type) {
+        case JointType::free: break;
+        case JointType::ball: {
+          const Mat3 rotation = joint_entry ? joint_entry->ypr_or_identity("rotation_ypr") : Mat3::Identity();
+          const Vec3 rate = joint_entry ? joint_entry->vector_or("angular_velocity", Dimension::angular_speed, Vec3::Zero())
+                                        : Vec3::Zero();
+          state.relative_rotation = reversed ? Mat3(rotation.transpose()) : rotation;
+          state.rates = reversed ? Vec3(-(rotation.transpose() * rate)) : rate;
+          break;
+        }
+        case JointType::pin: {
+          const double sign = reversed ? -1.0 : 1.0;
+          state.angles[0] = sign * (joint_entry ? joint_entry->quantity_or("angle", Dimension::angle, 0.0) : 0.0);
+          state.rates[0] = sign * (joint_entry ? joint_entry->quantity_or("rate", Dimension::angular_speed, 0.0) : 0.0);
+          state.relative_rotation = passive_y(state.angles[0]);
+          break;
+        }
+        case JointType::euler: {
+          state.angles = joint_entry ? joint_entry->vector_or("angles", Dimension::angle, joint.symmetry_center)
+                                     : joint.symmetry_center;
+          state.rates = joint_entry ? joint_entry->vector_or("rates", Dimension::angular_speed, Vec3::Zero())
+                                    : Vec3::Zero();
+          state.relative_rotation = euler_joint_rotation(state.angles);
+          break;
+        }
+      }
+    }
+    motion[joint.child] = child_attitude_from_joint(joint, state, parent);
+  }
+}
+
+// ---- Vehicle, solver, outputs -----------------------------------------------------------------
+
+VehicleMotion read_vehicle(const JsonValue& value) {
+  const JsonObject object = value.object();
+  const std::string kind = object.at("kind").choice({"half_sine", "table"});
+  VehicleMotion vehicle;
+  if (auto direction = object.find("direction")) {
+    const Vec3 vector = direction->vector(Dimension::dimensionless);
+    if (!(vector.norm() > 0.0)) direction->fail("expected a non-zero vector");
+    vehicle.direction = vector.normalized();
+  }
+  if (kind == "half_sine") {
+    object.allow_only({"kind", "direction", "initial_speed", "duration"});
+    vehicle.kind = VehicleMotion::Kind::half_sine;
+    vehicle.initial_speed = object.quantity("initial_speed", Dimension::linear_speed);
+    vehicle.duration = object.quantity("duration", Dimension::time);
+    if (!(vehicle.duration > 0.0)) object.at("duration").fail("expected a positive number");
+  } else {
+    object.allow_only({"kind", "direction", "time", "deceleration_g"});
+    vehicle.kind = VehicleMotion::Kind::table;
+    const JsonValue time = object.at("time"), deceleration = object.at("deceleration_g");
+    vehicle.table_time = time.numbers(Dimension::time);
+    for (double g : deceleration.numbers(Dimension::dimensionless))
+      vehicle.table_deceleration.push_back(g * standard_gravity);
+    if (vehicle.table_time.size() < 2) time.fail("expected at least 2 times");
+    if (vehicle.table_deceleration.size() != vehicle.table_time.size())
+      deceleration.fail("expected as many values as \"time\" has");
+    for (std::size_t i = 1; i < vehicle.table_time.size(); ++i)
+      if (!(vehicle.table_time[i] > vehicle.table_time[i - 1])) time.elements()[i].fail("times must increase");
+  }
+  return vehicle;
+}
+
+SolverSettings read_solver(const JsonValue& value) {
+  const JsonObject object = value.object();
+  object.allow_only({"method", "relative_tolerance", "absolute_tolerance", "initial_step", "max_step", "end_time",
+                     "output_interval"});
+  SolverSettings solver;
+  if (auto method = object.find("method"))
+    solver.method = method->choice({"adams", "bdf"}) == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
+  auto positive = [&object](const std::string& key, Dimension dimension, double fallback) {
+    const auto field = object.find(key);
+    if (!field) return fallback;
+    const double quantity = field->quantity(dimension);
+    if (!(quantity > 0.0)) field->fail("expected a positive number");
+    return quantity;
+  };
+  solver.relative_tolerance = positive("relative_tolerance", Dimension::dimensionless, solver.relative_tolerance);
+  solver.absolute_tolerance = positive("absolute_tolerance", Dimension::dimensionless, solver.absolute_tolerance);
+  solver.initial_step = non_negative_or(object, "initial_step", Dimension::time, solver.initial_step);
+  solver.max_step = non_negative_or(object, "max_step", Dimension::time, solver.max_step);
+  object.at("end_time");
+  solver.end_time = positive("end_time", Dimension::time, 0.0);
+  solver.output_interval = positive("output_interval", Dimension::time, solver.output_interval);
+  return solver;
+}
+
+struct OutputKindInfo {
+  const char* name;
+  OutputRequest::Kind kind;
+  std::vector<std::string> keys;       // besides name, kind, components, unit, notes
+  std::vector<std::string> components; // empty: from the joint type
+};
+
+const std::vector<OutputKindInfo>& output_kinds() {
+  using Kind = OutputRequest::Kind;
+  const std::vector<std::string> xyzr{"x", "y", "z", "r"}, xyz{"x", "y", "z"};
+  static const std::vector<OutputKindInfo> kinds{
+      {"segment_position", Kind::segment_position, {"segment", "point"}, xyzr},
+      {"segment_velocity", Kind::segment_velocity, {"segment", "point"}, xyzr},
+      {"segment_acceleration", Kind::segment_acceleration, {"segment", "point", "axes"}, xyzr},
+      {"accelerometer", Kind::accelerometer, {"segment", "point", "axes_ypr"}, xyzr},
+      {"segment_orientation", Kind::segment_orientation, {"segment"}, {"yaw", "pitch", "roll"}},
+      {"segment_angular_velocity", Kind::segment_angular_velocity, {"segment", "axes"}, xyz},
+      {"segment_angular_acceleration", Kind::segment_angular_acceleration, {"segment", "axes"}, xyz},
+      {"joint_angle", Kind::joint_angle, {"joint"}, {}},
+      {"joint_force", Kind::joint_force, {"joint"}, xyz},
+      {"joint_torque", Kind::joint_torque, {"joint"}, xyz},
+      {"energy", Kind::energy, {}, {"kinetic", "potential", "spring", "dissipated", "total"}}};
+  return kinds;
+}
+
+std::vector<std::string> joint_angle_components(JointType type) {
+  switch (type) {
+    case JointType::ball: return {"flexure", "azimuth", "torsion"};
+    case JointType::pin: return {"flexure"};
+    case JointType::euler: return {"precession", "nutation", "spin"};
+    case JointType::free: return {};
+  }
+  return {};
+}
+
+OutputRequest read_output(const JsonValue& value, const Model& model) {
+  const JsonObject object = value.object();
+  std::vector<std::string> kind_names;
+  for (const auto& info : output_kinds()) kind_names.emplace_back(info.name);
+  const std::string kind_name = object.at("kind").choice(kind_names);
+  const OutputKindInfo& info =
+      *std::find_if(output_kinds().begin(), output_kinds().end(), [&](const auto& k) { return kind_name == k.name; });
+  std::vector<std::string> allowed{"name", "kind", "components", "unit", "notes"};
+  allowed.insert(allowed.end(), info.keys.begin(), info.keys.end());
+  object.allow_only(allowed);
+  if (auto notes = object.find("notes")) notes->check_notes();
+
+  OutputRequest request;
+  request.kind = info.kind;
+  const JsonValue name = object.at("name");
+  request.name = name.text();
+  if (request.name.empty() || request.name.find('/') != std::string::npos) name.fail("expected a non-empty name without '/'");
+  std::vector<std::string> components = info.components;
+  auto has_key = [&info](const char* key) { return std::find(info.keys.begin(), info.keys.end(), key) != info.keys.end(); };
+  if (has_key("segment")) {
+    const JsonValue segment = object.at("segment");
+    const std::string segment_name = segment.text();
+    for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
+      if (model.segments[s].name == segment_name) request.segment = s;
+    if (request.segment < 0) segment.fail("unknown segment " + in_quotes(segment_name));
+  }
+  if (has_key("joint")) {
+    const JsonValue joint = object.at("joint");
+    const std::string joint_name = joint.text();
+    for (int j = 0; j < static_cast<int>(model.joints.size()); ++j)
+      if (model.joints[j].name == joint_name) request.joint = j;
+    if (request.joint < 0) joint.fail("unknown joint " + in_quotes(joint_name));
+    if (info.kind == OutputRequest::Kind::joint_angle) {
+      components = joint_angle_components(model.joints[request.joint].type);
+      if (components.empty()) joint.fail("a free joint has no joint angles; use segment_orientation");
+    }
+  }
+  if (has_key("point")) {
+    const auto point = info.kind == OutputRequest::Kind::accelerometer ? std::optional(object.at("point"))
+                                                                         : object.find("point");
+    if (point && point->raw().is_string()) {
+      const std::string point_name = point->text();
+      const auto& points = model.segments[request.segment].points;
+      const auto found = std::find_if(points.begin(), points.end(), [&](const NamedPoint& p) { return p.name == point_name; });
+      if (found == points.end())
+        point->fail("segment " + in_quotes(model.segments[request.segment].name) + " has no point " + in_quotes(point_name));
+      request.point = found->position;
+    } else if (point) {
+      if (!point->raw().is_array()) point->fail("expected a point name or an array of 3 numbers");
+      request.point = point->vector(Dimension::length);
+    }
+  }
+  if (has_key("axes")) {
+    if (auto axes = object.find("axes")) request.in_segment_axes = axes->choice({"reference", "segment"}) == "segment";
+  }
+  if (has_key("axes_ypr")) request.sensor_axes = object.ypr_or_identity("axes_ypr");
+  if (auto requested = object.find("components")) {
+    std::set<std::string> seen;
+    request.components.clear();
+    for (const auto& item : requested->elements()) {
+      const std::string component = item.choice(components);
+      if (!seen.insert(component).second) item.fail("component given twice");
+      request.components.push_back(component);
+    }
+    if (request.components.empty()) requested->fail("expected at least one component");
+  } else {
+    request.components = components;
+  }
+  const auto unit = object.find("unit");
+  try {
+    for (const auto& component : request.components) {
+      const OutputUnit resolved = output_unit(request.kind, component, unit ? unit->text() : "SI");
+      request.unit = resolved.name;
+      request.scale = resolved.scale;
+    }
+  } catch (const std::invalid_argument& error) {
+    unit->fail(error.what());
+  }
+  return request;
+}
+
+} // namespace
+
+LoadedCase load_case(const std::filesystem::path& file) {
+  LoadedCase loaded;
+  loaded.file = file;
+  CaseFiles files(loaded);
+  const auto case_file = files.read(file, nullptr);
+  const FileEntries entries = files.entries(case_file, true);
+  const JsonObject top = root_of(case_file).object();
+  loaded.name = top.text("name");
+  loaded.description = top.text_or("description", "");
+
+  Model& model = loaded.model;
+  model.name = loaded.name;
+  for (const auto& entry : entries.segments) model.segments.push_back(read_segment(entry));
+  if (model.segments.empty()) top.fail("the case defines no segments");
+  std::vector<JointEntry> joints;
+  for (const auto& entry : entries.joints) joints.push_back(read_joint(entry));
+  const std::vector<JointSource> sources = connect_joints(model, std::move(joints));
+  read_initial_state(top.find("initial_state"), model, sources);
+
+  model.gravity = top.vector_or("gravity", Dimension::acceleration, Vec3(0.0, 0.0, standard_gravity));
+  if (auto vehicle = top.find("vehicle")) model.vehicle = read_vehicle(*vehicle);
+  if (auto solver = top.find("solver")) model.solver = read_solver(*solver);
+  if (auto outputs = top.find("outputs")) {
+    std::set<std::string> names;
+    for (const auto& item : outputs->elements()) {
+      OutputRequest request = read_output(item, model);
+      if (!names.insert(request.name).second) item.object().at("name").fail("duplicate output name");
+      model.outputs.push_back(std::move(request));
+    }
+  }
+  try {
+    finalize_model(model);
+  } catch (const std::invalid_argument& error) {
+    throw CaseError(file, "", error.what());
+  }
+  return loaded;
+}
+
+} // namespace cvs

@@ -1,0 +1,26 @@
+// Loads a case file (README "Case format") into a Model in SI units: includes, merge patches
+// and exclusions, strict schema checks, joint tree ordering, initial-state resolution and the
+// output requests. Every error is a CaseError naming the file and the JSON pointer.
+#pragma once
+
+#include "core/model.hpp"
+#include "pipeline/case_error.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct LoadedCase {
+  Model model;
+  std::string name, description;
+  std::filesystem::path file;
+  std::vector<std::filesystem::path> files_read; // the case first, then its includes depth-first
+  std::string sha256_input; // concatenated bytes of every file read, in order, for hashing by the caller
+  std::vector<std::string> warnings;
+};
+
+LoadedCase load_case(const std::filesystem::path& file);
+
+} // namespace cvs

@@ -1,0 +1,112 @@
+// The `cvs` command line: run one case, or validate (run) every case of a folder.
+#include "pipeline/run_case.hpp"
+#include "pipeline/version.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+constexpr const char* usage = R"(usage:
+  cvs run CASE.json [--out FILE.h5]     run one case (default output: out/results/<case>.h5)
+  cvs validate [--cases DIR] [--out DIR] [-j N]
+                                        run every case under DIR (default cases/), skipping
+                                        cases/models/, writing <out>/results/...; exit 1 if any failed
+  cvs version                           print the code version
+)";
+
+int run_command(const std::vector<std::string>& arguments) {
+  if (arguments.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+  std::filesystem::path case_file = arguments[0];
+  std::filesystem::path out = std::filesystem::path("out") / "results" / case_file.stem();
+  out.replace_extension(".h5");
+  for (std::size_t i = 1; i < arguments.size(); ++i) {
+    if (arguments[i] == "--out" && i + 1 < arguments.size()) out = arguments[++i];
+    else {
+      std::cerr << "cvs run: unknown argument " << arguments[i] << "\n" << usage;
+      return 2;
+    }
+  }
+  const cvs::CaseRun run = cvs::run_case(case_file, out);
+  for (const auto& warning : run.warnings) std::cerr << "warning: " << warning << "\n";
+  if (!run.succeeded) {
+    std::cerr << "error: " << run.error << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << run.results_file.string() << " (" << run.wall_seconds << " s)\n";
+  return 0;
+}
+
+int validate_command(const std::vector<std::string>& arguments) {
+  std::filesystem::path cases = "cases", out = "out";
+  unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string& a = arguments[i];
+    if (a == "--cases" && i + 1 < arguments.size()) cases = arguments[++i];
+    else if (a == "--out" && i + 1 < arguments.size()) out = arguments[++i];
+    else if (a == "-j" && i + 1 < arguments.size()) workers = static_cast<unsigned>(std::max(1, std::stoi(arguments[++i])));
+    else {
+      std::cerr << "cvs validate: unknown argument " << a << "\n" << usage;
+      return 2;
+    }
+  }
+  if (!std::filesystem::is_directory(cases)) {
+    std::cerr << "cvs validate: " << cases.string() << ": not a directory\n";
+    return 2;
+  }
+  const auto files = cvs::find_case_files(cases);
+  std::vector<cvs::CaseRun> runs(files.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      runs[i] = cvs::run_case(files[i], cvs::results_path_for(files[i], cases, out));
+      const std::lock_guard<std::mutex> lock(print);
+      const std::size_t n = ++done;
+      std::printf("[%zu/%zu] %-60s %s %.2f s\n", n, files.size(), files[i].string().c_str(),
+                  runs[i].succeeded ? "ok    " : "FAILED", runs[i].wall_seconds);
+      for (const auto& warning : runs[i].warnings) std::printf("        warning: %s\n", warning.c_str());
+      if (!runs[i].succeeded) std::printf("        %s\n", runs[i].error.c_str());
+      std::fflush(stdout);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < std::min<std::size_t>(workers, files.size()); ++w) pool.emplace_back(worker);
+  for (auto& thread : pool) thread.join();
+  std::size_t failed = 0;
+  for (const auto& run : runs) failed += run.succeeded ? 0 : 1;
+  std::printf("%zu cases: %zu succeeded, %zu failed\n", runs.size(), runs.size() - failed, failed);
+  return failed == 0 ? 0 : 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  if (arguments.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+  const std::string command = arguments.front();
+  arguments.erase(arguments.begin());
+  if (command == "run") return run_command(arguments);
+  if (command == "validate") return validate_command(arguments);
+  if (command == "version") {
+    std::cout << cvs::code_version() << "\n";
+    return 0;
+  }
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << usage;
+    return 0;
+  }
+  std::cerr << "cvs: unknown command " << command << "\n" << usage;
+  return 2;
+}

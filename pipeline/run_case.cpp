@@ -1,0 +1,71 @@
+#include "pipeline/run_case.hpp"
+
+#include "core/simulate.hpp"
+#include "pipeline/case_loader.hpp"
+#include "pipeline/results_file.hpp"
+#include "pipeline/sha256.hpp"
+#include "pipeline/version.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+
+namespace cvs {
+
+namespace {
+// The Debian HDF5 library is not built thread-safe: one writer at a time.
+std::mutex hdf5_mutex;
+} // namespace
+
+CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file) {
+  CaseRun run;
+  run.case_file = case_file;
+  run.results_file = results_file;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const LoadedCase loaded = load_case(case_file);
+    run.warnings = loaded.warnings;
+    Results results = simulate(loaded.model);
+    results.messages.insert(results.messages.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    ResultsMetadata metadata;
+    metadata.case_name = loaded.name;
+    metadata.case_sha256 = sha256_hex(loaded.sha256_input);
+    metadata.code_version = code_version();
+    metadata.created_utc = utc_timestamp_now();
+    {
+      const std::lock_guard<std::mutex> lock(hdf5_mutex);
+      write_results_file(results, metadata, results_file);
+    }
+    run.succeeded = true;
+  } catch (const CaseError& error) {
+    run.error = error.what();
+  } catch (const std::exception& error) {
+    run.error = case_file.string() + ": " + error.what();
+  }
+  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+std::vector<std::filesystem::path> find_case_files(const std::filesystem::path& cases_directory) {
+  std::vector<std::filesystem::path> files;
+  for (auto it = std::filesystem::recursive_directory_iterator(cases_directory);
+       it != std::filesystem::recursive_directory_iterator(); ++it) {
+    if (it->is_directory() && it->path().filename() == "models") {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file() && it->path().extension() == ".json") files.push_back(it->path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::filesystem::path results_path_for(const std::filesystem::path& case_file, const std::filesystem::path& cases_directory,
+                                       const std::filesystem::path& out_directory) {
+  std::filesystem::path relative = std::filesystem::relative(case_file, cases_directory);
+  relative.replace_extension(".h5");
+  return out_directory / "results" / relative;
+}
+
+} // namespace cvs

@@ -1,0 +1,30 @@
+// Running cases end to end: load the JSON, simulate, write the HDF5 results file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct CaseRun {
+  std::filesystem::path case_file;
+  std::filesystem::path results_file;
+  bool succeeded = false;
+  std::string error;            // what went wrong, naming the file (and JSON pointer) where it can
+  std::vector<std::string> warnings;
+  double wall_seconds = 0.0;
+};
+
+// Runs one case and writes its results atomically; never throws for a bad case or a failed run.
+CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file);
+
+// Every case file under `cases_directory` (recursively, *.json), leaving out shared models
+// (any folder named "models"), in a stable order.
+std::vector<std::filesystem::path> find_case_files(const std::filesystem::path& cases_directory);
+
+// Where a case's results go: <out>/results/<path of the case under the cases folder>.h5.
+std::filesystem::path results_path_for(const std::filesystem::path& case_file, const std::filesystem::path& cases_directory,
+                                       const std::filesystem::path& out_directory);
+
+} // namespace cvs
