@@ -1,0 +1,657 @@
+#include "pipeline/case_loader.hpp"
+
+#include "core/rotation.hpp"
+#include "pipeline/joint_coordinates.hpp"
+#include "pipeline/units.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#ifndef CVS_SOURCE_DIR
+#define CVS_SOURCE_DIR "."
+#endif
+
+namespace cvs {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr double inch = 0.0254;
+constexpr double pound = 4.4482216152605;
+constexpr double deg = std::numbers::pi / 180.0;
+constexpr double inch_pound = inch * pound;
+
+// A two-segment case in the report's units: a pendulum on a pin to the reference with a bob on a ball joint.
+const char* const pendulum_case = R"json({
+  "name": "pendulum",
+  "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+  "segments": [
+    {"name": "PEND", "weight": 180.37, "inertia": [389.55, 389.55, 10.0]},
+    {"name": "BOB", "weight": 10, "inertia": [1, 1, 1]}
+  ],
+  "joints": [
+    {"name": "PT", "type": "pin", "parent": "reference", "child": "PEND",
+     "location_in_parent": [0, 0, 0], "location_in_child": [0, 0, -62.6],
+     "flexure": {"linear": 29.95, "stop": 10}},
+    {"name": "PB", "type": "ball", "parent": "PEND", "child": "BOB",
+     "location_in_parent": [0, 0, 10], "location_in_child": [0, 0, -1]}
+  ]
+})json";
+
+class CaseLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    directory_ = fs::temp_directory_path() / ("cvs_case_loader_" + test_name + "_" + std::to_string(::getpid()));
+    fs::remove_all(directory_);
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path path = directory_ / name;
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  fs::path write(const std::string& name, const json& value) { return write(name, value.dump(2)); }
+
+  // The CaseError message of loading `file`, or "loaded" when it loads.
+  static std::string error_of(const fs::path& file) {
+    try {
+      load_case(file);
+    } catch (const CaseError& error) {
+      return error.what();
+    }
+    return "loaded";
+  }
+
+  // The pendulum case with one change applied.
+  std::string error_with(void (*change)(json&)) {
+    json text = json::parse(pendulum_case);
+    change(text);
+    return error_of(write("case.json", text));
+  }
+
+  std::string file_prefix() const { return (directory_ / "case.json").string() + ": "; }
+
+  fs::path directory_;
+};
+
+void expect_matrix_near(const Mat3& actual, const Mat3& expected, double tolerance) {
+  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tolerance) << "actual\n" << actual << "\nexpected\n" << expected;
+}
+
+void expect_vector_near(const Vec3& actual, const Vec3& expected, double tolerance) {
+  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tolerance)
+      << "actual " << actual.transpose() << ", expected " << expected.transpose();
+}
+
+int index_of_joint(const Model& model, const std::string& name) {
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j)
+    if (model.joints[j].name == name) return j;
+  return -1;
+}
+
+int index_of_segment(const Model& model, const std::string& name) {
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
+    if (model.segments[s].name == name) return s;
+  return -1;
+}
+
+// ---- Units ------------------------------------------------------------------------------------
+
+TEST(Units, ReportUnitsToSI) {
+  const UnitSystem units = make_unit_system("in", "lb", "s", "deg");
+  // 1 lb of weight is 0.45359237 kg exactly (the pound-force is defined with standard gravity).
+  EXPECT_NEAR(units.mass_of_weight(180.37), 180.37 * 0.45359237, 1e-12);
+  EXPECT_NEAR(units.spring_coefficient(1) * 29.95, 29.95 * inch_pound / deg, 1e-12);
+  EXPECT_NEAR(units.factor(Dimension::spring_linear) * 29.95, 193.8815, 1e-3);
+  EXPECT_NEAR(units.factor(Dimension::spring_quadratic), inch_pound / (deg * deg), 1e-9);
+  EXPECT_NEAR(units.factor(Dimension::spring_cubic), inch_pound / (deg * deg * deg), 1e-6);
+  EXPECT_NEAR(units.factor(Dimension::mass), pound / inch, 1e-12);                 // lb s^2/in = 175.127 kg
+  EXPECT_NEAR(units.factor(Dimension::moment_of_inertia), inch_pound, 1e-15);     // lb in s^2
+  EXPECT_NEAR(units.factor(Dimension::viscous), inch_pound / deg, 1e-12);          // in-lb s/deg
+  EXPECT_NEAR(units.factor(Dimension::angular_speed), deg, 1e-15);
+  EXPECT_NEAR(units.factor(Dimension::linear_speed), inch, 1e-15);
+  EXPECT_NEAR(units.factor(Dimension::acceleration), inch, 1e-15);
+  EXPECT_NEAR(units.standard_gravity_in_case_units(), 386.0886, 1e-4);
+  // W / g in case units, times the case's mass unit, is the same mass.
+  EXPECT_NEAR(180.37 / units.standard_gravity_in_case_units() * units.factor(Dimension::mass),
+              units.mass_of_weight(180.37), 1e-12);
+}
+
+TEST(Units, MetricAndMilliseconds) {
+  const UnitSystem units = make_unit_system("mm", "kN", "ms", "rad");
+  EXPECT_NEAR(units.factor(Dimension::linear_speed), 1.0, 1e-15);     // mm/ms = m/s
+  EXPECT_NEAR(units.factor(Dimension::acceleration), 1e3, 1e-9);      // mm/ms^2
+  EXPECT_NEAR(units.factor(Dimension::torque), 1.0, 1e-15);           // kN mm = N m
+  EXPECT_NEAR(units.factor(Dimension::mass), 1e3 * 1e-6 / 1e-3, 1e-12);
+  EXPECT_NEAR(make_unit_system("ft", "N", "s", "deg").length, 0.3048, 1e-15);
+  EXPECT_NEAR(make_unit_system("cm", "N", "s", "deg").length, 0.01, 1e-15);
+}
+
+TEST(Units, UnknownBaseUnitIsAnError) {
+  EXPECT_THROW(make_unit_system("furlong", "lb", "s", "deg"), std::invalid_argument);
+  EXPECT_THROW(make_unit_system("in", "kg", "s", "deg"), std::invalid_argument);
+  EXPECT_THROW(make_unit_system("in", "lb", "min", "deg"), std::invalid_argument);
+  EXPECT_THROW(make_unit_system("in", "lb", "s", "grad"), std::invalid_argument);
+}
+
+TEST(Units, OutputUnits) {
+  using Kind = OutputRequest::Kind;
+  EXPECT_NEAR(output_unit(Kind::segment_acceleration, "x", "g").scale, 1.0 / 9.80665, 1e-15);
+  EXPECT_NEAR(output_unit(Kind::accelerometer, "r", "in/s^2").scale, 1.0 / inch, 1e-9);
+  EXPECT_NEAR(output_unit(Kind::joint_angle, "flexure", "deg").scale, 180.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(output_unit(Kind::segment_orientation, "pitch", "deg").scale, 180.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(output_unit(Kind::segment_position, "x", "in").scale, 1.0 / inch, 1e-9);
+  EXPECT_NEAR(output_unit(Kind::segment_velocity, "x", "ft/s").scale, 1.0 / 0.3048, 1e-12);
+  EXPECT_NEAR(output_unit(Kind::joint_force, "x", "lb").scale, 1.0 / pound, 1e-15);
+  EXPECT_NEAR(output_unit(Kind::joint_torque, "y", "in-lb").scale, 1.0 / inch_pound, 1e-9);
+  EXPECT_NEAR(output_unit(Kind::energy, "total", "in-lb").scale, 1.0 / inch_pound, 1e-9);
+  EXPECT_NEAR(output_unit(Kind::segment_angular_velocity, "x", "deg/s").scale, 180.0 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(output_unit(Kind::segment_angular_acceleration, "x", "deg/s^2").scale, 180.0 / std::numbers::pi, 1e-12);
+  const OutputUnit si = output_unit(Kind::segment_acceleration, "x", "SI");
+  EXPECT_EQ(si.name, "m/s^2");
+  EXPECT_EQ(si.scale, 1.0);
+  EXPECT_EQ(output_unit(Kind::joint_torque, "x", "SI").name, "N-m");
+  EXPECT_THROW(output_unit(Kind::joint_force, "x", "deg"), std::invalid_argument);
+  EXPECT_THROW(output_unit(Kind::segment_position, "x", "furlong"), std::invalid_argument);
+}
+
+// ---- Conversion on load -----------------------------------------------------------------------
+
+TEST_F(CaseLoaderTest, ConvertsTheReportUnitsToSI) {
+  const LoadedCase loaded = load_case(write("case.json", std::string(pendulum_case)));
+  const Model& model = loaded.model;
+  ASSERT_EQ(model.segments.size(), 2u);
+  EXPECT_NEAR(model.segments[0].mass, 81.8145, 1e-4);  // 180.37 lb
+  EXPECT_NEAR(model.segments[0].principal_moments.x(), 389.55 * inch_pound, 1e-9);
+  const Joint& pin = model.joints[index_of_joint(model, "PT")];
+  EXPECT_NEAR(pin.axes[0].spring.linear, 193.8815, 1e-3);  // 29.95 in-lb/deg in N m/rad
+  EXPECT_NEAR(pin.axes[0].spring.stop, 10 * deg, 1e-15);
+  EXPECT_EQ(pin.axes[0].spring.energy_dissipation, 1.0);
+  expect_vector_near(pin.location_in_child, Vec3(0, 0, -62.6 * inch), 1e-15);
+  expect_vector_near(model.gravity, Vec3(0, 0, 9.80665), 1e-15);
+  EXPECT_EQ(loaded.files_read.size(), 1u);
+  EXPECT_EQ(loaded.sha256_input, std::string(pendulum_case));
+}
+
+TEST_F(CaseLoaderTest, ReadsVehicleSolverAndOutputs) {
+  json text = json::parse(pendulum_case);
+  text["segments"][0]["points"] = json::parse(R"([{"name": "accelerometer", "position": [0, 0, 1.2]}])");
+  text["vehicle"] = json::parse(R"({"kind": "half_sine", "direction": [2, 0, 0], "initial_speed": 354, "duration": 0.1})");
+  text["solver"] = json::parse(R"({"method": "bdf", "end_time": 0.25, "output_interval": 0.0005})");
+  text["gravity"] = json::array({0, 0, 386.088});
+  text["outputs"] = json::parse(R"([
+    {"name": "pendulum", "kind": "segment_orientation", "segment": "PEND", "components": ["pitch"], "unit": "deg"},
+    {"name": "sensor", "kind": "accelerometer", "segment": "PEND", "point": "accelerometer", "axes_ypr": [0, 90, 0], "unit": "g"},
+    {"name": "tip", "kind": "segment_acceleration", "segment": "BOB", "point": [0, 0, 2], "axes": "segment"},
+    {"name": "hinge", "kind": "joint_angle", "joint": "PB"},
+    {"name": "energy", "kind": "energy", "unit": "in-lb"}
+  ])");
+  const Model model = load_case(write("case.json", text)).model;
+  EXPECT_EQ(model.vehicle.kind, VehicleMotion::Kind::half_sine);
+  expect_vector_near(model.vehicle.direction, Vec3::UnitX(), 1e-15);
+  EXPECT_NEAR(model.vehicle.initial_speed, 354 * inch, 1e-12);
+  EXPECT_EQ(model.solver.method, IntegrationMethod::bdf);
+  EXPECT_EQ(model.solver.end_time, 0.25);
+  EXPECT_NEAR(model.gravity.z(), 386.088 * inch, 1e-12);
+  ASSERT_EQ(model.outputs.size(), 5u);
+  EXPECT_EQ(model.outputs[0].components, std::vector<std::string>{"pitch"});
+  EXPECT_EQ(model.outputs[0].unit, "deg");
+  EXPECT_NEAR(model.outputs[0].scale, 180 / std::numbers::pi, 1e-12);
+  expect_vector_near(model.outputs[1].point, Vec3(0, 0, 1.2 * inch), 1e-15);
+  expect_matrix_near(model.outputs[1].sensor_axes, ypr_matrix(0, 90 * deg, 0), 1e-15);
+  EXPECT_NEAR(model.outputs[1].scale, 1 / 9.80665, 1e-15);
+  EXPECT_TRUE(model.outputs[2].in_segment_axes);
+  EXPECT_EQ(model.outputs[2].segment, 1);
+  EXPECT_EQ(model.outputs[2].components, (std::vector<std::string>{"x", "y", "z", "r"}));
+  EXPECT_EQ(model.outputs[2].unit, "m/s^2");
+  EXPECT_EQ(model.outputs[3].components, (std::vector<std::string>{"flexure", "azimuth", "torsion"}));
+  EXPECT_EQ(model.outputs[3].joint, index_of_joint(model, "PB"));
+  EXPECT_EQ(model.outputs[4].components.size(), 5u);
+}
+
+TEST_F(CaseLoaderTest, ReadsATableVehicle) {
+  json text = json::parse(pendulum_case);
+  text["units"]["time"] = "ms";
+  text["vehicle"] = json::parse(R"({"kind": "table", "time": [0, 50, 100], "deceleration_g": [0, 20, 0]})");
+  const Model model = load_case(write("case.json", text)).model;
+  EXPECT_EQ(model.vehicle.table_time, (std::vector<double>{0, 0.05, 0.1}));
+  EXPECT_NEAR(model.vehicle.table_deceleration[1], 20 * 9.80665, 1e-12);
+}
+
+// ---- Error messages ---------------------------------------------------------------------------
+
+TEST_F(CaseLoaderTest, WrongTypeNamesFileAndPointer) {
+  EXPECT_EQ(error_with([](json& t) { t["joints"][0]["flexure"]["stop"] = "ten"; }),
+            file_prefix() + "/joints/0/flexure/stop: expected a number");
+  EXPECT_EQ(error_with([](json& t) { t["segments"][1]["inertia"] = json::array({1, 1}); }),
+            file_prefix() + "/segments/1/inertia: expected an array of 3 numbers");
+  EXPECT_EQ(error_with([](json& t) { t["segments"][1]["inertia"][2] = true; }),
+            file_prefix() + "/segments/1/inertia/2: expected a number");
+}
+
+TEST_F(CaseLoaderTest, MissingRequiredField) {
+  EXPECT_EQ(error_with([](json& t) { t["segments"][1].erase("inertia"); }),
+            file_prefix() + "/segments/1: missing required field \"inertia\"");
+  EXPECT_EQ(error_with([](json& t) { t.erase("units"); }), file_prefix() + "missing required field \"units\"");
+}
+
+TEST_F(CaseLoaderTest, UnknownKey) {
+  EXPECT_EQ(error_with([](json& t) { t["segments"][0]["wieght"] = 1; }),
+            file_prefix() + "/segments/0/wieght: unknown key; allowed here: name, notes, weight, mass, inertia, "
+                            "principal_axes_ypr, ellipsoids, points");
+  EXPECT_EQ(error_with([](json& t) { t["joints"][0]["torsion"] = json::object(); }),
+            file_prefix() + "/joints/0/torsion: unknown key; allowed here: name, notes, type, parent, child, "
+                            "location_in_parent, location_in_child, frame_in_parent_ypr, frame_in_child_ypr, locked, "
+                            "flexure, damping");
+}
+
+TEST_F(CaseLoaderTest, UnknownSegmentInAJoint) {
+  EXPECT_EQ(error_with([](json& t) { t["joints"][1]["parent"] = "PENDX"; }),
+            file_prefix() + "/joints/1/parent: unknown segment \"PENDX\"");
+}
+
+TEST_F(CaseLoaderTest, BadUnit) {
+  EXPECT_EQ(error_with([](json& t) { t["units"]["length"] = "furlong"; }),
+            file_prefix() + "/units/length: unknown length unit \"furlong\" (expected one of: in, ft, mm, cm, m)");
+  EXPECT_EQ(error_with([](json& t) {
+              t["outputs"] = json::parse(R"([{"name": "a", "kind": "joint_angle", "joint": "PT", "unit": "g"}])");
+            }),
+            file_prefix() + "/outputs/0/unit: unit \"g\" does not fit this output (expected one of: SI, rad, deg)");
+}
+
+TEST_F(CaseLoaderTest, BadEnum) {
+  EXPECT_EQ(error_with([](json& t) { t["joints"][0]["type"] = "hinge"; }),
+            file_prefix() + "/joints/0/type: unknown value \"hinge\"; expected one of: ball, pin, euler, free");
+  EXPECT_EQ(error_with([](json& t) {
+              t["outputs"] = json::parse(R"([{"name": "a", "kind": "joint_angle", "joint": "PT", "components": ["torsion"]}])");
+            }),
+            file_prefix() + "/outputs/0/components/0: unknown value \"torsion\"; expected one of: flexure");
+}
+
+TEST_F(CaseLoaderTest, TreeErrors) {
+  EXPECT_EQ(error_with([](json& t) { t["joints"][1]["child"] = "PEND"; }),
+            file_prefix() + "/joints/1/child: segment \"PEND\" already has joint \"PT\" (each segment has exactly one joint)");
+  EXPECT_EQ(error_with([](json& t) {
+              t["joints"][0]["parent"] = "BOB";
+            }),
+            file_prefix() + "/joints/0: joint \"PT\" is part of a closed loop of segments not connected to the reference");
+  EXPECT_EQ(error_with([](json& t) {
+              t["outputs"] = json::parse(R"([{"name": "a", "kind": "joint_force", "joint": "XX"}])");
+            }),
+            file_prefix() + "/outputs/0/joint: unknown joint \"XX\"");
+}
+
+TEST_F(CaseLoaderTest, JsonSyntaxErrorGivesThePosition) {
+  const std::string message = error_of(write("case.json", std::string("{\n  \"name\": \"x\",\n}\n")));
+  EXPECT_EQ(message.rfind(file_prefix() + "invalid JSON: parse error at line 3, column 1", 0), 0u) << message;
+  EXPECT_NE(message.find("(byte "), std::string::npos) << message;
+}
+
+TEST_F(CaseLoaderTest, DuplicateKeyIsAnError) {
+  const std::string text = R"({"name": "x", "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "segments": [{"name": "A", "weight": 1, "weight": 2, "inertia": [1, 1, 1]}]})";
+  EXPECT_EQ(error_of(write("case.json", text)), file_prefix() + "/segments/0/weight: duplicate key");
+}
+
+TEST_F(CaseLoaderTest, InitialStateErrors) {
+  EXPECT_EQ(error_with([](json& t) {
+              t["initial_state"] = json::parse(R"({"segments": {"PEND": {"position": [0, 0, 1]}}})");
+            }),
+            file_prefix() + "/initial_state/segments/PEND/position: position is only for a segment on a free joint; "
+                            "\"PEND\" is the child of joint \"PT\"");
+  EXPECT_EQ(error_with([](json& t) {
+              t["initial_state"] = json::parse(R"({"segments": {"PEND": {"orientation_ypr": [0, -54, 0]}},
+                                                  "joints": {"PT": {"angle": -54}}})");
+            }),
+            file_prefix() + "/initial_state/joints/PT: both this joint's coordinates and the attitude of its child "
+                            "segment (/initial_state/segments/PEND) are given; give one");
+  // A pin cannot yaw its segment.
+  const std::string message = error_with([](json& t) {
+    t["initial_state"] = json::parse(R"({"segments": {"PEND": {"orientation_ypr": [5, -54, 0]}}})");
+  });
+  EXPECT_EQ(message.rfind(file_prefix() + "/initial_state/segments/PEND: joint \"PT\": the segments' attitudes are "
+                                          "not a rotation about the pin's y axis",
+                          0),
+            0u)
+      << message;
+}
+
+// ---- Includes, merge patches and exclusions ---------------------------------------------------
+
+TEST_F(CaseLoaderTest, IncludeMergePatchAndExclude) {
+  const std::string model_text = R"json({
+    "name": "three_links",
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "segments": [
+      {"name": "A", "weight": 10, "inertia": [1, 1, 1]},
+      {"name": "B", "weight": 20, "inertia": [2, 2, 2], "principal_axes_ypr": [0, 10, 0]},
+      {"name": "C", "weight": 30, "inertia": [3, 3, 3]}
+    ],
+    "joints": [
+      {"name": "AB", "type": "pin", "parent": "A", "child": "B",
+       "location_in_parent": [0, 0, 5], "location_in_child": [0, 0, -5],
+       "flexure": {"linear": 5, "stop": 10}, "damping": {"coulomb": 3}},
+      {"name": "BC", "type": "ball", "parent": "B", "child": "C",
+       "location_in_parent": [0, 0, 5], "location_in_child": [0, 0, -5]}
+    ]
+  })json";
+  const std::string case_text = R"json({
+    "name": "patched",
+    "units": {"length": "mm", "force": "N", "time": "s", "angle": "rad"},
+    "include": ["../models/three_links.json"],
+    "exclude": ["C"],
+    "segments": [
+      {"name": "A", "weight": 100},
+      {"name": "D", "mass": 2, "inertia": [0.1, 0.1, 0.1]}
+    ],
+    "joints": [
+      {"name": "AB", "flexure": {"stop": 0.5}, "location_in_child": [0, 0, -100], "damping": null}
+    ]
+  })json";
+  const fs::path model_file = write("models/three_links.json", model_text);
+  const fs::path case_file = write("cases/case.json", case_text);
+  const LoadedCase loaded = load_case(case_file);
+  const Model& model = loaded.model;
+
+  // Included segments first, then the case's new ones; C is gone.
+  ASSERT_EQ(model.segments.size(), 3u);
+  EXPECT_EQ(model.segments[0].name, "A");
+  EXPECT_EQ(model.segments[1].name, "B");
+  EXPECT_EQ(model.segments[2].name, "D");
+  EXPECT_NEAR(model.segments[0].mass, 100 / 9.80665, 1e-12);  // patched, in the case's newtons
+  EXPECT_NEAR(model.segments[0].principal_moments.x(), inch_pound, 1e-15); // kept, in the model's units
+  EXPECT_NEAR(model.segments[1].mass, 20 * 0.45359237, 1e-12);
+  expect_matrix_near(model.segments[1].principal_axes, ypr_matrix(0, 10 * deg, 0), 1e-15);
+  EXPECT_EQ(model.segments[2].mass, 2.0);
+
+  // BC went with C (with a warning); A and D have no joint and get free ones, listed first.
+  ASSERT_EQ(model.joints.size(), 3u);
+  EXPECT_EQ(model.joints[0].name, "A.free");
+  EXPECT_EQ(model.joints[1].name, "D.free");
+  EXPECT_EQ(model.joints[0].type, JointType::free);
+  const Joint& pin = model.joints[2];
+  EXPECT_EQ(pin.name, "AB");
+  EXPECT_EQ(pin.type, JointType::pin);
+  EXPECT_NEAR(pin.axes[0].spring.linear, 5 * inch_pound / deg, 1e-12); // the model's in-lb/deg
+  EXPECT_NEAR(pin.axes[0].spring.stop, 0.5, 1e-15);                     // the case's rad
+  EXPECT_EQ(pin.axes[0].damping.coulomb, 0.0);                          // deleted by null
+  expect_vector_near(pin.location_in_parent, Vec3(0, 0, 5 * inch), 1e-15);
+  expect_vector_near(pin.location_in_child, Vec3(0, 0, -0.1), 1e-15);
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_NE(loaded.warnings[0].find("joint \"BC\" dropped: its child \"C\" is excluded"), std::string::npos)
+      << loaded.warnings[0];
+
+  // Every file read, in order, and its bytes for the hash.
+  ASSERT_EQ(loaded.files_read.size(), 2u);
+  EXPECT_EQ(loaded.files_read[0], case_file);
+  EXPECT_EQ(fs::weakly_canonical(loaded.files_read[1]), fs::weakly_canonical(model_file));
+  EXPECT_EQ(loaded.sha256_input, case_text + model_text);
+}
+
+TEST_F(CaseLoaderTest, ErrorsInIncludedAndPatchedFilesNameTheirFile) {
+  write("models/m.json", std::string(R"({"name": "m", "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "segments": [{"name": "A", "weight": "heavy", "inertia": [1, 1, 1]}]})"));
+  const fs::path case_file = write("case.json", std::string(R"({"name": "c", "include": ["models/m.json"],
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"}})"));
+  EXPECT_EQ(error_of(case_file), (directory_ / "models/m.json").string() + ": /segments/0/weight: expected a number");
+
+  // The patch overrides the bad value; its own bad value is reported in the case file.
+  write("case.json", std::string(R"({"name": "c", "include": ["models/m.json"],
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "segments": [{"name": "A", "weight": 5, "inertia": [1, 1, "x"]}]})"));
+  EXPECT_EQ(error_of(case_file), file_prefix() + "/segments/0/inertia/2: expected a number");
+
+  write("case.json", std::string(R"({"name": "c", "include": ["models/m.json"], "exclude": ["Z"],
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"}})"));
+  EXPECT_EQ(error_of(case_file), file_prefix() + "/exclude/0: no included segment or joint is named \"Z\"");
+
+  write("case.json", std::string(R"({"name": "c", "include": ["models/missing.json"],
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"}})"));
+  EXPECT_EQ(error_of(case_file),
+            file_prefix() + "/include/0: cannot read included file " + (directory_ / "models/missing.json").string());
+
+  write("models/m.json", std::string(R"({"name": "m", "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "solver": {"end_time": 1}})"));
+  write("case.json", std::string(R"({"name": "c", "include": ["models/m.json"],
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"}})"));
+  EXPECT_EQ(error_of(case_file), (directory_ / "models/m.json").string() +
+                                     ": /solver: only the top-level case may set this (this file is included)");
+}
+
+TEST_F(CaseLoaderTest, IncludeCycleIsAnError) {
+  write("a.json", std::string(R"({"name": "a", "include": ["b.json"], "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"}})"));
+  write("b.json", std::string(R"({"name": "b", "include": ["a.json"], "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"}})"));
+  const std::string message = error_of(directory_ / "a.json");
+  EXPECT_EQ(message.rfind((directory_ / "b.json").string() + ": /include/0: include cycle", 0), 0u) << message;
+}
+
+// ---- Joints to the reference written in CVS order --------------------------------------------
+
+TEST_F(CaseLoaderTest, CvsOrderReferenceJointIsStoredReversed) {
+  json text = json::parse(pendulum_case);
+  text["joints"][0] = json::parse(R"({"name": "PT", "type": "pin", "parent": "PEND", "child": "reference",
+      "location_in_parent": [0, 0, -62.6], "location_in_child": [1, 2, 3],
+      "frame_in_parent_ypr": [0, 0, 0], "frame_in_child_ypr": [10, 0, 0]})");
+  text["initial_state"] = json::parse(R"({"joints": {"PT": {"angle": 30, "rate": 5}}})");
+  const Model model = load_case(write("case.json", text)).model;
+  const int j = index_of_joint(model, "PT");
+  const Joint& joint = model.joints[j];
+  EXPECT_EQ(joint.parent, reference_frame);
+  EXPECT_EQ(joint.child, index_of_segment(model, "PEND"));
+  EXPECT_TRUE(joint.proximal_is_child);
+  expect_vector_near(joint.location_in_parent, Vec3(1, 2, 3) * inch, 1e-15);
+  expect_vector_near(joint.location_in_child, Vec3(0, 0, -62.6) * inch, 1e-15);
+  expect_matrix_near(joint.frame_in_parent, ypr_matrix(10 * deg, 0, 0), 1e-15);
+  expect_matrix_near(joint.frame_in_child, Mat3::Identity(), 1e-15);
+  EXPECT_NEAR(model.initial_state[j].angles[0], -30 * deg, 1e-15);
+  EXPECT_NEAR(model.initial_state[j].rates[0], -5 * deg, 1e-15);
+
+  // The case's sense: x_reference_joint = passive_y(30 deg) x_pendulum_joint, with
+  // R = D2 * D_reference * D_pendulum^T * D1^T (case frames: D1 = I in PEND, D2 = ypr(10,0,0) in the reference).
+  const SegmentAttitude pendulum = child_attitude_from_joint(joint, model.initial_state[j], SegmentAttitude{});
+  expect_matrix_near(ypr_matrix(10 * deg, 0, 0) * pendulum.attitude.transpose(), passive_y(30 * deg), 1e-12);
+}
+
+TEST_F(CaseLoaderTest, CvsOrderBallJointTransposesItsRotation) {
+  json text = json::parse(pendulum_case);
+  text["joints"][0] = json::parse(R"({"name": "PT", "type": "ball", "parent": "PEND", "child": "reference",
+      "location_in_parent": [0, 0, -62.6], "location_in_child": [0, 0, 0]})");
+  text["initial_state"] = json::parse(R"({"joints": {"PT": {"rotation_ypr": [0, 20, 5], "angular_velocity": [1, 2, 3]}}})");
+  const Model model = load_case(write("case.json", text)).model;
+  const int j = index_of_joint(model, "PT");
+  const Mat3 case_rotation = ypr_matrix(0, 20 * deg, 5 * deg);
+  expect_matrix_near(model.initial_state[j].relative_rotation, case_rotation.transpose(), 1e-15);
+  // The case gives the reference's angular velocity against PEND in reference joint axes: w = -w_PEND.
+  const Vec3 case_rate = Vec3(1, 2, 3) * deg;
+  expect_vector_near(model.initial_state[j].rates, -(case_rotation.transpose() * case_rate), 1e-15);
+  const SegmentAttitude pendulum = child_attitude_from_joint(model.joints[j], model.initial_state[j], SegmentAttitude{});
+  expect_vector_near(case_rotation * pendulum.angular_velocity, -case_rate, 1e-15);
+}
+
+TEST_F(CaseLoaderTest, CvsOrderEulerJointIsRefused) {
+  EXPECT_EQ(error_with([](json& t) {
+              t["joints"][0] = json::parse(R"({"name": "PT", "type": "euler", "parent": "PEND", "child": "reference",
+                  "location_in_parent": [0, 0, 0], "location_in_child": [0, 0, 0]})");
+            }),
+            file_prefix() + "/joints/0/child: an euler joint to the reference must be written with \"parent\": \"reference\"");
+}
+
+// ---- Initial state resolution -----------------------------------------------------------------
+
+// A free A, an Euler joint A-B, a ball joint B-C and a pin C-D, all with tilted joint frames.
+TEST_F(CaseLoaderTest, AbsoluteAttitudesRoundTripThroughJointCoordinates) {
+  json text = json::parse(R"json({
+    "name": "chain",
+    "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "segments": [
+      {"name": "A", "weight": 10, "inertia": [1, 1, 1]},
+      {"name": "B", "weight": 10, "inertia": [1, 1, 1]},
+      {"name": "C", "weight": 10, "inertia": [1, 1, 1]},
+      {"name": "D", "weight": 10, "inertia": [1, 1, 1]}
+    ],
+    "joints": [
+      {"name": "CD", "type": "pin", "parent": "C", "child": "D", "location_in_parent": [0, 0, 3],
+       "location_in_child": [0, 0, -3], "frame_in_parent_ypr": [15, -5, 2], "frame_in_child_ypr": [0, 43, 0]},
+      {"name": "AB", "type": "euler", "parent": "A", "child": "B", "location_in_parent": [0, -3.5, 1.7],
+       "location_in_child": [1.3, 0, -9], "frame_in_parent_ypr": [-90, 90, 0], "frame_in_child_ypr": [0, 4.76, 0],
+       "precession": {"symmetry_center": 27}, "nutation": {"symmetry_center": -70}},
+      {"name": "BC", "type": "ball", "parent": "B", "child": "C", "location_in_parent": [0, 0, 3],
+       "location_in_child": [0, 0, -3], "frame_in_parent_ypr": [0, -20, 0], "frame_in_child_ypr": [5, 0, 0]}
+    ]
+  })json");
+  const Vec3 ypr_a(10, 20, -5), ypr_b(40, -30, 25), ypr_c(-15, 60, 5);
+  const Vec3 omega_a(0.3, -0.2, 0.1), omega_b(-1, 2, 0.5), omega_c(0.4, 0.4, -0.7); // rad/s, own axes
+  // D follows C on the pin at 35 deg, 2 rad/s, so its absolute attitude is consistent with the pin.
+  const Mat3 attitude_c = ypr_matrix(ypr_c * deg);
+  const Mat3 pin_parent_frame = ypr_matrix(Vec3(15, -5, 2) * deg), pin_child_frame = ypr_matrix(Vec3(0, 43, 0) * deg);
+  const Mat3 c_to_d = pin_child_frame.transpose() * passive_y(35 * deg) * pin_parent_frame;
+  const Mat3 attitude_d = c_to_d * attitude_c;
+  const Vec3 omega_d = c_to_d * omega_c + pin_child_frame.transpose() * Vec3(0, 2, 0);
+  auto degrees = [](const Vec3& v) { return json::array({v.x() / deg, v.y() / deg, v.z() / deg}); };
+  text["initial_state"]["segments"] = {
+      {"A", {{"orientation_ypr", degrees(ypr_a * deg)}, {"angular_velocity", degrees(omega_a)},
+             {"position", {1, 2, 3}}, {"velocity", {4, 5, 6}}}},
+      {"B", {{"orientation_ypr", degrees(ypr_b * deg)}, {"angular_velocity", degrees(omega_b)}}},
+      {"C", {{"orientation_ypr", degrees(ypr_c * deg)}, {"angular_velocity", degrees(omega_c)}}},
+      {"D", {{"orientation_ypr", degrees(ypr_angles(attitude_d))}, {"angular_velocity", degrees(omega_d)}}}};
+  const Model model = load_case(write("case.json", text)).model;
+
+  // Tree order: A.free, then AB, BC, CD whatever the listed order.
+  ASSERT_EQ(model.joints.size(), 4u);
+  EXPECT_EQ(model.joints[0].name, "A.free");
+  EXPECT_EQ(model.joints[1].name, "AB");
+  EXPECT_EQ(model.joints[2].name, "BC");
+  EXPECT_EQ(model.joints[3].name, "CD");
+
+  // Recompute every absolute attitude and angular velocity from the joint coordinates alone.
+  const auto& free_state = model.initial_state[0];
+  const Mat3 attitude_a = free_state.relative_rotation;
+  const Vec3 recomputed_omega_a = attitude_a * free_state.angular_velocity;
+  expect_matrix_near(attitude_a, ypr_matrix(ypr_a * deg), 1e-12);
+  expect_vector_near(recomputed_omega_a, omega_a, 1e-12);
+  expect_vector_near(free_state.position, Vec3(1, 2, 3) * inch, 1e-15);
+  expect_vector_near(free_state.linear_velocity, Vec3(4, 5, 6) * inch, 1e-15);
+
+  auto child_of = [](const Joint& joint, const Mat3& relative, const Vec3& relative_rate, const Mat3& parent_attitude,
+                     const Vec3& parent_omega, Mat3& attitude, Vec3& omega) {
+    const Mat3 parent_to_child = joint.frame_in_child.transpose() * relative * joint.frame_in_parent;
+    attitude = parent_to_child * parent_attitude;
+    omega = parent_to_child * parent_omega + joint.frame_in_child.transpose() * relative_rate;
+  };
+  // Euler: R = Rz(spin) Ry(nutation) Rz(precession); rates along precession, nutation and spin axes.
+  const Vec3 angles = model.initial_state[1].angles, rates = model.initial_state[1].rates;
+  const Mat3 euler = passive_z(angles[2]) * passive_y(angles[1]) * passive_z(angles[0]);
+  const Vec3 euler_rate = rates[0] * (euler * Vec3::UnitZ()) + rates[1] * (passive_z(angles[2]) * Vec3::UnitY()) +
+                          rates[2] * Vec3::UnitZ();
+  expect_matrix_near(model.initial_state[1].relative_rotation, euler, 1e-12);
+  Mat3 attitude_b;
+  Vec3 recomputed_omega_b;
+  child_of(model.joints[1], euler, euler_rate, attitude_a, recomputed_omega_a, attitude_b, recomputed_omega_b);
+  expect_matrix_near(attitude_b, ypr_matrix(ypr_b * deg), 1e-12);
+  expect_vector_near(recomputed_omega_b, omega_b, 1e-12);
+  // The branch nearest the centre of symmetry (27, -70, 0): nutation negative.
+  EXPECT_LT(angles[1], 0.0);
+
+  Mat3 recomputed_c;
+  Vec3 recomputed_omega_c;
+  child_of(model.joints[2], model.initial_state[2].relative_rotation, model.initial_state[2].rates, attitude_b,
+           recomputed_omega_b, recomputed_c, recomputed_omega_c);
+  expect_matrix_near(recomputed_c, attitude_c, 1e-12);
+  expect_vector_near(recomputed_omega_c, omega_c, 1e-12);
+
+  EXPECT_NEAR(model.initial_state[3].angles[0], 35 * deg, 1e-12);
+  EXPECT_NEAR(model.initial_state[3].rates[0], 2.0, 1e-12);
+  Mat3 recomputed_d;
+  Vec3 recomputed_omega_d;
+  child_of(model.joints[3], passive_y(model.initial_state[3].angles[0]), Vec3(0, model.initial_state[3].rates[0], 0),
+           recomputed_c, recomputed_omega_c, recomputed_d, recomputed_omega_d);
+  expect_matrix_near(recomputed_d, attitude_d, 1e-12);
+  expect_vector_near(recomputed_omega_d, omega_d, 1e-12);
+}
+
+TEST_F(CaseLoaderTest, JointCoordinatesAndDefaults) {
+  json text = json::parse(pendulum_case);
+  text["initial_state"] = json::parse(R"({"joints": {"PT": {"angle": -54, "rate": 10},
+                                                   "PB": {"rotation_ypr": [0, 0, 30], "angular_velocity": [0, 5, 0]}}})");
+  Model model = load_case(write("case.json", text)).model;
+  const int pin = index_of_joint(model, "PT"), ball = index_of_joint(model, "PB");
+  EXPECT_NEAR(model.initial_state[pin].angles[0], -54 * deg, 1e-15);
+  EXPECT_NEAR(model.initial_state[pin].rates[0], 10 * deg, 1e-15);
+  expect_matrix_near(model.initial_state[pin].relative_rotation, passive_y(-54 * deg), 1e-15);
+  expect_matrix_near(model.initial_state[ball].relative_rotation, ypr_matrix(0, 0, 30 * deg), 1e-15);
+  expect_vector_near(model.initial_state[ball].rates, Vec3(0, 5 * deg, 0), 1e-15);
+
+  // The same pendulum given by its absolute attitude (the README's two equivalent forms).
+  text["initial_state"] = json::parse(R"({"segments": {"PEND": {"orientation_ypr": [0, -54, 0]}}})");
+  model = load_case(write("case.json", text)).model;
+  EXPECT_NEAR(model.initial_state[pin].angles[0], -54 * deg, 1e-12);
+  expect_matrix_near(model.initial_state[ball].relative_rotation, Mat3::Identity(), 1e-15);
+}
+
+// ---- The Part 572 model -----------------------------------------------------------------------
+
+TEST_F(CaseLoaderTest, Part572ModelLoads) {
+  const fs::path model_file = fs::path(CVS_SOURCE_DIR) / "cases/models/part572_50th.json";
+  json text = {{"name", "part572"},
+               {"units", {{"length", "in"}, {"force", "lb"}, {"time", "s"}, {"angle", "deg"}}},
+               {"include", {fs::absolute(model_file).string()}}};
+  const LoadedCase loaded = load_case(write("case.json", text));
+  const Model& model = loaded.model;
+  EXPECT_TRUE(loaded.warnings.empty());
+  ASSERT_EQ(model.segments.size(), 15u);
+  ASSERT_EQ(model.joints.size(), 15u);
+  EXPECT_EQ(model.joints[0].name, "LT.free");
+  EXPECT_EQ(model.joints[0].type, JointType::free);
+  EXPECT_EQ(model.joints[0].child, index_of_segment(model, "LT"));
+
+  // Table 3-2 weights: 29.04 + 3.00 + 37.87 + 1.82 + 9.67 + 2 (20.99 + 7.00 + 2.76 + 4.76 + 4.61) = 161.64 lb.
+  double weight = 0.0;
+  for (const auto& segment : model.segments) weight += segment.mass * standard_gravity / pound;
+  EXPECT_NEAR(weight, 161.64, 1e-9);
+
+  const Joint& pelvis = model.joints[index_of_joint(model, "P")];
+  EXPECT_EQ(pelvis.type, JointType::ball);
+  EXPECT_NEAR(pelvis.axes[0].spring.linear, 50 * inch_pound / deg, 1e-9);  // 50 in-lb/deg = 323.7 N m/rad
+  EXPECT_NEAR(pelvis.axes[0].spring.linear, 323.67, 1e-2);
+  EXPECT_NEAR(pelvis.axes[1].spring.linear, 34.383 * inch_pound / deg, 1e-9);
+  EXPECT_NEAR(pelvis.axes[0].damping.coulomb, 122.4 * inch_pound, 1e-9);
+  EXPECT_TRUE(pelvis.initially_locked[0]);
+
+  const Joint& knee = model.joints[index_of_joint(model, "LK")];
+  EXPECT_EQ(knee.type, JointType::pin);
+  EXPECT_FALSE(knee.initially_locked[0]);
+  expect_matrix_near(knee.frame_in_child, ypr_matrix(0, 43 * deg, 0), 1e-15);
+
+  const int left_hip = index_of_joint(model, "LH");
+  const Joint& hip = model.joints[left_hip];
+  EXPECT_EQ(hip.type, JointType::euler);
+  expect_vector_near(hip.symmetry_center, Vec3(27, -70, 0) * deg, 1e-15);
+  EXPECT_FALSE(hip.permanently_locked[2]);
+  EXPECT_TRUE(model.joints[index_of_joint(model, "LA")].permanently_locked[2]);
+  EXPECT_TRUE(model.joints[index_of_joint(model, "RE")].permanently_locked[2]);
+  EXPECT_EQ(hip.initially_locked, (std::array<bool, 3>{true, true, true}));
+  // Default initial Euler angles are the centres of symmetry.
+  expect_vector_near(model.initial_state[left_hip].angles, Vec3(27, -70, 0) * deg, 1e-15);
+
+  // Every parent precedes its children.
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    if (model.joints[j].parent == reference_frame) continue;
+    EXPECT_LT(model.joint_of_segment[model.joints[j].parent], static_cast<int>(j));
+  }
+}
+
+} // namespace
+} // namespace cvs
