@@ -4,6 +4,9 @@
 #include "core/kinematics.hpp"
 #include "core/vehicle_motion.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
 namespace cvs {
 
 namespace {
@@ -16,6 +19,18 @@ void apply_gravity_and_vehicle_forces(const Model& model, State& state) {
     SegmentWorkspace& segment = state.segments[s];
     segment.external_force.head<3>().setZero();
     segment.external_force.tail<3>() = model.segments[s].mass * (segment.attitude * apparent_gravity);
+  }
+}
+
+// D^-1 of the symmetric positive-definite joint-space inertia D = S^T I^A S, by the closed forms
+// Eigen has for fixed sizes up to 3 and a Cholesky factorization beyond.
+void invert_joint_inertia(const SmallMatrix& inertia, SmallMatrix& inverse) {
+  switch (inertia.rows()) {
+    case 1: inverse(0, 0) = 1.0 / inertia(0, 0); break;
+    case 2: inverse = Eigen::Matrix2d(inertia).inverse(); break;
+    case 3: inverse = Eigen::Matrix3d(inertia).inverse(); break;
+    case 6: inverse = Mat6(inertia).llt().solve(Mat6::Identity()); break;
+    default: inverse = inertia.llt().solve(SmallMatrix::Identity(inertia.rows(), inertia.cols())); break;
   }
 }
 
@@ -40,13 +55,13 @@ void articulated_body_passes(const Model& model, State& state, bool dynamic_term
     JointWorkspace& work = state.joints[j];
     const int n = work.active_count;
     const Vec6 velocity_product = dynamic_terms ? work.velocity_product : Vec6::Zero();
-    work.inertia_times_subspace.noalias() = work.articulated_inertia * work.subspace;
+    work.inertia_times_subspace.noalias() = work.articulated_inertia.lazyProduct(work.subspace);
     work.bias_force.resize(n);
     work.inverse_joint_inertia.resize(n, n);
     if (n > 0) {
       SmallMatrix joint_inertia(n, n);
-      joint_inertia.noalias() = work.subspace.transpose() * work.inertia_times_subspace;
-      work.inverse_joint_inertia = joint_inertia.inverse();
+      joint_inertia.noalias() = work.subspace.transpose().lazyProduct(work.inertia_times_subspace);
+      invert_joint_inertia(joint_inertia, work.inverse_joint_inertia);
       for (int c = 0; c < n; ++c) {
         const int dof = work.active_dofs[c];
         const double generalized = dynamic_terms ? work.generalized_force[dof] : (j == impulse_joint ? impulse[dof] : 0.0);
@@ -58,13 +73,12 @@ void articulated_body_passes(const Model& model, State& state, bool dynamic_term
     Mat6 transmitted_inertia = work.articulated_inertia;
     Vec6 transmitted_bias = work.articulated_bias + work.articulated_inertia * velocity_product;
     if (n > 0) {
-      const MotionSubspace u_d_inverse = work.inertia_times_subspace * work.inverse_joint_inertia;
-      transmitted_inertia.noalias() -= u_d_inverse * work.inertia_times_subspace.transpose();
-      transmitted_bias = work.articulated_bias + transmitted_inertia * velocity_product + u_d_inverse * work.bias_force;
+      const MotionSubspace u_d_inverse = work.inertia_times_subspace.lazyProduct(work.inverse_joint_inertia);
+      transmitted_inertia.noalias() -= u_d_inverse.lazyProduct(work.inertia_times_subspace.transpose());
+      transmitted_bias = work.articulated_bias + transmitted_inertia * velocity_product + u_d_inverse.lazyProduct(work.bias_force);
     }
     JointWorkspace& parent_work = state.joints[model.joint_of_segment[parent]];
-    const Mat6 x = work.parent_to_child.motion_matrix();
-    parent_work.articulated_inertia.noalias() += x.transpose() * transmitted_inertia * x;
+    parent_work.articulated_inertia += inertia_to_parent(work.parent_to_child, transmitted_inertia);
     parent_work.articulated_bias += work.parent_to_child.apply_transpose_force(transmitted_bias);
   }
   // Outward: accelerations.
@@ -81,10 +95,10 @@ void articulated_body_passes(const Model& model, State& state, bool dynamic_term
     const int n = work.active_count;
     if (n > 0) {
       SmallVector rhs(n);
-      rhs.noalias() = work.bias_force - work.inertia_times_subspace.transpose() * acceleration;
+      rhs.noalias() = work.bias_force - work.inertia_times_subspace.transpose().lazyProduct(acceleration);
       SmallVector joint_acceleration(n);
-      joint_acceleration.noalias() = work.inverse_joint_inertia * rhs;
-      acceleration.noalias() += work.subspace * joint_acceleration;
+      joint_acceleration.noalias() = work.inverse_joint_inertia.lazyProduct(rhs);
+      acceleration.noalias() += work.subspace.lazyProduct(joint_acceleration);
       for (int c = 0; c < n; ++c) dof_accelerations[work.active_dofs[c]] = joint_acceleration[c];
     }
     child.acceleration = acceleration;

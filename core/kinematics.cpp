@@ -94,7 +94,7 @@ void compute_kinematics(const Model& model, State& state) {
     work.subspace.resize(6, work.active_count);
     for (int c = 0; c < work.active_count; ++c) work.subspace.col(c) = work.full_subspace.col(work.active_dofs[c]);
 
-    work.joint_velocity = work.full_subspace.leftCols(layout.velocity_count) * v;
+    work.joint_velocity.noalias() = work.full_subspace.leftCols(layout.velocity_count).lazyProduct(v);
 
     SegmentWorkspace& child = state.segments[joint.child];
     if (joint.parent == reference_frame) {

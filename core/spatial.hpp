@@ -43,6 +43,24 @@ struct SpatialTransform {
   }
 };
 
+// X^T I X: a spatial inertia given in frame B expressed in frame A, by 3x3 blocks. With
+// I = [A B; B^T C], the rotated blocks A', B', C' and S = [r]x:
+// [A' - B'S + S B'^T - S C' S, B' + S C'; (B' + S C')^T, C'].
+inline Mat6 inertia_to_parent(const SpatialTransform& x, const Mat6& inertia) {
+  const Eigen::Matrix3d& e = x.rotation;
+  const Eigen::Matrix3d a = e.transpose() * inertia.topLeftCorner<3, 3>() * e;
+  const Eigen::Matrix3d b = e.transpose() * inertia.topRightCorner<3, 3>() * e;
+  const Eigen::Matrix3d c = e.transpose() * inertia.bottomRightCorner<3, 3>() * e;
+  const Eigen::Matrix3d s = skew(x.translation);
+  const Eigen::Matrix3d top_right = b + s * c;
+  Mat6 out;
+  out.topLeftCorner<3, 3>() = a - b * s + s * b.transpose() - s * c * s;
+  out.topRightCorner<3, 3>() = top_right;
+  out.bottomLeftCorner<3, 3>() = top_right.transpose();
+  out.bottomRightCorner<3, 3>() = c;
+  return out;
+}
+
 // v x m for motion vectors.
 inline Vec6 cross_motion(const Vec6& v, const Vec6& m) {
   Vec6 out;

@@ -115,7 +115,7 @@ TEST(Units, ReportUnitsToSI) {
   // 1 lb of weight is 0.45359237 kg exactly (the pound-force is defined with standard gravity).
   EXPECT_NEAR(units.mass_of_weight(180.37), 180.37 * 0.45359237, 1e-12);
   EXPECT_NEAR(units.spring_coefficient(1) * 29.95, 29.95 * inch_pound / deg, 1e-12);
-  EXPECT_NEAR(units.factor(Dimension::spring_linear) * 29.95, 193.8815, 1e-3);
+  EXPECT_NEAR(units.factor(Dimension::spring_linear) * 29.95, 193.883, 1e-3);
   EXPECT_NEAR(units.factor(Dimension::spring_quadratic), inch_pound / (deg * deg), 1e-9);
   EXPECT_NEAR(units.factor(Dimension::spring_cubic), inch_pound / (deg * deg * deg), 1e-6);
   EXPECT_NEAR(units.factor(Dimension::mass), pound / inch, 1e-12);                 // lb s^2/in = 175.127 kg
@@ -177,7 +177,7 @@ TEST_F(CaseLoaderTest, ConvertsTheReportUnitsToSI) {
   EXPECT_NEAR(model.segments[0].mass, 81.8145, 1e-4);  // 180.37 lb
   EXPECT_NEAR(model.segments[0].principal_moments.x(), 389.55 * inch_pound, 1e-9);
   const Joint& pin = model.joints[index_of_joint(model, "PT")];
-  EXPECT_NEAR(pin.axes[0].spring.linear, 193.8815, 1e-3);  // 29.95 in-lb/deg in N m/rad
+  EXPECT_NEAR(pin.axes[0].spring.linear, 193.883, 1e-3);  // 29.95 in-lb/deg in N m/rad
   EXPECT_NEAR(pin.axes[0].spring.stop, 10 * deg, 1e-15);
   EXPECT_EQ(pin.axes[0].spring.energy_dissipation, 1.0);
   expect_vector_near(pin.location_in_child, Vec3(0, 0, -62.6 * inch), 1e-15);
@@ -282,7 +282,10 @@ TEST_F(CaseLoaderTest, BadEnum) {
 }
 
 TEST_F(CaseLoaderTest, TreeErrors) {
-  EXPECT_EQ(error_with([](json& t) { t["joints"][1]["child"] = "PEND"; }),
+  EXPECT_EQ(error_with([](json& t) {
+              t["joints"][1]["parent"] = "reference";
+              t["joints"][1]["child"] = "PEND";
+            }),
             file_prefix() + "/joints/1/child: segment \"PEND\" already has joint \"PT\" (each segment has exactly one joint)");
   EXPECT_EQ(error_with([](json& t) {
               t["joints"][0]["parent"] = "BOB";
@@ -375,7 +378,7 @@ TEST_F(CaseLoaderTest, IncludeMergePatchAndExclude) {
   EXPECT_NEAR(model.segments[0].principal_moments.x(), inch_pound, 1e-15); // kept, in the model's units
   EXPECT_NEAR(model.segments[1].mass, 20 * 0.45359237, 1e-12);
   expect_matrix_near(model.segments[1].principal_axes, ypr_matrix(0, 10 * deg, 0), 1e-15);
-  EXPECT_EQ(model.segments[2].mass, 2.0);
+  EXPECT_NEAR(model.segments[2].mass, 2000.0, 1e-9); // the mass unit of mm, N, s is N s^2/mm = 1000 kg
 
   // BC went with C (with a warning); A and D have no joint and get free ones, listed first.
   ASSERT_EQ(model.joints.size(), 3u);
@@ -399,6 +402,37 @@ TEST_F(CaseLoaderTest, IncludeMergePatchAndExclude) {
   EXPECT_EQ(loaded.files_read[0], case_file);
   EXPECT_EQ(fs::weakly_canonical(loaded.files_read[1]), fs::weakly_canonical(model_file));
   EXPECT_EQ(loaded.sha256_input, case_text + model_text);
+}
+
+// Patches stack through include levels, as nlohmann's merge_patch would, each value in its own file's units.
+TEST_F(CaseLoaderTest, PatchesStackAcrossIncludeLevels) {
+  const json bottom = json::parse(R"({"name": "bottom", "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+    "segments": [{"name": "X", "weight": 1, "inertia": [1, 1, 1], "principal_axes_ypr": [0, 10, 0],
+                  "points": [{"name": "p", "position": [1, 0, 0]}]}]})");
+  const json middle = json::parse(R"({"name": "middle", "include": ["bottom.json"],
+    "units": {"length": "cm", "force": "N", "time": "s", "angle": "deg"},
+    "segments": [{"name": "X", "inertia": [2, 2, 2], "points": [{"name": "q", "position": [0, 1, 0]}]}]})");
+  const json top = json::parse(R"({"name": "top", "include": ["middle.json"],
+    "units": {"length": "m", "force": "N", "time": "s", "angle": "rad"},
+    "segments": [{"name": "X", "weight": null, "mass": 3}]})");
+  write("bottom.json", bottom);
+  write("middle.json", middle);
+  const Model model = load_case(write("top.json", top)).model;
+  ASSERT_EQ(model.segments.size(), 1u);
+  const Segment& segment = model.segments[0];
+  EXPECT_EQ(segment.mass, 3.0);                                                   // top: kg
+  EXPECT_NEAR(segment.principal_moments.x(), 2 * 1 * 0.01, 1e-15);               // middle: N cm s^2
+  expect_matrix_near(segment.principal_axes, ypr_matrix(0, 10 * deg, 0), 1e-15); // bottom: deg
+  ASSERT_EQ(segment.points.size(), 1u);                                          // arrays are replaced whole
+  EXPECT_EQ(segment.points[0].name, "q");
+  expect_vector_near(segment.points[0].position, Vec3(0, 0.01, 0), 1e-15);
+
+  // The same members as nlohmann's merge_patch of the three entries.
+  json merged = bottom["segments"][0];
+  merged.merge_patch(middle["segments"][0]);
+  merged.merge_patch(top["segments"][0]);
+  EXPECT_EQ(merged, json::parse(R"({"name": "X", "mass": 3, "inertia": [2, 2, 2], "principal_axes_ypr": [0, 10, 0],
+                                    "points": [{"name": "q", "position": [0, 1, 0]}]})"));
 }
 
 TEST_F(CaseLoaderTest, ErrorsInIncludedAndPatchedFilesNameTheirFile) {
