@@ -7,6 +7,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include <stdexcept>
+
 namespace cvs {
 
 namespace {
@@ -22,15 +24,86 @@ void apply_gravity_and_vehicle_forces(const Model& model, State& state) {
   }
 }
 
-// D^-1 of the symmetric positive-definite joint-space inertia D = S^T I^A S, by the closed forms
-// Eigen has for fixed sizes up to 3 and a Cholesky factorization beyond.
-void invert_joint_inertia(const SmallMatrix& inertia, SmallMatrix& inverse) {
-  switch (inertia.rows()) {
-    case 1: inverse(0, 0) = 1.0 / inertia(0, 0); break;
-    case 2: inverse = Eigen::Matrix2d(inertia).inverse(); break;
-    case 3: inverse = Eigen::Matrix3d(inertia).inverse(); break;
-    case 6: inverse = Mat6(inertia).llt().solve(Mat6::Identity()); break;
-    default: inverse = inertia.llt().solve(SmallMatrix::Identity(inertia.rows(), inertia.cols())); break;
+// The joint-space part of the articulated-body algorithm for a joint with N free dofs, on
+// fixed-size maps of the workspace (N = 1, 2, 3 for pin, Euler and ball joints, 6 for free ones):
+// U = I^A S, D = S^T U, u = tau - S^T p^A; and what passes to the parent,
+// I^a = I^A - U D^-1 U^T, p^a = p^A + I^a c + U D^-1 u.
+template <int N>
+void joint_space_inward(JointWorkspace& work, const Eigen::Matrix<double, N, 1>& generalized, const Vec6& velocity_product,
+                        bool has_parent, Mat6& transmitted_inertia, Vec6& transmitted_bias) {
+  using Subspace = Eigen::Matrix<double, 6, N>;
+  using Square = Eigen::Matrix<double, N, N>;
+  work.inertia_times_subspace.resize(6, N);
+  work.inverse_joint_inertia.resize(N, N);
+  work.bias_force.resize(N);
+  const Eigen::Map<const Subspace> subspace(work.subspace.data());
+  Eigen::Map<Subspace> inertia_times_subspace(work.inertia_times_subspace.data());
+  Eigen::Map<Square> inverse_joint_inertia(work.inverse_joint_inertia.data());
+  Eigen::Map<Eigen::Matrix<double, N, 1>> bias_force(work.bias_force.data());
+  inertia_times_subspace.noalias() = work.articulated_inertia * subspace;
+  const Square joint_inertia = subspace.transpose() * inertia_times_subspace;
+  if constexpr (N <= 3)
+    inverse_joint_inertia = joint_inertia.inverse();
+  else
+    inverse_joint_inertia = joint_inertia.llt().solve(Square::Identity());
+  bias_force.noalias() = generalized - subspace.transpose() * work.articulated_bias;
+  if (!has_parent) return;
+  const Subspace u_d_inverse = inertia_times_subspace * inverse_joint_inertia;
+  transmitted_inertia = work.articulated_inertia;
+  transmitted_inertia.noalias() -= u_d_inverse * inertia_times_subspace.transpose();
+  transmitted_bias = work.articulated_bias + transmitted_inertia * velocity_product;
+  transmitted_bias.noalias() += u_d_inverse * bias_force;
+}
+
+// The joint accelerations qdd = D^-1 (u - U^T a') and a = a' + S qdd, for N free dofs.
+template <int N>
+void joint_space_outward(const JointWorkspace& work, Vec6& acceleration, double* joint_acceleration) {
+  using Subspace = Eigen::Matrix<double, 6, N>;
+  const Eigen::Map<const Subspace> subspace(work.subspace.data());
+  const Eigen::Map<const Subspace> inertia_times_subspace(work.inertia_times_subspace.data());
+  const Eigen::Map<const Eigen::Matrix<double, N, N>> inverse_joint_inertia(work.inverse_joint_inertia.data());
+  const Eigen::Map<const Eigen::Matrix<double, N, 1>> bias_force(work.bias_force.data());
+  const Eigen::Matrix<double, N, 1> result =
+      inverse_joint_inertia * (bias_force - inertia_times_subspace.transpose() * acceleration);
+  acceleration.noalias() += subspace * result;
+  Eigen::Map<Eigen::Matrix<double, N, 1>> out(joint_acceleration);
+  out = result;
+}
+
+// Generalized forces of the joint's active dofs, in active order.
+template <int N>
+Eigen::Matrix<double, N, 1> active_forces(const JointWorkspace& work, const Vec6& forces) {
+  Eigen::Matrix<double, N, 1> active;
+  for (int c = 0; c < N; ++c) active[c] = forces[work.active_dofs[c]];
+  return active;
+}
+
+void inward_step(JointWorkspace& work, const Vec6& forces, const Vec6& velocity_product, bool has_parent,
+                 Mat6& transmitted_inertia, Vec6& transmitted_bias) {
+  switch (work.active_count) {
+    case 0:
+      work.inertia_times_subspace.resize(6, 0);
+      work.inverse_joint_inertia.resize(0, 0);
+      work.bias_force.resize(0);
+      transmitted_inertia = work.articulated_inertia;
+      transmitted_bias = work.articulated_bias + work.articulated_inertia * velocity_product;
+      break;
+    case 1: joint_space_inward<1>(work, active_forces<1>(work, forces), velocity_product, has_parent, transmitted_inertia, transmitted_bias); break;
+    case 2: joint_space_inward<2>(work, active_forces<2>(work, forces), velocity_product, has_parent, transmitted_inertia, transmitted_bias); break;
+    case 3: joint_space_inward<3>(work, active_forces<3>(work, forces), velocity_product, has_parent, transmitted_inertia, transmitted_bias); break;
+    case 6: joint_space_inward<6>(work, active_forces<6>(work, forces), velocity_product, has_parent, transmitted_inertia, transmitted_bias); break;
+    default: throw std::logic_error("a joint with 4 or 5 free dofs does not exist");
+  }
+}
+
+void outward_step(const JointWorkspace& work, Vec6& acceleration, double* joint_acceleration) {
+  switch (work.active_count) {
+    case 0: break;
+    case 1: joint_space_outward<1>(work, acceleration, joint_acceleration); break;
+    case 2: joint_space_outward<2>(work, acceleration, joint_acceleration); break;
+    case 3: joint_space_outward<3>(work, acceleration, joint_acceleration); break;
+    case 6: joint_space_outward<6>(work, acceleration, joint_acceleration); break;
+    default: throw std::logic_error("a joint with 4 or 5 free dofs does not exist");
   }
 }
 
@@ -51,32 +124,16 @@ void articulated_body_passes(const Model& model, State& state, bool dynamic_term
       work.articulated_bias.setZero();
   }
   // Inward: articulated inertias and biases.
+  const Vec6 no_force = Vec6::Zero();
   for (int j = joint_count - 1; j >= 0; --j) {
     JointWorkspace& work = state.joints[j];
-    const int n = work.active_count;
-    const Vec6 velocity_product = dynamic_terms ? work.velocity_product : Vec6::Zero();
-    work.inertia_times_subspace.noalias() = work.articulated_inertia.lazyProduct(work.subspace);
-    work.bias_force.resize(n);
-    work.inverse_joint_inertia.resize(n, n);
-    if (n > 0) {
-      SmallMatrix joint_inertia(n, n);
-      joint_inertia.noalias() = work.subspace.transpose().lazyProduct(work.inertia_times_subspace);
-      invert_joint_inertia(joint_inertia, work.inverse_joint_inertia);
-      for (int c = 0; c < n; ++c) {
-        const int dof = work.active_dofs[c];
-        const double generalized = dynamic_terms ? work.generalized_force[dof] : (j == impulse_joint ? impulse[dof] : 0.0);
-        work.bias_force[c] = generalized - work.subspace.col(c).dot(work.articulated_bias);
-      }
-    }
     const int parent = model.joints[j].parent;
+    const Vec6& forces = dynamic_terms ? work.generalized_force : (j == impulse_joint ? impulse : no_force);
+    const Vec6 velocity_product = dynamic_terms ? work.velocity_product : Vec6::Zero();
+    Mat6 transmitted_inertia;
+    Vec6 transmitted_bias;
+    inward_step(work, forces, velocity_product, parent != reference_frame, transmitted_inertia, transmitted_bias);
     if (parent == reference_frame) continue;
-    Mat6 transmitted_inertia = work.articulated_inertia;
-    Vec6 transmitted_bias = work.articulated_bias + work.articulated_inertia * velocity_product;
-    if (n > 0) {
-      const MotionSubspace u_d_inverse = work.inertia_times_subspace.lazyProduct(work.inverse_joint_inertia);
-      transmitted_inertia.noalias() -= u_d_inverse.lazyProduct(work.inertia_times_subspace.transpose());
-      transmitted_bias = work.articulated_bias + transmitted_inertia * velocity_product + u_d_inverse.lazyProduct(work.bias_force);
-    }
     JointWorkspace& parent_work = state.joints[model.joint_of_segment[parent]];
     parent_work.articulated_inertia += inertia_to_parent(work.parent_to_child, transmitted_inertia);
     parent_work.articulated_bias += work.parent_to_child.apply_transpose_force(transmitted_bias);
@@ -90,17 +147,11 @@ void articulated_body_passes(const Model& model, State& state, bool dynamic_term
     Vec6 acceleration = dynamic_terms ? work.velocity_product : Vec6::Zero();
     if (joint.parent != reference_frame)
       acceleration += work.parent_to_child.apply_motion(state.segments[joint.parent].acceleration);
+    double active_accelerations[6];
+    outward_step(work, acceleration, active_accelerations);
     auto dof_accelerations = state.accelerations.segment(layout.velocity_offset, layout.velocity_count);
     dof_accelerations.setZero();
-    const int n = work.active_count;
-    if (n > 0) {
-      SmallVector rhs(n);
-      rhs.noalias() = work.bias_force - work.inertia_times_subspace.transpose().lazyProduct(acceleration);
-      SmallVector joint_acceleration(n);
-      joint_acceleration.noalias() = work.inverse_joint_inertia.lazyProduct(rhs);
-      acceleration.noalias() += work.subspace.lazyProduct(joint_acceleration);
-      for (int c = 0; c < n; ++c) dof_accelerations[work.active_dofs[c]] = joint_acceleration[c];
-    }
+    for (int c = 0; c < work.active_count; ++c) dof_accelerations[work.active_dofs[c]] = active_accelerations[c];
     child.acceleration = acceleration;
   }
 }

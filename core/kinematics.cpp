@@ -55,10 +55,9 @@ void compute_kinematics(const Model& model, State& state) {
           set_rotational_column(work, 0, joint, Vec3::UnitY());
           break;
         case JointType::euler: {
-          const Vec3 angles(q[0], q[1], q[2]);
-          work.relative_rotation = euler_joint_rotation(angles);
-          const Mat3 spin_turn = passive_z(angles[2]);
-          const Mat3 nutation_turn = passive_y(angles[1]);
+          const Mat3 spin_turn = passive_z(q[2]);
+          const Mat3 nutation_turn = passive_y(q[1]);
+          work.relative_rotation = spin_turn * nutation_turn * passive_z(q[0]);
           // Axes in child joint axes: precession (parent z), line of nodes, child z.
           const Vec3 nodes_before_spin = nutation_turn * Vec3::UnitZ();
           const Vec3 precession_axis = spin_turn * nodes_before_spin;

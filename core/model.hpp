@@ -134,7 +134,10 @@ struct JointInitialState {
 enum class IntegrationMethod { adams, bdf };
 
 struct SolverSettings {
-  IntegrationMethod method = IntegrationMethod::adams;
+  // BDF by default: the dummy's Coulomb ramps (2 F_c / full speed, e.g. 468 in-lb-s/rad at the
+  // spine against a 0.02 lb-in-s^2 segment) make it stiff; on the 0.2 s dummy fall BDF takes
+  // 219 steps where Adams takes 40,247. Smooth cases (pendulums, verification) choose Adams.
+  IntegrationMethod method = IntegrationMethod::bdf;
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
   double initial_step = 0.0; // s; 0 lets CVODE choose

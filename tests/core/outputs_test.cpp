@@ -1,0 +1,110 @@
+#include "core/outputs.hpp"
+
+#include "core/forward_dynamics.hpp"
+#include "core/simulate.hpp"
+#include "core/vehicle_motion.hpp"
+#include "tests/core/test_models.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace cvs {
+namespace {
+
+TEST(PointAcceleration, SpinningPendulumPointHasCentripetalAndTangentialParts) {
+  // Pin pendulum at rest angle 0 turning at w: a point a distance d below the pivot accelerates
+  // w^2 d towards the pivot and alpha d sideways (alpha from the dynamics).
+  const double m = 3.0, i = 0.2, r = 0.4, w = 2.0, angle = 0.3;
+  const Model model = test::pin_pendulum(m, i, r, angle, w);
+  State state = make_state(model);
+  forward_dynamics(model, state);
+  const double alpha = state.accelerations[0];
+  const Vec3 point(0.0, 0.0, 0.1); // 0.1 m below the CG: d = r + 0.1 from the pivot
+  const double d = r + 0.1;
+  const Vec3 acceleration = point_acceleration(state, 0, point); // segment axes
+  EXPECT_NEAR(acceleration.z(), -w * w * d, 1e-10);
+  // A positive rate about y turns z into x: a point below the pivot (+z) moves towards +x.
+  EXPECT_NEAR(acceleration.x(), alpha * d, 1e-10);
+}
+
+TEST(Accelerometer, ReadsTheAccelerationAlongItsOwnPitchedAxes) {
+  // A body falling freely reads (0,0,g) in reference axes; an accelerometer pitched 6 deg
+  // (the chest accelerometer of the report's run 8) reads it rotated.
+  Model model;
+  model.segments.push_back(test::make_segment("body", 2.0, Vec3(0.3, 0.2, 0.1)));
+  model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
+  model.initial_state.resize(1);
+  OutputRequest sensor;
+  sensor.name = "chest";
+  sensor.kind = OutputRequest::Kind::accelerometer;
+  sensor.segment = 0;
+  sensor.sensor_axes = ypr_matrix(0.0, 6.0 * degree, 0.0);
+  sensor.components = {"x", "z", "r"};
+  model.outputs.push_back(sensor);
+  model.solver.end_time = 0.01;
+  model.solver.output_interval = 0.01;
+  finalize_model(model);
+  const Results results = simulate(model);
+  const double g = standard_gravity;
+  EXPECT_NEAR(results.find_channel("chest.x")->values[0], -g * std::sin(6.0 * degree), 1e-9);
+  EXPECT_NEAR(results.find_channel("chest.z")->values[0], g * std::cos(6.0 * degree), 1e-9);
+  EXPECT_NEAR(results.find_channel("chest.r")->values[0], g, 1e-9);
+}
+
+TEST(VehicleMotion, HalfSineRemovesTheInitialSpeedOverItsDuration) {
+  VehicleMotion vehicle;
+  vehicle.kind = VehicleMotion::Kind::half_sine;
+  vehicle.initial_speed = 13.4;
+  vehicle.duration = 0.1;
+  // Trapezoid integral of the acceleration equals the closed-form velocity change.
+  double integral = 0.0;
+  const int n = 100000;
+  for (int k = 0; k < n; ++k) {
+    const double t0 = 0.1 * k / n, t1 = 0.1 * (k + 1) / n;
+    integral += 0.5 * (vehicle_acceleration(vehicle, t0).x() + vehicle_acceleration(vehicle, t1).x()) * (t1 - t0);
+  }
+  EXPECT_NEAR(integral, -13.4, 1e-6);
+  EXPECT_NEAR(vehicle_velocity_change(vehicle, 0.1).x(), -13.4, 1e-12);
+  EXPECT_NEAR(vehicle_velocity_change(vehicle, 0.05).x(), -6.7, 1e-12);
+  EXPECT_EQ(vehicle_acceleration(vehicle, 0.2).norm(), 0.0);
+  EXPECT_NEAR(vehicle_acceleration(vehicle, 0.05).x(), -std::numbers::pi * 13.4 / 0.2, 1e-9);
+}
+
+TEST(VehicleMotion, FreeBodyInADeceleratingVehicleMovesForwardRelativeToIt) {
+  // No gravity: a free body stays at rest inertially, so relative to a vehicle decelerating
+  // at a(t) it gains exactly the vehicle's lost speed, and its inertial acceleration is zero.
+  Model model;
+  model.gravity.setZero();
+  model.segments.push_back(test::make_segment("body", 2.0, Vec3(0.3, 0.2, 0.1)));
+  model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
+  model.initial_state.resize(1);
+  model.vehicle.kind = VehicleMotion::Kind::table;
+  model.vehicle.table_time = {0.0, 0.02, 0.08, 0.1};
+  model.vehicle.table_deceleration = {0.0, 20.0 * standard_gravity, 20.0 * standard_gravity, 0.0};
+  OutputRequest velocity;
+  velocity.name = "v";
+  velocity.kind = OutputRequest::Kind::segment_velocity;
+  velocity.segment = 0;
+  velocity.components = {"x"};
+  OutputRequest acceleration = velocity;
+  acceleration.name = "a";
+  acceleration.kind = OutputRequest::Kind::segment_acceleration;
+  model.outputs = {velocity, acceleration};
+  model.solver.method = IntegrationMethod::adams;
+  model.solver.end_time = 0.12;
+  model.solver.output_interval = 0.01;
+  model.solver.max_step = 0.001;
+  finalize_model(model);
+  const Results results = simulate(model);
+  const auto& v = results.find_channel("v.x")->values;
+  for (std::size_t k = 0; k < results.time.size(); ++k) {
+    EXPECT_NEAR(v[k], -vehicle_velocity_change(model.vehicle, results.time[k]).x(), 1e-6) << results.time[k];
+    EXPECT_NEAR(results.find_channel("a.x")->values[k], 0.0, 1e-9);
+  }
+  EXPECT_NEAR(v.back(), 0.08 * 20.0 * standard_gravity, 1e-6);
+}
+
+} // namespace
+} // namespace cvs
