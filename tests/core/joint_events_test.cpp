@@ -104,5 +104,30 @@ TEST(JointEvents, StopImpulseReversesTheRateWithTheRestitutionCoefficient) {
   }
 }
 
+TEST(JointEvents, DampedPinRelocksWhenItsSpeedFallsBelowTheMinimum) {
+  // No gravity, viscous damping c: the rate decays as w0 exp(-c t / J) with J = I + m r^2, so
+  // the joint relocks at t* = (J / c) ln(w0 / w_min) and stays still afterwards.
+  const double m = 2.0, i = 0.05, r = 0.3, c = 0.4, w0 = 3.0, minimum = 0.5;
+  Model model = test::pin_pendulum(m, i, r, 0.0, w0);
+  model.gravity.setZero();
+  model.joints[0].axes[0].damping.viscous = c;
+  model.joints[0].axes[0].damping.unlocked_min_speed = minimum;
+  model.solver.end_time = 2.0; // relocks near 1.03 s
+  model.solver.output_interval = 1e-3;
+  model.solver.relative_tolerance = 1e-10;
+  model.solver.absolute_tolerance = 1e-12;
+  model.outputs.push_back(pitch_rate_output(0));
+  const Results results = simulate(model);
+  EXPECT_EQ(results.solver.events, 1);
+  const double inertia = i + m * r * r;
+  const double lock_time = inertia / c * std::log(w0 / minimum);
+  const auto& rate = results.find_channel("body.angular_velocity.y")->values;
+  for (std::size_t k = 0; k < results.time.size(); ++k) {
+    const double t = results.time[k];
+    if (t < lock_time - 1e-3) EXPECT_NEAR(rate[k], w0 * std::exp(-c * t / inertia), 1e-7) << t;
+    if (t > lock_time + 1e-3) EXPECT_EQ(rate[k], 0.0) << t;
+  }
+}
+
 } // namespace
 } // namespace cvs
