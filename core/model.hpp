@@ -3,6 +3,8 @@
 // Axes follow CVS: X forward, Y right, Z down; gravity is (0, 0, +g) in the reference frame.
 #pragma once
 
+#include "core/force_function.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -106,6 +108,34 @@ struct Joint {
   bool proximal_is_child = false;
 };
 
+// A finite plane fixed in the reference frame (report cards D.2): a parallelogram from three
+// corners, its normal (P2 - P1) x (P3 - P1) facing the bodies that may strike it.
+struct Plane {
+  std::string name;
+  Vec3 corner_1 = Vec3::Zero(); // m, reference axes
+  Vec3 corner_2 = Vec3::Zero();
+  Vec3 corner_3 = Vec3::Zero();
+};
+
+// A contact between a segment's ellipsoid and a plane (report cards F.1; ATB PLSEGF), with the
+// CVS function set: force against deflection, optional R (energy absorption) and G (permanent
+// set) factors as functions of the maximum deflection, and a friction coefficient as a function
+// of the deflection. A constant force function gives a constant normal force while in contact
+// (the friction panel of the report's runs 24 and 25: 0.01 lb with a coefficient of 10000).
+struct PlaneContact {
+  std::string name;
+  int plane = 0;
+  int segment = 0;
+  int ellipsoid = 0;
+  ForceFunction force_deflection;       // N against m
+  bool has_energy_absorption = false;   // R factor given (else R = 1: elastic)
+  ForceFunction energy_absorption;      // R against m
+  bool has_permanent_set = false;       // G factor given (else G = 0)
+  ForceFunction permanent_set;          // G against m
+  ForceFunction friction = constant_function(0.0); // coefficient against m
+  double contact_point_factor = 0.0;    // rho (card E D4): 0 deepest point, 1 contact ellipse centre
+};
+
 // Prescribed translational motion of the reference frame (report cards C): none, a half-sine
 // deceleration from a speed over a duration, or a table of deceleration in g.
 struct VehicleMotion {
@@ -159,12 +189,14 @@ struct OutputRequest {
     joint_angle,                  // flexure/azimuth/torsion, or precession/nutation/spin
     joint_force,                  // force of the parent on the child, reference axes
     joint_torque,                 // torque on the parent (CVS print convention), reference axes
-    energy                        // kinetic, potential, spring, dissipated, total
+    energy,                       // kinetic, potential, spring, dissipated, total
+    contact                       // force (normal), friction, x, y, z (on the segment), deflection
   };
   std::string name;
   Kind kind = Kind::segment_position;
   int segment = -1;
   int joint = -1;
+  int contact = -1;
   Vec3 point = Vec3::Zero();                // m, from the CG, segment axes
   bool in_segment_axes = false;
   Mat3 sensor_axes = Mat3::Identity();      // accelerometer: rows are sensor axes in segment axes
@@ -182,6 +214,8 @@ struct Model {
   Vec3 gravity = Vec3(0.0, 0.0, standard_gravity); // m/s^2 in reference axes (Z down)
   VehicleMotion vehicle;
   SolverSettings solver;
+  std::vector<Plane> planes;
+  std::vector<PlaneContact> plane_contacts;
   std::vector<OutputRequest> outputs;
   // Index of the joint whose child is each segment (every segment has exactly one).
   std::vector<int> joint_of_segment;

@@ -15,7 +15,7 @@ Energies compute_energies(const Model& model, const State& state) {
     energies.potential -= model.segments[s].mass * model.gravity.dot(segment.position);
   }
   for (const auto& joint : state.joints) energies.spring += joint.spring_energy;
-  energies.dissipated = state.dissipated_energy;
+  energies.dissipated = state.dissipated_energy; // joints and contacts
   return energies;
 }
 
@@ -38,6 +38,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> euler{"precession", "nutation", "spin"};
   static const std::vector<std::string> none{};
   static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total"};
+  static const std::vector<std::string> contact{"force", "friction", "x", "y", "z", "deflection"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position:
@@ -52,6 +53,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
     case Kind::joint_angle:
       return joint_type == JointType::pin ? pin : joint_type == JointType::euler ? euler : joint_type == JointType::ball ? ball : none;
     case Kind::energy: return energy;
+    case Kind::contact: return contact;
   }
   return none;
 }
@@ -73,6 +75,11 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::joint_force: return "force of the proximal segment on the distal one, reference axes, " + component;
     case Kind::joint_torque: return "torque on the proximal segment about the joint, reference axes, " + component;
     case Kind::energy: return component + " energy";
+    case Kind::contact:
+      if (component == "force") return "normal contact force on the segment";
+      if (component == "friction") return "friction force on the segment, magnitude";
+      if (component == "deflection") return "deflection of the ellipsoid into the plane";
+      return "contact force on the segment, reference axes, " + component;
   }
   return component;
 }
@@ -96,6 +103,7 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results) : results_(
       if (request.segment >= 0) channel.source = "segment " + model.segments[request.segment].name;
       if (request.joint >= 0) channel.source = "joint " + model.joints[request.joint].name;
       if (request.kind == OutputRequest::Kind::energy) channel.source = "system";
+      if (request.contact >= 0) channel.source = "contact " + model.plane_contacts[request.contact].name;
       sources_.push_back({r, static_cast<int>(found - names.begin()), static_cast<int>(results.channels.size())});
       results.channels.push_back(std::move(channel));
     }
@@ -165,6 +173,13 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
         }
         if (joint.proximal_is_child) vector = -vector;
         value = vector[c];
+        break;
+      }
+      case Kind::contact: {
+        const ContactWorkspace& contact = state.contacts[request.contact];
+        const double values[] = {contact.normal_force, contact.friction_force, contact.force.x(),
+                                 contact.force.y(), contact.force.z(), contact.deflection};
+        value = values[c];
         break;
       }
       case Kind::energy: {

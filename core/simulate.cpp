@@ -4,6 +4,7 @@
 #include "core/joint_events.hpp"
 #include "core/kinematics.hpp"
 #include "core/outputs.hpp"
+#include "core/plane_contact.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -13,6 +14,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -48,6 +50,8 @@ struct Integration {
   const Model* model = nullptr;
   State* state = nullptr;
   std::vector<JointEvent> events;
+  // After the joint events' roots come one per contact: its deflection (contact onset).
+  int root_count() const { return static_cast<int>(events.size() + model->plane_contacts.size()); }
 };
 
 int right_hand_side(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -62,8 +66,10 @@ int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) 
   load_state(state, t, N_VGetArrayPointer(y));
   forward_dynamics(*integration->model, state);
   compute_joint_reactions(*integration->model, state);
-  for (std::size_t i = 0; i < integration->events.size(); ++i)
+  const std::size_t joint_events = integration->events.size();
+  for (std::size_t i = 0; i < joint_events; ++i)
     g[i] = joint_event_function(*integration->model, state, integration->events[i]);
+  for (std::size_t c = 0; c < state.contacts.size(); ++c) g[joint_events + c] = state.contacts[c].deflection;
   return 0;
 }
 
@@ -95,12 +101,31 @@ void check(int flag, const char* call, double time) {
 
 void register_events(Cvode& cvode, Integration& integration) {
   integration.events = possible_joint_events(*integration.model, *integration.state);
-  const int count = static_cast<int>(integration.events.size());
+  const int count = integration.root_count();
   check(CVodeRootInit(cvode.memory, count, count > 0 ? event_functions : nullptr), "CVodeRootInit", 0.0);
   if (count > 0) {
-    std::vector<int> directions(count);
-    for (int i = 0; i < count; ++i) directions[i] = integration.events[i].direction;
+    std::vector<int> directions(count, +1);
+    for (std::size_t i = 0; i < integration.events.size(); ++i) directions[i] = integration.events[i].direction;
     check(CVodeSetRootDirection(cvode.memory, directions.data()), "CVodeSetRootDirection", 0.0);
+  }
+}
+
+// The report warns that inconsistent R and G silently change R: say so once per contact.
+void note_contact_fallbacks(const Model& model, const State& state, std::vector<bool>& reported, Results& results) {
+  for (std::size_t c = 0; c < model.plane_contacts.size(); ++c) {
+    const ForceDeflectionHistory& history = state.contact_histories[c];
+    using Unloading = ForceDeflectionHistory::Unloading;
+    if (reported[c] || (history.unloading != Unloading::zero_slope && history.unloading != Unloading::straight_line))
+      continue;
+    reported[c] = true;
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "contact %s: R = %.4g and G = %.4g are inconsistent at a maximum deflection of %.4g m; the unloading "
+                  "fell back to a %s, so the energy returned is R = %.4g of the loading energy, not %.4g",
+                  model.plane_contacts[c].name.c_str(), history.r, history.g, history.d_ref,
+                  history.unloading == Unloading::zero_slope ? "zero-slope quadratic" : "straight line",
+                  history.obtained_r, history.r);
+    results.messages.push_back(text);
   }
 }
 
@@ -154,6 +179,8 @@ Results simulate(const Model& model) {
   long next_output = 1;
 
   long events = 0, reinitializations = 0, steps = 0, rhs_evaluations = 0;
+  std::vector<double> first_contact_time(model.plane_contacts.size(), -1.0);
+  std::vector<bool> fallback_reported(model.plane_contacts.size(), false);
   // CVODE's counters restart at every re-initialisation; add them up.
   auto add_counters = [&] {
     long count = 0;
@@ -172,27 +199,49 @@ Results simulate(const Model& model) {
       record_at(output_time, N_VGetArrayPointer(cvode.interpolated));
       ++next_output;
     }
+    // Contacts remember their loading only at accepted steps.
+    if (!model.plane_contacts.empty()) {
+      load_state(state, time, N_VGetArrayPointer(cvode.y));
+      compute_kinematics(model, state);
+      accept_contact_step(model, state);
+      note_contact_fallbacks(model, state, fallback_reported, results);
+    }
     if (flag == CV_ROOT_RETURN) {
-      std::vector<int> found(integration.events.size());
+      std::vector<int> found(integration.root_count());
       check(CVodeGetRootInfo(cvode.memory, found.data()), "CVodeGetRootInfo", time);
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
       const std::vector<JointEvent> pending = integration.events;
+      bool state_changed = false;
       for (std::size_t i = 0; i < pending.size(); ++i) {
         if (found[i] == 0) continue;
         apply_joint_event(model, state, pending[i]);
+        state_changed = true;
         ++events;
       }
-      store_state(state, N_VGetArrayPointer(cvode.y));
-      add_counters();
-      check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
-      register_events(cvode, integration);
-      ++reinitializations;
+      for (std::size_t c = 0; c < model.plane_contacts.size(); ++c)
+        if (found[pending.size() + c] != 0 && first_contact_time[c] < 0.0) first_contact_time[c] = time;
+      if (state_changed) {
+        store_state(state, N_VGetArrayPointer(cvode.y));
+        add_counters();
+        check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
+        register_events(cvode, integration);
+        ++reinitializations;
+      }
     }
     if (time >= settings.end_time) break;
   }
 
   add_counters();
+  for (std::size_t c = 0; c < model.plane_contacts.size(); ++c) {
+    Scalar scalar;
+    scalar.name = model.plane_contacts[c].name + ".time_of_first_contact";
+    scalar.value = first_contact_time[c];
+    scalar.unit = "s";
+    scalar.description = first_contact_time[c] < 0.0 ? "no contact during the run (-1)"
+                                                      : "time the ellipsoid first reached the plane";
+    results.scalars.push_back(scalar);
+  }
   results.solver.method = bdf ? "bdf" : "adams";
   results.solver.relative_tolerance = settings.relative_tolerance;
   results.solver.absolute_tolerance = settings.absolute_tolerance;

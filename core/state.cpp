@@ -69,6 +69,11 @@ State make_state(const Model& model) {
   for (std::size_t s = 0; s < model.segments.size(); ++s)
     state.segments[s].spatial_inertia = spatial_inertia_at_cg(model.segments[s].mass, model.segments[s].inertia);
 
+  for (const Plane& plane : model.planes)
+    state.planes.push_back(plane_from_points(plane.corner_1, plane.corner_2, plane.corner_3));
+  state.contacts.resize(model.plane_contacts.size());
+  state.contact_histories.resize(model.plane_contacts.size());
+
   for (int j = 0; j < joint_count; ++j) {
     const Joint& joint = model.joints[j];
     const JointInitialState& initial = model.initial_state[j];

@@ -3,7 +3,9 @@
 // algorithms that run inside the integrator's right-hand side never allocate.
 #pragma once
 
+#include "core/force_deflection_history.hpp"
 #include "core/model.hpp"
+#include "core/plane_geometry.hpp"
 #include "core/spatial.hpp"
 
 #include <Eigen/Core>
@@ -72,6 +74,16 @@ struct SegmentWorkspace {
   Vec6 external_force = Vec6::Zero(); // [moment about CG; force] in segment axes
 };
 
+// One ellipsoid-plane contact now: its geometry and the force it puts on the segment.
+struct ContactWorkspace {
+  double deflection = 0.0;     // m, signed (negative: apart)
+  bool in_contact = false;
+  double normal_force = 0.0;   // N, along the plane normal
+  double friction_force = 0.0; // N, magnitude
+  Vec3 force = Vec3::Zero();   // N, on the segment, reference axes
+  Vec3 point = Vec3::Zero();   // contact point, reference axes
+};
+
 struct State {
   double time = 0.0;
   Eigen::VectorXd positions;            // q
@@ -86,6 +98,10 @@ struct State {
   std::vector<JointWorkspace> joints;
   std::vector<SegmentWorkspace> segments;
   Vec3 vehicle_acceleration = Vec3::Zero(); // m/s^2, reference axes, inertial
+  std::vector<PlaneGeometry> planes;         // derived from Model::planes
+  std::vector<ContactWorkspace> contacts;    // one per Model::plane_contacts
+  // Loading memory of each contact, changed only at accepted integrator steps.
+  std::vector<ForceDeflectionHistory> contact_histories;
   int position_size = 0;
   int velocity_size = 0;
 };
