@@ -24,17 +24,6 @@ int velocity_count_of(JointType type) {
   return 0;
 }
 
-bool dof_locked(const Model& model, const State& state, int joint, int dof) {
-  const Joint& j = model.joints[joint];
-  switch (j.type) {
-    case JointType::free: return false;
-    case JointType::ball:
-    case JointType::pin: return state.locked[joint][0];
-    case JointType::euler: return state.locked[joint][dof] || j.permanently_locked[dof];
-  }
-  return false;
-}
-
 namespace {
 // Quaternion (w, x, y, z) of the rotation whose matrix has the child axes as columns.
 Eigen::Vector4d quaternion_of_axes(const Mat3& columns_are_child_axes) {

@@ -109,7 +109,17 @@ struct State {
 // Sizes the workspace for a model and sets q, v and the lock states from its initial state.
 State make_state(const Model& model);
 
-// Number of dofs a joint has when nothing is locked, and which are locked now.
-bool dof_locked(const Model& model, const State& state, int joint, int dof);
+// Whether a dof of a joint is locked now (ball and pin joints lock as a whole; Euler axes one by
+// one, some permanently).
+inline bool dof_locked(const Model& model, const State& state, int joint, int dof) {
+  const Joint& j = model.joints[joint];
+  switch (j.type) {
+    case JointType::free: return false;
+    case JointType::ball:
+    case JointType::pin: return state.locked[joint][0];
+    case JointType::euler: return state.locked[joint][dof] || j.permanently_locked[dof];
+  }
+  return false;
+}
 
 } // namespace cvs

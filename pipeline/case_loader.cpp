@@ -1,12 +1,16 @@
 #include "pipeline/case_loader.hpp"
 
+#include "core/force_function.hpp"
 #include "core/kinematics.hpp"
+#include "core/plane_geometry.hpp"
 #include "core/rotation.hpp"
 #include "pipeline/joint_coordinates.hpp"
 #include "pipeline/json_reader.hpp"
 #include "pipeline/units.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -21,27 +25,38 @@ namespace {
 using Path = std::filesystem::path;
 
 // Top-level keys of a case, and the subset an included (model) file may use.
-const std::vector<std::string> case_keys{"name",   "description", "notes",         "units",   "include",
-                                         "exclude", "gravity",    "segments",      "joints",  "initial_state",
-                                         "vehicle", "solver",     "outputs"};
-const std::vector<std::string> model_file_keys{"name",    "description", "notes",   "units",
-                                               "include", "exclude",     "segments", "joints"};
+const std::vector<std::string> case_keys{"name",     "description", "notes",         "units",   "include",
+                                         "exclude",  "gravity",     "segments",      "joints",  "planes",
+                                         "functions", "contacts",   "initial_state", "vehicle", "solver",
+                                         "outputs"};
+const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
+                                               "exclude",  "segments",    "joints", "planes",    "functions",
+                                               "contacts"};
 
 const std::string reference_name = "reference";
 
 std::string in_quotes(const std::string& text) { return "\"" + text + "\""; }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
 // ---- Files, includes, merge patches and exclusions ---------------------------------------------
 
-// A named segment or joint entry with the layers of every file that wrote it (bottom first):
-// the defining file, then each including file that patched it.
+// A named entry (segment, joint, plane, contact or function) with the layers of every file that
+// wrote it (bottom first): the defining file, then each including file that patched it.
 struct Entry {
   std::string name;
   std::vector<JsonLayer> layers;
+  bool keyed = false; // named by its key in an object ("functions"), not by a "name" member
   JsonObject object() const { return JsonObject(layers); }
+  JsonValue value() const { return JsonValue(layers); }
   // Where the entry's name was first written, for "defined twice" errors.
   JsonValue name_value() const {
     const JsonLayer& defining = layers.front();
+    if (keyed) return JsonValue({{defining.value, defining.file, defining.pointer, false}});
     return JsonValue({{&(*defining.value)["name"], defining.file, child_pointer(defining.pointer, "name"), false}});
   }
 };
@@ -49,6 +64,9 @@ struct Entry {
 struct FileEntries {
   std::vector<Entry> segments;
   std::vector<Entry> joints;
+  std::vector<Entry> planes;
+  std::vector<Entry> contacts;
+  std::vector<Entry> functions;
 };
 
 JsonValue root_of(const std::shared_ptr<JsonFile>& file) { return JsonValue({{&file->document, file, "", false}}); }
@@ -72,9 +90,10 @@ UnitSystem read_units(const JsonValue& value) {
   return make_unit_system(names[0], names[1], names[2], names[3]);
 }
 
-// The merged "parent" or "child" of a joint entry, if it is a string (checked properly later).
-std::string end_name(const Entry& joint, const std::string& key) {
-  const auto value = joint.object().find(key);
+// The merged "parent" or "child" of a joint entry (or "segment", "plane" of a contact), if it is a
+// string (checked properly later).
+std::string end_name(const Entry& entry, const std::string& key) {
+  const auto value = entry.object().find(key);
   return value && value->raw().is_string() ? value->raw().get<std::string>() : std::string();
 }
 
@@ -126,12 +145,18 @@ class CaseFiles {
         FileEntries sub = entries(read(path, &item), false);
         append_unique(included.segments, std::move(sub.segments), "segment");
         append_unique(included.joints, std::move(sub.joints), "joint");
+        append_unique(included.planes, std::move(sub.planes), "plane");
+        append_unique(included.contacts, std::move(sub.contacts), "contact");
+        append_unique(included.functions, std::move(sub.functions), "function");
       }
       include_stack_.pop_back();
     }
     if (auto excludes = top.find("exclude")) exclude(included, *excludes);
     add_own(included.segments, top.find("segments"), file, "segment");
     add_own(included.joints, top.find("joints"), file, "joint");
+    add_own(included.planes, top.find("planes"), file, "plane");
+    add_own(included.contacts, top.find("contacts"), file, "contact");
+    add_own_functions(included.functions, top.find("functions"), file);
     return included;
   }
 
@@ -146,19 +171,38 @@ class CaseFiles {
     }
   }
 
-  // Drops included entries by name; joints left hanging by a dropped segment go too, with a warning.
+  // Drops included segments, joints, planes and contacts by name; joints and contacts left
+  // hanging by a dropped segment (or plane) go too, with a warning. Functions stay: unused ones
+  // are harmless.
   void exclude(FileEntries& included, const JsonValue& names) {
-    std::map<std::string, std::string> excluded_segments; // name -> pointer of its exclude item
+    std::map<std::string, std::string> excluded_segments, excluded_planes; // name -> pointer of its exclude item
     for (const auto& item : names.elements()) {
       const std::string name = item.text();
       auto named = [&name](const Entry& entry) { return entry.name == name; };
-      const bool segment_found = std::any_of(included.segments.begin(), included.segments.end(), named);
-      const bool joint_found = std::any_of(included.joints.begin(), included.joints.end(), named);
-      if (!segment_found && !joint_found) item.fail("no included segment or joint is named " + in_quotes(name));
+      auto found_in = [&named](const std::vector<Entry>& entries) {
+        return std::any_of(entries.begin(), entries.end(), named);
+      };
+      const bool segment_found = found_in(included.segments), plane_found = found_in(included.planes);
+      if (!segment_found && !found_in(included.joints) && !plane_found && !found_in(included.contacts))
+        item.fail("no included segment, joint, plane or contact is named " + in_quotes(name));
       std::erase_if(included.segments, named);
       std::erase_if(included.joints, named);
+      std::erase_if(included.planes, named);
+      std::erase_if(included.contacts, named);
       if (segment_found) excluded_segments[name] = item.pointer();
+      if (plane_found) excluded_planes[name] = item.pointer();
     }
+    std::erase_if(included.contacts, [&](const Entry& contact) {
+      const std::string segment = end_name(contact, "segment"), plane = end_name(contact, "plane");
+      const bool segment_gone = excluded_segments.count(segment) > 0;
+      if (!segment_gone && excluded_planes.count(plane) == 0) return false;
+      const std::string gone = segment_gone ? segment : plane;
+      loaded_.warnings.push_back(names.file().string() + ": " +
+                                 (segment_gone ? excluded_segments[gone] : excluded_planes[gone]) + ": contact " +
+                                 in_quotes(contact.name) + " dropped: its " + (segment_gone ? "segment " : "plane ") +
+                                 in_quotes(gone) + " is excluded");
+      return true;
+    });
     std::erase_if(included.joints, [&](const Entry& joint) {
       const std::string parent = end_name(joint, "parent"), child = end_name(joint, "child");
       const bool parent_gone = excluded_segments.count(parent) > 0, child_gone = excluded_segments.count(child) > 0;
@@ -192,6 +236,28 @@ class CaseFiles {
         existing->layers.push_back({&item.raw(), file, item.pointer(), true});
       } else {
         entries.push_back({name, {{&item.raw(), file, item.pointer(), false}}});
+      }
+    }
+  }
+
+  // This file's "functions" object: a name already included patches that function, a new one adds it.
+  static void add_own_functions(std::vector<Entry>& entries, const std::optional<JsonValue>& functions,
+                                const std::shared_ptr<JsonFile>& file) {
+    if (!functions) return;
+    const std::size_t included_count = entries.size();
+    const JsonObject by_name = functions->object();
+    for (const auto& name : by_name.keys()) {
+      const JsonValue item = *by_name.find(name);
+      if (name.empty()) item.fail("empty function name");
+      if (!item.raw().is_object())
+        item.fail("expected a function object ({\"constant\": ..}, {\"table\": ..}, {\"polynomial\": ..} or "
+                  "{\"parts\": ..})");
+      auto existing = std::find_if(entries.begin(), entries.begin() + included_count,
+                                   [&name](const Entry& entry) { return entry.name == name; });
+      if (existing != entries.begin() + included_count) {
+        existing->layers.push_back({&item.raw(), file, item.pointer(), true});
+      } else {
+        entries.push_back({name, {{&item.raw(), file, item.pointer(), false}}, true});
       }
     }
   }
@@ -563,6 +629,203 @@ void read_initial_state(const std::optional<JsonValue>& value, Model& model, con
   }
 }
 
+// ---- Functions, planes, contacts --------------------------------------------------------------
+
+// The named functions of the case and its includes (merged by name), read at each use: a
+// function's numbers take the dimensions of the place that uses it (force against length for a
+// force-deflection function, a factor against length for R, G and friction), each in the units of
+// the file that wrote it.
+using NamedFunctions = std::map<std::string, JsonValue>;
+
+const std::vector<std::string> function_kinds{"constant", "table", "polynomial", "parts"};
+const std::vector<std::string> part_kinds{"constant", "table", "polynomial"};
+
+// The one kind key of a function object (or of one of its parts).
+std::string function_kind(const JsonObject& object, const std::vector<std::string>& kinds) {
+  std::vector<std::string> present, quoted;
+  for (const auto& kind : kinds)
+    if (object.has(kind)) {
+      present.push_back(kind);
+      quoted.push_back(in_quotes(kind));
+    }
+  if (present.size() == 1) return present.front();
+  if (present.empty()) object.fail("expected a function: an object with one of " + joined(kinds));
+  object.fail("give exactly one of " + joined(kinds) + " (found " + joined(quoted) + ")");
+}
+
+// One part of a function. Tables end at their last x; polynomials need an "end"; a constant
+// needs one only when another part follows it.
+FunctionPart read_function_part(const JsonObject& object, const std::string& kind, Dimension x, Dimension y,
+                                bool in_parts, bool is_last) {
+  FunctionPart part;
+  if (kind == "constant") {
+    part.kind = FunctionPart::Kind::constant;
+    part.value = object.quantity("constant", y);
+    if (in_parts) {
+      if (auto end = object.find("end")) part.end = end->quantity(x);
+      else if (!is_last) object.fail("a constant part followed by another part needs an \"end\"");
+    }
+  } else if (kind == "table") {
+    part.kind = FunctionPart::Kind::table;
+    const JsonValue table = object.at("table");
+    const std::vector<JsonValue> points = table.elements();
+    if (points.size() < 2) table.fail("expected at least 2 points [x, y]");
+    for (const auto& point : points) {
+      if (!point.raw().is_array() || point.raw().size() != 2) point.fail("expected a point [x, y]");
+      const std::vector<JsonValue> xy = point.elements();
+      const double at = xy[0].quantity(x);
+      if (!part.x.empty() && !(at > part.x.back())) xy[0].fail("x must increase strictly along the table");
+      part.x.push_back(at);
+      part.y.push_back(xy[1].quantity(y));
+    }
+    part.end = part.x.back();
+  } else {
+    part.kind = FunctionPart::Kind::polynomial;
+    const JsonValue coefficients = object.at("polynomial");
+    const std::vector<JsonValue> items = coefficients.elements();
+    if (items.empty() || items.size() > 6) coefficients.fail("expected 1 to 6 coefficients c0 .. c5");
+    // F = sum c_i x^i: c_i is in units of y / x^i.
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const UnitSystem& units = items[i].units();
+      part.coefficients[i] = items[i].number() * units.factor(y) / std::pow(units.factor(x), static_cast<double>(i));
+    }
+    part.end = object.quantity("end", x);
+  }
+  return part;
+}
+
+ForceFunction read_function_object(const JsonValue& value, Dimension x, Dimension y) {
+  const JsonObject object = value.object();
+  const std::string kind = function_kind(object, function_kinds);
+  std::vector<std::string> allowed{kind, "start", "notes"};
+  if (kind == "polynomial") allowed.push_back("end");
+  object.allow_only(allowed);
+  if (auto notes = object.find("notes")) notes->check_notes();
+  ForceFunction function;
+  function.start = object.quantity_or("start", x, 0.0);
+  if (kind == "parts") {
+    const JsonValue parts = object.at("parts");
+    const std::vector<JsonValue> items = parts.elements();
+    if (items.empty() || items.size() > 2) parts.fail("expected 1 or 2 parts");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const JsonObject part = items[i].object();
+      const std::string part_kind = function_kind(part, part_kinds);
+      std::vector<std::string> part_allowed{part_kind, "notes"};
+      if (part_kind != "table") part_allowed.push_back("end");
+      part.allow_only(part_allowed);
+      if (auto notes = part.find("notes")) notes->check_notes();
+      function.parts.push_back(read_function_part(part, part_kind, x, y, true, i + 1 == items.size()));
+    }
+  } else {
+    function.parts.push_back(read_function_part(object, kind, x, y, false, true));
+    if (kind == "polynomial" && !(function.parts[0].end > function.start))
+      object.at("end").fail("expected an end beyond the start");
+  }
+  try {
+    validate(function);
+  } catch (const std::invalid_argument& error) {
+    value.fail(error.what());
+  }
+  return function;
+}
+
+// A function slot: a named function (string) or an inline function object.
+ForceFunction read_function(const JsonValue& value, Dimension x, Dimension y, const NamedFunctions& functions) {
+  if (value.raw().is_string()) {
+    const std::string name = value.text();
+    const auto found = functions.find(name);
+    if (found == functions.end()) value.fail("unknown function " + in_quotes(name));
+    return read_function_object(found->second, x, y);
+  }
+  if (!value.raw().is_object()) value.fail("expected a function name or a function object");
+  return read_function_object(value, x, y);
+}
+
+Plane read_plane(const Entry& entry) {
+  const JsonObject object = entry.object();
+  object.allow_only({"name", "notes", "corners"});
+  if (auto notes = object.find("notes")) notes->check_notes();
+  Plane plane;
+  plane.name = entry.name;
+  const JsonValue corners = object.at("corners");
+  if (!corners.raw().is_array() || corners.raw().size() != 3)
+    corners.fail("expected 3 corners [[x, y, z], [x, y, z], [x, y, z]]");
+  const std::vector<JsonValue> items = corners.elements();
+  plane.corner_1 = items[0].vector(Dimension::length);
+  plane.corner_2 = items[1].vector(Dimension::length);
+  plane.corner_3 = items[2].vector(Dimension::length);
+  try {
+    plane_from_points(plane.corner_1, plane.corner_2, plane.corner_3);
+  } catch (const std::invalid_argument&) {
+    corners.fail("the corners are collinear (they span no plane)");
+  }
+  return plane;
+}
+
+const std::vector<std::string> contact_types{"ellipsoid_plane"};
+
+PlaneContact read_contact(const Entry& entry, const Model& model, const NamedFunctions& functions) {
+  const JsonObject object = entry.object();
+  const JsonValue type = object.at("type");
+  if (std::find(contact_types.begin(), contact_types.end(), type.text()) == contact_types.end())
+    type.fail("unknown contact type " + in_quotes(type.text()) + "; only ellipsoid-plane contacts exist so far " +
+              "(expected one of: " + joined(contact_types) + ")");
+  object.allow_only({"name", "notes", "type", "plane", "segment", "ellipsoid", "force_deflection",
+                     "energy_absorption", "permanent_set", "friction", "contact_point_factor"});
+  if (auto notes = object.find("notes")) notes->check_notes();
+  PlaneContact contact;
+  contact.name = entry.name;
+
+  const JsonValue plane = object.at("plane");
+  const std::string plane_name = plane.text();
+  contact.plane = -1;
+  for (int p = 0; p < static_cast<int>(model.planes.size()); ++p)
+    if (model.planes[p].name == plane_name) contact.plane = p;
+  if (contact.plane < 0) plane.fail("unknown plane " + in_quotes(plane_name));
+
+  const JsonValue segment_value = object.at("segment");
+  const std::string segment_name = segment_value.text();
+  contact.segment = -1;
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
+    if (model.segments[s].name == segment_name) contact.segment = s;
+  if (contact.segment < 0) segment_value.fail("unknown segment " + in_quotes(segment_name));
+
+  // The ellipsoid by name within the segment, or by its index (from 0) in the segment's list.
+  const JsonValue ellipsoid = object.at("ellipsoid");
+  const auto& ellipsoids = model.segments[contact.segment].ellipsoids;
+  const std::string owner = "segment " + in_quotes(segment_name);
+  if (ellipsoid.raw().is_string()) {
+    const std::string name = ellipsoid.text();
+    const auto found =
+        std::find_if(ellipsoids.begin(), ellipsoids.end(), [&name](const Ellipsoid& e) { return e.name == name; });
+    if (found == ellipsoids.end()) ellipsoid.fail(owner + " has no ellipsoid " + in_quotes(name));
+    contact.ellipsoid = static_cast<int>(found - ellipsoids.begin());
+  } else if (ellipsoid.raw().is_number_unsigned()) {
+    const std::uint64_t index = ellipsoid.raw().get<std::uint64_t>();
+    if (index >= ellipsoids.size())
+      ellipsoid.fail(owner + " has no ellipsoid " + std::to_string(index) + " (it has " +
+                     std::to_string(ellipsoids.size()) + "; indices start at 0)");
+    contact.ellipsoid = static_cast<int>(index);
+  } else {
+    ellipsoid.fail("expected an ellipsoid name or an index from 0");
+  }
+
+  contact.force_deflection = read_function(object.at("force_deflection"), Dimension::length, Dimension::force, functions);
+  if (auto r = object.find("energy_absorption")) {
+    contact.has_energy_absorption = true;
+    contact.energy_absorption = read_function(*r, Dimension::length, Dimension::dimensionless, functions);
+  }
+  if (auto g = object.find("permanent_set")) {
+    contact.has_permanent_set = true;
+    contact.permanent_set = read_function(*g, Dimension::length, Dimension::dimensionless, functions);
+  }
+  if (auto friction = object.find("friction"))
+    contact.friction = read_function(*friction, Dimension::length, Dimension::dimensionless, functions);
+  contact.contact_point_factor = non_negative_or(object, "contact_point_factor", Dimension::dimensionless, 0.0);
+  if (contact.contact_point_factor > 1.0) object.at("contact_point_factor").fail("expected a number from 0 to 1");
+  return contact;
+}
+
 // ---- Vehicle, solver, outputs -----------------------------------------------------------------
 
 VehicleMotion read_vehicle(const JsonValue& value) {
@@ -641,7 +904,10 @@ const std::vector<OutputKindInfo>& output_kinds() {
       {"joint_angle", Kind::joint_angle, {"joint"}, {}},
       {"joint_force", Kind::joint_force, {"joint"}, xyz},
       {"joint_torque", Kind::joint_torque, {"joint"}, xyz},
-      {"energy", Kind::energy, {}, {"kinetic", "potential", "spring", "dissipated", "total"}}};
+      {"energy", Kind::energy, {}, {"kinetic", "potential", "spring", "dissipated", "total"}},
+      // The engine's order (core/outputs.cpp output_components): normal force, friction force,
+      // the total force on the segment in reference axes, deflection.
+      {"contact", Kind::contact, {"contact"}, {"force", "friction", "x", "y", "z", "deflection"}}};
   return kinds;
 }
 
@@ -655,7 +921,11 @@ std::vector<std::string> joint_angle_components(JointType type) {
   return {};
 }
 
-OutputRequest read_output(const JsonValue& value, const Model& model) {
+// One output of the case. A request carries one unit, so an output whose components have
+// different dimensions (a contact's forces and its deflection) becomes one request per run of
+// components of one dimension, with the same name: the channels, their order and names are
+// those of the single output.
+std::vector<OutputRequest> read_output(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
   std::vector<std::string> kind_names;
   for (const auto& info : output_kinds()) kind_names.emplace_back(info.name);
@@ -692,6 +962,13 @@ OutputRequest read_output(const JsonValue& value, const Model& model) {
       if (components.empty()) joint.fail("a free joint has no joint angles; use segment_orientation");
     }
   }
+  if (has_key("contact")) {
+    const JsonValue contact = object.at("contact");
+    const std::string contact_name = contact.text();
+    for (int c = 0; c < static_cast<int>(model.plane_contacts.size()); ++c)
+      if (model.plane_contacts[c].name == contact_name) request.contact = c;
+    if (request.contact < 0) contact.fail("unknown contact " + in_quotes(contact_name));
+  }
   if (has_key("point")) {
     const auto point = info.kind == OutputRequest::Kind::accelerometer ? std::optional(object.at("point"))
                                                                          : object.find("point");
@@ -724,16 +1001,29 @@ OutputRequest read_output(const JsonValue& value, const Model& model) {
     request.components = components;
   }
   const auto unit = object.find("unit");
-  try {
-    for (const auto& component : request.components) {
-      const OutputUnit resolved = output_unit(request.kind, component, unit ? unit->text() : "SI");
-      request.unit = resolved.name;
-      request.scale = resolved.scale;
+  const std::string unit_name = unit ? unit->text() : "SI";
+  std::set<Dimension> kind_dimensions;
+  for (const auto& component : components) kind_dimensions.insert(output_dimension(request.kind, component));
+  std::vector<OutputRequest> runs;
+  for (const auto& component : request.components) {
+    OutputUnit resolved;
+    try {
+      resolved = output_unit(request.kind, component, unit_name);
+    } catch (const std::invalid_argument& error) {
+      if (kind_dimensions.size() == 1) unit->fail(error.what());
+      unit->fail("unit " + in_quotes(unit_name) + " does not fit component " + in_quotes(component) +
+                 " (expected one of: SI, " + joined(output_unit_names(output_dimension(request.kind, component))) +
+                 "); give it in another output, or use SI");
     }
-  } catch (const std::invalid_argument& error) {
-    unit->fail(error.what());
+    if (runs.empty() || runs.back().unit != resolved.name) {
+      runs.push_back(request);
+      runs.back().components.clear();
+      runs.back().unit = resolved.name;
+      runs.back().scale = resolved.scale;
+    }
+    runs.back().components.push_back(component);
   }
-  return request;
+  return runs;
 }
 
 } // namespace
@@ -757,15 +1047,23 @@ LoadedCase load_case(const std::filesystem::path& file) {
   const std::vector<JointSource> sources = connect_joints(model, std::move(joints));
   read_initial_state(top.find("initial_state"), model, sources);
 
+  NamedFunctions functions;
+  for (const auto& entry : entries.functions) {
+    read_function_object(entry.value(), Dimension::dimensionless, Dimension::dimensionless); // schema only
+    functions.emplace(entry.name, entry.value());
+  }
+  for (const auto& entry : entries.planes) model.planes.push_back(read_plane(entry));
+  for (const auto& entry : entries.contacts) model.plane_contacts.push_back(read_contact(entry, model, functions));
+
   model.gravity = top.vector_or("gravity", Dimension::acceleration, Vec3(0.0, 0.0, standard_gravity));
   if (auto vehicle = top.find("vehicle")) model.vehicle = read_vehicle(*vehicle);
   if (auto solver = top.find("solver")) model.solver = read_solver(*solver);
   if (auto outputs = top.find("outputs")) {
     std::set<std::string> names;
     for (const auto& item : outputs->elements()) {
-      OutputRequest request = read_output(item, model);
-      if (!names.insert(request.name).second) item.object().at("name").fail("duplicate output name");
-      model.outputs.push_back(std::move(request));
+      std::vector<OutputRequest> requests = read_output(item, model);
+      if (!names.insert(requests.front().name).second) item.object().at("name").fail("duplicate output name");
+      for (auto& request : requests) model.outputs.push_back(std::move(request));
     }
   }
   try {

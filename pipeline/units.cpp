@@ -135,8 +135,9 @@ UnitSystem make_unit_system(const std::string& length, const std::string& force,
   return units;
 }
 
-Dimension output_dimension(OutputRequest::Kind kind, const std::string& /*component*/) {
-  // Every component of a kind has the kind's dimension (r is a magnitude of x, y, z).
+Dimension output_dimension(OutputRequest::Kind kind, const std::string& component) {
+  // Every component of a kind has the kind's dimension (r is a magnitude of x, y, z), except a
+  // contact's deflection among its forces.
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position: return Dimension::length;
@@ -150,6 +151,7 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& /*compon
     case Kind::joint_force: return Dimension::force;
     case Kind::joint_torque: return Dimension::torque;
     case Kind::energy: return Dimension::energy;
+    case Kind::contact: return component == "deflection" ? Dimension::length : Dimension::force;
   }
   return Dimension::dimensionless;
 }
