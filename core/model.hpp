@@ -190,7 +190,9 @@ struct OutputRequest {
     joint_force,                  // force of the parent on the child, reference axes
     joint_torque,                 // torque on the parent (CVS print convention), reference axes
     energy,                       // kinetic, potential, spring, dissipated, total
-    contact                       // force (normal), friction, x, y, z (on the segment), deflection
+    contact,                      // force (normal), friction, x, y, z (on the segment), deflection
+    relative_orientation,         // yaw, pitch, roll of the segment against a frame in another
+    potentiometers                // phi, theta, theta_plus_phi, radius (report Figure 2-23)
   };
   std::string name;
   Kind kind = Kind::segment_position;
@@ -200,7 +202,16 @@ struct OutputRequest {
   Vec3 point = Vec3::Zero();                // m, from the CG, segment axes
   bool in_segment_axes = false;
   Mat3 sensor_axes = Mat3::Identity();      // accelerometer: rows are sensor axes in segment axes
+  // relative_orientation and potentiometers: the other segment (reference_frame for the
+  // reference), a frame fixed in it (rows: frame axes in its segment axes) and, for the
+  // potentiometers, the base point in it (from its CG, its axes).
+  int relative_segment = reference_frame;
+  Mat3 relative_frame = Mat3::Identity();
+  Vec3 relative_point = Vec3::Zero();
   std::vector<std::string> components;      // e.g. {"x","z"}, {"pitch"}, {"flexure"}
+  // Channel names, one per component, instead of "<name>.<component>" (e.g. the report's
+  // "chest.angle_rel_pendulum" for a relative pitch); empty: the default names.
+  std::vector<std::string> channel_names;
   std::string unit = "SI";                  // unit the channel is written in (see units.hpp)
   double scale = 1.0;                       // SI value times scale = value in `unit`
 };

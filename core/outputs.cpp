@@ -3,6 +3,7 @@
 #include "core/rotation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace cvs {
@@ -39,6 +40,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> none{};
   static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total"};
   static const std::vector<std::string> contact{"force", "friction", "x", "y", "z", "deflection"};
+  static const std::vector<std::string> potentiometers{"phi", "theta", "theta_plus_phi", "radius"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position:
@@ -54,6 +56,8 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
       return joint_type == JointType::pin ? pin : joint_type == JointType::euler ? euler : joint_type == JointType::ball ? ball : none;
     case Kind::energy: return energy;
     case Kind::contact: return contact;
+    case Kind::relative_orientation: return orientation;
+    case Kind::potentiometers: return potentiometers;
   }
   return none;
 }
@@ -80,11 +84,34 @@ std::string describe(const OutputRequest& request, const std::string& component)
       if (component == "friction") return "friction force on the segment, magnitude";
       if (component == "deflection") return "deflection of the ellipsoid into the plane";
       return "contact force on the segment, reference axes, " + component;
+    case Kind::relative_orientation: return component + " of the segment axes against a frame of another segment";
+    case Kind::potentiometers:
+      if (component == "phi") return "angle of the line from the base point to the point, about the base frame's y axis from its z axis";
+      if (component == "theta") return "rotation of the segment about the base frame's y axis less phi";
+      if (component == "theta_plus_phi") return "rotation of the segment against the base frame about its y axis";
+      return "distance from the base point to the point";
   }
   return component;
 }
 
 double component_of(const Vec3& v, int component) { return component == 3 ? v.norm() : v[component]; }
+
+// Attitude of the frame a relative output is measured against: F D_other (D = I for the reference).
+Mat3 base_attitude(const State& state, const OutputRequest& request) {
+  if (request.relative_segment == reference_frame) return request.relative_frame;
+  return request.relative_frame * state.segments[request.relative_segment].attitude;
+}
+
+Vec3 base_position(const State& state, const OutputRequest& request) {
+  if (request.relative_segment == reference_frame) return request.relative_point;
+  const SegmentWorkspace& base = state.segments[request.relative_segment];
+  return base.position + base.attitude.transpose() * request.relative_point;
+}
+
+// x_segment = C x_base: the segment's attitude against the base frame.
+Mat3 relative_attitude(const State& state, const OutputRequest& request) {
+  return state.segments[request.segment].attitude * base_attitude(state, request).transpose();
+}
 
 } // namespace
 
@@ -93,11 +120,14 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results) : results_(
     const OutputRequest& request = model.outputs[r];
     const JointType joint_type = request.joint >= 0 ? model.joints[request.joint].type : JointType::ball;
     const auto& names = output_components(request.kind, joint_type);
-    for (const auto& component : request.components) {
+    if (!request.channel_names.empty() && request.channel_names.size() != request.components.size())
+      throw std::invalid_argument("output " + request.name + ": one channel name per component is needed");
+    for (std::size_t k = 0; k < request.components.size(); ++k) {
+      const std::string& component = request.components[k];
       const auto found = std::find(names.begin(), names.end(), component);
       if (found == names.end()) throw std::invalid_argument("output " + request.name + ": no component " + component);
       Channel channel;
-      channel.name = request.name + "." + component;
+      channel.name = request.channel_names.empty() ? request.name + "." + component : request.channel_names[k];
       channel.unit = request.unit;
       channel.description = describe(request, component);
       if (request.segment >= 0) channel.source = "segment " + model.segments[request.segment].name;
@@ -179,6 +209,22 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
         const ContactWorkspace& contact = state.contacts[request.contact];
         const double values[] = {contact.normal_force, contact.friction_force, contact.force.x(),
                                  contact.force.y(), contact.force.z(), contact.deflection};
+        value = values[c];
+        break;
+      }
+      case Kind::relative_orientation:
+        value = ypr_angles(relative_attitude(state, request))[c];
+        break;
+      case Kind::potentiometers: {
+        // Report Figure 2-23: rotary potentiometers at a base point on the pendulum and at the
+        // head CG joined by a telescoping radius; theta + phi is the head's rotation.
+        const Mat3 base = base_attitude(state, request);
+        const Vec3 base_point = base_position(state, request);
+        const SegmentWorkspace& segment = state.segments[request.segment];
+        const Vec3 line = base * (segment.position + segment.attitude.transpose() * request.point - base_point);
+        const double phi = std::atan2(line.x(), line.z());
+        const double rotation = ypr_angles(relative_attitude(state, request))[1];
+        const double values[] = {phi, rotation - phi, rotation, line.norm()};
         value = values[c];
         break;
       }

@@ -27,6 +27,7 @@ void compute_contact_deflections(const Model& model, State& state) {
     const EllipsoidPlaneDeflection geometry = contact_geometry(model, state, static_cast<int>(c));
     state.contacts[c].deflection = geometry.deflection;
     state.contacts[c].in_contact = geometry.in_contact();
+    state.contacts[c].contact_measure = geometry.contact_measure;
     state.contacts[c].point = geometry.point;
   }
 }
@@ -38,6 +39,7 @@ void apply_plane_contact_forces(const Model& model, State& state) {
     const EllipsoidPlaneDeflection geometry = contact_geometry(model, state, static_cast<int>(c));
     work.deflection = geometry.deflection;
     work.in_contact = geometry.in_contact();
+    work.contact_measure = geometry.contact_measure;
     work.point = geometry.point;
     work.normal_force = 0.0;
     work.friction_force = 0.0;

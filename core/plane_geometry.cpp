@@ -1,5 +1,6 @@
 #include "core/plane_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,6 +44,9 @@ EllipsoidPlaneDeflection ellipsoid_plane_deflection(const PlaneGeometry& plane, 
   const double along_1 = from_origin.dot(plane.edge_normal_1);
   const double along_2 = from_origin.dot(plane.edge_normal_2);
   result.on_face = along_1 > 0.0 && along_1 <= plane.width_1 && along_2 > 0.0 && along_2 <= plane.width_2;
+  const double inside_face =
+      std::min(std::min(along_1, plane.width_1 - along_1), std::min(along_2, plane.width_2 - along_2));
+  result.contact_measure = std::min(std::min(result.deflection, inside_face), support - std::abs(behind));
   return result;
 }
 

@@ -34,6 +34,9 @@ struct EllipsoidPlaneDeflection {
   Vec3 point_in_segment = Vec3::Zero(); // from the segment CG, segment axes
   bool centre_through_plane = false;    // |beta| >= h: the whole ellipsoid is past the plane
   bool on_face = false;                 // the contact point falls inside the parallelogram
+  // Positive exactly while in contact and continuous in the state, for root finding: the least
+  // of the deflection, the contact point's distance inside the face's edges, and h - |beta|, m.
+  double contact_measure = 0.0;
   bool in_contact() const { return deflection > 0.0 && !centre_through_plane && on_face; }
 };
 

@@ -50,7 +50,7 @@ struct Integration {
   const Model* model = nullptr;
   State* state = nullptr;
   std::vector<JointEvent> events;
-  // After the joint events' roots come one per contact: its deflection (contact onset).
+  // After the joint events' roots come one per contact: its contact measure (contact onset).
   int root_count() const { return static_cast<int>(events.size() + model->plane_contacts.size()); }
 };
 
@@ -69,7 +69,7 @@ int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) 
   const std::size_t joint_events = integration->events.size();
   for (std::size_t i = 0; i < joint_events; ++i)
     g[i] = joint_event_function(*integration->model, state, integration->events[i]);
-  for (std::size_t c = 0; c < state.contacts.size(); ++c) g[joint_events + c] = state.contacts[c].deflection;
+  for (std::size_t c = 0; c < state.contacts.size(); ++c) g[joint_events + c] = state.contacts[c].contact_measure;
   return 0;
 }
 
@@ -110,21 +110,34 @@ void register_events(Cvode& cvode, Integration& integration) {
   }
 }
 
-// The report warns that inconsistent R and G silently change R: say so once per contact.
-void note_contact_fallbacks(const Model& model, const State& state, std::vector<bool>& reported, Results& results) {
-  for (std::size_t c = 0; c < model.plane_contacts.size(); ++c) {
+// The report warns that inconsistent R and G silently change R. Per contact, the unloading
+// built at its largest deflection so far: kept so the run can say, at its end, which R it used.
+struct UnloadingAtMaximum {
+  double deflection = 0.0;
+  ForceDeflectionHistory::Unloading unloading = ForceDeflectionHistory::Unloading::loading_curve;
+  double requested_r = 1.0, g = 0.0, obtained_r = 1.0;
+};
+
+void track_unloading(const State& state, std::vector<UnloadingAtMaximum>& tracked) {
+  for (std::size_t c = 0; c < tracked.size(); ++c) {
     const ForceDeflectionHistory& history = state.contact_histories[c];
-    using Unloading = ForceDeflectionHistory::Unloading;
-    if (reported[c] || (history.unloading != Unloading::zero_slope && history.unloading != Unloading::straight_line))
-      continue;
-    reported[c] = true;
+    if (history.d_ref > tracked[c].deflection)
+      tracked[c] = {history.d_ref, history.unloading, history.r, history.g, history.obtained_r};
+  }
+}
+
+void report_unloading_fallbacks(const Model& model, const std::vector<UnloadingAtMaximum>& tracked, Results& results) {
+  using Unloading = ForceDeflectionHistory::Unloading;
+  for (std::size_t c = 0; c < tracked.size(); ++c) {
+    const UnloadingAtMaximum& at = tracked[c];
+    if (at.unloading != Unloading::zero_slope && at.unloading != Unloading::straight_line) continue;
     char text[400];
     std::snprintf(text, sizeof text,
-                  "contact %s: R = %.4g and G = %.4g are inconsistent at a maximum deflection of %.4g m; the unloading "
-                  "fell back to a %s, so the energy returned is R = %.4g of the loading energy, not %.4g",
-                  model.plane_contacts[c].name.c_str(), history.r, history.g, history.d_ref,
-                  history.unloading == Unloading::zero_slope ? "zero-slope quadratic" : "straight line",
-                  history.obtained_r, history.r);
+                  "contact %s: R = %.4g and G = %.4g are inconsistent at its maximum deflection, %.4g m; the unloading "
+                  "fell back to a %s, so it returns R = %.4g of the loading energy, not %.4g",
+                  model.plane_contacts[c].name.c_str(), at.requested_r, at.g, at.deflection,
+                  at.unloading == Unloading::zero_slope ? "zero-slope quadratic" : "straight line", at.obtained_r,
+                  at.requested_r);
     results.messages.push_back(text);
   }
 }
@@ -180,7 +193,11 @@ Results simulate(const Model& model) {
 
   long events = 0, reinitializations = 0, steps = 0, rhs_evaluations = 0;
   std::vector<double> first_contact_time(model.plane_contacts.size(), -1.0);
-  std::vector<bool> fallback_reported(model.plane_contacts.size(), false);
+  std::vector<UnloadingAtMaximum> unloading_at_maximum(model.plane_contacts.size());
+  // A contact that holds from the start has its first contact at t = 0.
+  for (std::size_t c = 0; c < model.plane_contacts.size(); ++c)
+    if (state.contacts[c].in_contact) first_contact_time[c] = 0.0;
+
   // CVODE's counters restart at every re-initialisation; add them up.
   auto add_counters = [&] {
     long count = 0;
@@ -204,7 +221,7 @@ Results simulate(const Model& model) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
       accept_contact_step(model, state);
-      note_contact_fallbacks(model, state, fallback_reported, results);
+      track_unloading(state, unloading_at_maximum);
     }
     if (flag == CV_ROOT_RETURN) {
       std::vector<int> found(integration.root_count());
@@ -233,6 +250,7 @@ Results simulate(const Model& model) {
   }
 
   add_counters();
+  report_unloading_fallbacks(model, unloading_at_maximum, results);
   for (std::size_t c = 0; c < model.plane_contacts.size(); ++c) {
     Scalar scalar;
     scalar.name = model.plane_contacts[c].name + ".time_of_first_contact";

@@ -78,6 +78,7 @@ struct SegmentWorkspace {
 struct ContactWorkspace {
   double deflection = 0.0;     // m, signed (negative: apart)
   bool in_contact = false;
+  double contact_measure = 0.0; // m, positive exactly while in contact (EllipsoidPlaneDeflection)
   double normal_force = 0.0;   // N, along the plane normal
   double friction_force = 0.0; // N, magnitude
   Vec3 force = Vec3::Zero();   // N, on the segment, reference axes

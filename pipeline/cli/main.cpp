@@ -1,7 +1,9 @@
 // The `cvs` command line: run one case, or validate (run) every case of a folder.
+#include "pipeline/results_file.hpp"
 #include "pipeline/run_case.hpp"
 #include "pipeline/version.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <iostream>
@@ -17,8 +19,55 @@ constexpr const char* usage = R"(usage:
   cvs validate [--cases DIR] [--out DIR] [-j N]
                                         run every case under DIR (default cases/), skipping
                                         cases/models/, writing <out>/results/...; exit 1 if any failed
+  cvs show FILE.h5 [--csv CHANNEL...]   summarise a results file (scalars, channels with their
+                                        range and the time of their extremes, solver statistics,
+                                        messages), or print channels as CSV (time first)
   cvs version                           print the code version
 )";
+
+int show_command(const std::vector<std::string>& arguments) {
+  if (arguments.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+  cvs::ResultsMetadata metadata;
+  const cvs::Results results = cvs::read_results_file(arguments[0], &metadata);
+  if (arguments.size() > 1 && arguments[1] == "--csv") {
+    std::vector<const cvs::Channel*> channels;
+    for (std::size_t i = 2; i < arguments.size(); ++i) {
+      const cvs::Channel* channel = results.find_channel(arguments[i]);
+      if (!channel) {
+        std::cerr << "cvs show: " << arguments[0] << ": no channel " << arguments[i] << "\n";
+        return 1;
+      }
+      channels.push_back(channel);
+    }
+    std::printf("time [s]");
+    for (const auto* channel : channels) std::printf(",%s [%s]", channel->name.c_str(), channel->unit.c_str());
+    std::printf("\n");
+    for (std::size_t k = 0; k < results.time.size(); ++k) {
+      std::printf("%.9g", results.time[k]);
+      for (const auto* channel : channels) std::printf(",%.9g", channel->values[k]);
+      std::printf("\n");
+    }
+    return 0;
+  }
+  std::printf("case %s, code %s, created %s\n", metadata.case_name.c_str(), metadata.code_version.c_str(),
+              metadata.created_utc.c_str());
+  std::printf("solver %s: %ld steps, %ld right-hand sides, %ld events, %.3f s\n", results.solver.method.c_str(),
+              results.solver.steps, results.solver.rhs_evaluations, results.solver.events, results.solver.wall_seconds);
+  for (const auto& scalar : results.scalars)
+    std::printf("scalar  %-40s %14.6g %s\n", scalar.name.c_str(), scalar.value, scalar.unit.c_str());
+  for (const auto& channel : results.channels) {
+    if (channel.values.empty()) continue;
+    const auto [low, high] = std::minmax_element(channel.values.begin(), channel.values.end());
+    std::printf("channel %-40s min %12.5g at %8.4f s   max %12.5g at %8.4f s  [%s]\n", channel.name.c_str(), *low,
+                results.time[low - channel.values.begin()], *high, results.time[high - channel.values.begin()],
+                channel.unit.c_str());
+  }
+  for (const auto& message : results.messages) std::printf("message %s\n", message.c_str());
+  return 0;
+}
 
 int run_command(const std::vector<std::string>& arguments) {
   if (arguments.empty()) {
@@ -99,6 +148,7 @@ int main(int argc, char** argv) {
   arguments.erase(arguments.begin());
   if (command == "run") return run_command(arguments);
   if (command == "validate") return validate_command(arguments);
+  if (command == "show") return show_command(arguments);
   if (command == "version") {
     std::cout << cvs::code_version() << "\n";
     return 0;
