@@ -135,6 +135,23 @@ double joint_event_function(const Model& model, const State& state, const JointE
   return 1.0;
 }
 
+int unlock_overloaded_joints(const Model& model, State& state) {
+  int unlocked = 0;
+  for (;;) {
+    forward_dynamics(model, state);
+    compute_joint_reactions(model, state);
+    bool changed = false;
+    for (const JointEvent& event : possible_joint_events(model, state)) {
+      if (event.kind != JointEvent::Kind::unlock || joint_event_function(model, state, event) <= 0.0) continue;
+      state.locked[event.joint][event.dof] = false;
+      ++unlocked;
+      changed = true;
+      break;
+    }
+    if (!changed) return unlocked;
+  }
+}
+
 void apply_joint_event(const Model& model, State& state, const JointEvent& event) {
   const Joint& joint = model.joints[event.joint];
   switch (event.kind) {

@@ -29,6 +29,12 @@ double joint_event_function(const Model& model, const State& state, const JointE
 // the joint point, child segment axes.
 Vec3 joint_holding_torque(const Model& model, const State& state, int joint);
 
+// Unlocks every locked dof whose holding torque already exceeds its maximum, repeating until
+// none does (CVS tests the lock conditions at the start of every step, a root finder sees only
+// crossings: a joint overloaded from the start would otherwise stay locked). Runs the dynamics
+// itself; returns how many dofs it unlocked.
+int unlock_overloaded_joints(const Model& model, State& state);
+
 // Carries out an event: changes the lock state, and for locking or a stop impulse changes the
 // velocities (a momentum-conserving impulse). Needs compute_kinematics at the current state.
 void apply_joint_event(const Model& model, State& state, const JointEvent& event);

@@ -34,9 +34,10 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> vector4{"x", "y", "z", "r"};
   static const std::vector<std::string> vector3{"x", "y", "z"};
   static const std::vector<std::string> orientation{"yaw", "pitch", "roll"};
-  static const std::vector<std::string> ball{"flexure", "azimuth", "torsion"};
-  static const std::vector<std::string> pin{"flexure"};
-  static const std::vector<std::string> euler{"precession", "nutation", "spin"};
+  static const std::vector<std::string> ball{"flexure", "azimuth", "torsion", "flexure_rate", "torsion_rate"};
+  static const std::vector<std::string> pin{"flexure", "flexure_rate"};
+  static const std::vector<std::string> euler{"precession", "nutation", "spin", "precession_rate", "nutation_rate",
+                                              "spin_rate"};
   static const std::vector<std::string> none{};
   static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total"};
   static const std::vector<std::string> contact{"force", "friction", "x", "y", "z", "deflection"};
@@ -75,7 +76,8 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::segment_orientation: return component + " of the segment axes";
     case Kind::segment_angular_velocity: return "angular velocity " + component;
     case Kind::segment_angular_acceleration: return "angular acceleration " + component;
-    case Kind::joint_angle: return "joint angle, " + component;
+    case Kind::joint_angle:
+      return component.ends_with("_rate") ? "joint angle rate, " + component : "joint angle, " + component;
     case Kind::joint_force: return "force of the proximal segment on the distal one, reference axes, " + component;
     case Kind::joint_torque: return "torque on the proximal segment about the joint, reference axes, " + component;
     case Kind::energy: return component + " energy";
@@ -86,9 +88,9 @@ std::string describe(const OutputRequest& request, const std::string& component)
       return "contact force on the segment, reference axes, " + component;
     case Kind::relative_orientation: return component + " of the segment axes against a frame of another segment";
     case Kind::potentiometers:
-      if (component == "phi") return "angle of the line from the base point to the point, about the base frame's y axis from its z axis";
-      if (component == "theta") return "rotation of the segment about the base frame's y axis less phi";
-      if (component == "theta_plus_phi") return "rotation of the segment against the base frame about its y axis";
+      if (component == "phi") return "angle of the line from the point to the base point, about the base frame's y axis from its z axis";
+      if (component == "theta") return "theta_plus_phi less phi";
+      if (component == "theta_plus_phi") return "angle of the segment's z axis about the base frame's y axis from its z axis";
       return "distance from the base point to the point";
   }
   return component;
@@ -182,7 +184,13 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       }
       case Kind::joint_angle: {
         const Joint& joint = model.joints[request.joint];
-        value = state.joints[request.joint].angles[c];
+        const JointWorkspace& work = state.joints[request.joint];
+        // Angles first, then the rates of the spring axes (ball: flexure and CVS torsion rate).
+        const int angle_count = joint.type == JointType::pin ? 1 : 3;
+        if (c < angle_count)
+          value = work.angles[c];
+        else
+          value = work.spring_rates[joint.type == JointType::ball ? 2 * (c - angle_count) : c - angle_count];
         if (joint.type == JointType::pin && joint.proximal_is_child) value = -value;
         break;
       }
@@ -221,9 +229,14 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
         const Mat3 base = base_attitude(state, request);
         const Vec3 base_point = base_position(state, request);
         const SegmentWorkspace& segment = state.segments[request.segment];
-        const Vec3 line = base * (segment.position + segment.attitude.transpose() * request.point - base_point);
+        // The line from the point back to the base point, so that at rest it runs along the
+        // segment's z axis (the neck axis, towards the torso) as theta + phi's reference does.
+        const Vec3 line = base * (base_point - (segment.position + segment.attitude.transpose() * request.point));
         const double phi = std::atan2(line.x(), line.z());
-        const double rotation = ypr_angles(relative_attitude(state, request))[1];
+        // The segment's z axis (the neck axis) in the base frame, its angle about the base y
+        // axis: the rotation in the rig's plane whatever the segment's yaw about its own axis.
+        const Vec3 axis = relative_attitude(state, request).row(2).transpose();
+        const double rotation = std::atan2(axis.x(), axis.z());
         const double values[] = {phi, rotation - phi, rotation, line.norm()};
         value = values[c];
         break;

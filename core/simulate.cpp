@@ -148,6 +148,7 @@ Results simulate(const Model& model) {
   const auto wall_start = std::chrono::steady_clock::now();
   const SolverSettings& settings = model.solver;
   State state = make_state(model);
+  long events = unlock_overloaded_joints(model, state);
   Results results;
   results.case_name = model.name;
   OutputRecorder recorder(model, results);
@@ -191,7 +192,7 @@ Results simulate(const Model& model) {
   record_at(0.0, N_VGetArrayPointer(cvode.y));
   long next_output = 1;
 
-  long events = 0, reinitializations = 0, steps = 0, rhs_evaluations = 0;
+  long reinitializations = 0, steps = 0, rhs_evaluations = 0;
   std::vector<double> first_contact_time(model.plane_contacts.size(), -1.0);
   std::vector<UnloadingAtMaximum> unloading_at_maximum(model.plane_contacts.size());
   // A contact that holds from the start has its first contact at t = 0.
@@ -236,6 +237,7 @@ Results simulate(const Model& model) {
         state_changed = true;
         ++events;
       }
+      if (state_changed) events += unlock_overloaded_joints(model, state);
       for (std::size_t c = 0; c < model.plane_contacts.size(); ++c)
         if (found[pending.size() + c] != 0 && first_contact_time[c] < 0.0) first_contact_time[c] = time;
       if (state_changed) {

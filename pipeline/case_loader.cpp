@@ -1,5 +1,7 @@
 #include "pipeline/case_loader.hpp"
 
+#include "core/outputs.hpp"
+
 #include "core/force_function.hpp"
 #include "core/kinematics.hpp"
 #include "core/plane_geometry.hpp"
@@ -28,7 +30,7 @@ using Path = std::filesystem::path;
 const std::vector<std::string> case_keys{"name",     "description", "notes",         "units",   "include",
                                          "exclude",  "gravity",     "segments",      "joints",  "planes",
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
-                                         "outputs"};
+                                         "outputs",  "scalars"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};
@@ -907,24 +909,43 @@ const std::vector<OutputKindInfo>& output_kinds() {
       {"energy", Kind::energy, {}, {"kinetic", "potential", "spring", "dissipated", "total"}},
       // The engine's order (core/outputs.cpp output_components): normal force, friction force,
       // the total force on the segment in reference axes, deflection.
-      {"contact", Kind::contact, {"contact"}, {"force", "friction", "x", "y", "z", "deflection"}}};
+      {"contact", Kind::contact, {"contact"}, {"force", "friction", "x", "y", "z", "deflection"}},
+      {"relative_orientation", Kind::relative_orientation, {"segment", "relative_to", "frame_ypr"}, {"yaw", "pitch", "roll"}},
+      // The engine's order: the line's angle, the segment's rotation less it, the rotation, the length.
+      {"potentiometers", Kind::potentiometers, {"segment", "point", "relative_to", "base_point", "frame_ypr"},
+       {"phi", "theta", "theta_plus_phi", "radius"}}};
   return kinds;
 }
 
+// The engine's list (angles, then the spring axes' rates); a free joint has none.
 std::vector<std::string> joint_angle_components(JointType type) {
-  switch (type) {
-    case JointType::ball: return {"flexure", "azimuth", "torsion"};
-    case JointType::pin: return {"flexure"};
-    case JointType::euler: return {"precession", "nutation", "spin"};
-    case JointType::free: return {};
+  if (type == JointType::free) return {};
+  return output_components(OutputRequest::Kind::joint_angle, type);
+}
+
+// A point of a segment: its name in the segment's "points", or [x, y, z] from the CG (length).
+Vec3 read_segment_point(const JsonValue& value, const Segment& segment) {
+  if (value.raw().is_string()) {
+    const std::string point_name = value.text();
+    const auto& points = segment.points;
+    const auto found = std::find_if(points.begin(), points.end(), [&](const NamedPoint& p) { return p.name == point_name; });
+    if (found == points.end()) value.fail("segment " + in_quotes(segment.name) + " has no point " + in_quotes(point_name));
+    return found->position;
   }
-  return {};
+  if (!value.raw().is_array()) value.fail("expected a point name or an array of 3 numbers");
+  return value.vector(Dimension::length);
+}
+
+int find_segment(const Model& model, const std::string& name) {
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
+    if (model.segments[s].name == name) return s;
+  return -1;
 }
 
 // One output of the case. A request carries one unit, so an output whose components have
-// different dimensions (a contact's forces and its deflection) becomes one request per run of
-// components of one dimension, with the same name: the channels, their order and names are
-// those of the single output.
+// different dimensions (a contact's forces and its deflection, the potentiometers' angles and
+// their radius) becomes one request per run of components of one dimension, with the same name:
+// the channels, their order and names are those of the single output.
 std::vector<OutputRequest> read_output(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
   std::vector<std::string> kind_names;
@@ -932,7 +953,7 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
   const std::string kind_name = object.at("kind").choice(kind_names);
   const OutputKindInfo& info =
       *std::find_if(output_kinds().begin(), output_kinds().end(), [&](const auto& k) { return kind_name == k.name; });
-  std::vector<std::string> allowed{"name", "kind", "components", "unit", "notes"};
+  std::vector<std::string> allowed{"name", "kind", "components", "channel_names", "unit", "notes"};
   allowed.insert(allowed.end(), info.keys.begin(), info.keys.end());
   object.allow_only(allowed);
   if (auto notes = object.find("notes")) notes->check_notes();
@@ -947,8 +968,7 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
   if (has_key("segment")) {
     const JsonValue segment = object.at("segment");
     const std::string segment_name = segment.text();
-    for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
-      if (model.segments[s].name == segment_name) request.segment = s;
+    request.segment = find_segment(model, segment_name);
     if (request.segment < 0) segment.fail("unknown segment " + in_quotes(segment_name));
   }
   if (has_key("joint")) {
@@ -972,16 +992,31 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
   if (has_key("point")) {
     const auto point = info.kind == OutputRequest::Kind::accelerometer ? std::optional(object.at("point"))
                                                                          : object.find("point");
-    if (point && point->raw().is_string()) {
-      const std::string point_name = point->text();
-      const auto& points = model.segments[request.segment].points;
-      const auto found = std::find_if(points.begin(), points.end(), [&](const NamedPoint& p) { return p.name == point_name; });
-      if (found == points.end())
-        point->fail("segment " + in_quotes(model.segments[request.segment].name) + " has no point " + in_quotes(point_name));
-      request.point = found->position;
-    } else if (point) {
-      if (!point->raw().is_array()) point->fail("expected a point name or an array of 3 numbers");
-      request.point = point->vector(Dimension::length);
+    if (point) request.point = read_segment_point(*point, model.segments[request.segment]);
+  }
+  // relative_orientation, potentiometers: the other segment (or the reference), a frame fixed in
+  // it and, for the potentiometers, the base point in it.
+  if (has_key("relative_to")) {
+    const JsonValue other = object.at("relative_to");
+    const std::string other_name = other.text();
+    if (other_name != reference_name) {
+      request.relative_segment = find_segment(model, other_name);
+      if (request.relative_segment < 0)
+        other.fail("unknown segment " + in_quotes(other_name) + " (expected a segment or \"reference\")");
+      if (request.relative_segment == request.segment)
+        other.fail("a segment cannot be measured against itself; name another segment or \"reference\"");
+    }
+  }
+  if (has_key("frame_ypr")) request.relative_frame = object.ypr_or_identity("frame_ypr");
+  if (has_key("base_point")) {
+    const JsonValue base = object.at("base_point");
+    if (request.relative_segment == reference_frame) {
+      if (base.raw().is_string())
+        base.fail("the reference has no named points; give the base point as [x, y, z] in reference axes");
+      if (!base.raw().is_array()) base.fail("expected an array of 3 numbers");
+      request.relative_point = base.vector(Dimension::length);
+    } else {
+      request.relative_point = read_segment_point(base, model.segments[request.relative_segment]);
     }
   }
   if (has_key("axes")) {
@@ -1000,12 +1035,26 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
   } else {
     request.components = components;
   }
+  // Channel names in place of "<name>.<component>", one per component.
+  std::vector<std::string> channel_names;
+  if (auto names = object.find("channel_names")) {
+    std::set<std::string> seen;
+    for (const auto& item : names->elements()) {
+      const std::string channel = item.text();
+      if (channel.empty() || channel.find('/') != std::string::npos) item.fail("expected a non-empty name without '/'");
+      if (!seen.insert(channel).second) item.fail("channel name given twice");
+      channel_names.push_back(channel);
+    }
+    if (channel_names.size() != request.components.size())
+      names->fail("expected one channel name per component (" + std::to_string(request.components.size()) + ")");
+  }
   const auto unit = object.find("unit");
   const std::string unit_name = unit ? unit->text() : "SI";
   std::set<Dimension> kind_dimensions;
   for (const auto& component : components) kind_dimensions.insert(output_dimension(request.kind, component));
   std::vector<OutputRequest> runs;
-  for (const auto& component : request.components) {
+  for (std::size_t k = 0; k < request.components.size(); ++k) {
+    const std::string& component = request.components[k];
     OutputUnit resolved;
     try {
       resolved = output_unit(request.kind, component, unit_name);
@@ -1022,8 +1071,83 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
       runs.back().scale = resolved.scale;
     }
     runs.back().components.push_back(component);
+    if (!channel_names.empty()) runs.back().channel_names.push_back(channel_names[k]);
   }
   return runs;
+}
+
+// ---- Scalars ----------------------------------------------------------------------------------
+
+// The case's "scalars", checked as far as the case allows: channels and the scalars the engine
+// writes exist only after the run (compute_scalars checks them then), but the names the engine
+// will use (<contact>.time_of_first_contact) are known, and so is every case scalar's position.
+std::vector<ScalarRequest> read_scalars(const JsonValue& value, const Model& model) {
+  const std::vector<JsonValue> items = value.elements();
+  std::map<std::string, std::string> engine_names; // scalar -> what writes it
+  for (const auto& contact : model.plane_contacts)
+    engine_names[contact.name + ".time_of_first_contact"] = "the first-contact time of contact " + in_quotes(contact.name);
+  // Every case scalar's name by position, for forward references.
+  std::map<std::string, std::size_t> position;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const JsonObject object = items[i].object();
+    const JsonValue name = object.at("name");
+    const std::string text = name.text();
+    if (text.empty() || text == "." || text.find('/') != std::string::npos)
+      name.fail("expected a non-empty name without '/'");
+    if (const auto engine = engine_names.find(text); engine != engine_names.end())
+      name.fail("scalar name " + in_quotes(text) + " is taken by " + engine->second);
+    if (!position.emplace(text, i).second) name.fail("duplicate scalar name");
+  }
+
+  const double end_time = model.solver.end_time;
+  std::vector<ScalarRequest> requests;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const JsonObject object = items[i].object();
+    object.allow_only({"name", "channel", "statistic", "from", "to", "at", "description", "notes"});
+    if (auto notes = object.find("notes")) notes->check_notes();
+    ScalarRequest request;
+    request.name = object.text("name");
+    const JsonValue channel = object.at("channel");
+    request.channel = channel.text();
+    if (request.channel.empty()) channel.fail("expected a channel name");
+    request.statistic = scalar_statistic(object.at("statistic").choice(scalar_statistic_names()));
+    request.description = object.text_or("description", "");
+
+    // A time in the case's time units within the run, or the name of a scalar written before this one.
+    auto read_time = [&](const JsonValue& time) {
+      if (time.raw().is_number()) {
+        const double seconds = time.quantity(Dimension::time);
+        if (!(seconds >= 0.0 && seconds <= end_time * (1.0 + 1e-12)))
+          time.fail("expected a time within the run (0 to the solver's end_time)");
+        return ScalarTime::at_seconds(seconds);
+      }
+      if (!time.raw().is_string()) time.fail("expected a time (a number) or the name of a scalar");
+      const std::string name = time.text();
+      if (name == request.name) time.fail("a scalar cannot refer to itself");
+      if (const auto later = position.find(name); later != position.end() && later->second > i)
+        time.fail("scalar " + in_quotes(name) + " comes later in \"scalars\" (/scalars/" + std::to_string(later->second) +
+                  "); scalars are computed in order");
+      return ScalarTime::of_scalar(name);
+    };
+    if (request.statistic == ScalarRequest::Statistic::value_at) {
+      for (const char* key : {"from", "to"})
+        if (auto window = object.find(key))
+          window->fail(std::string("\"") + key + "\" sets a window; statistic value_at takes only \"at\"");
+      request.at = read_time(object.at("at"));
+    } else {
+      if (auto at = object.find("at"))
+        at->fail("\"at\" is only for statistic value_at (a window is \"from\" and \"to\")");
+      if (auto from = object.find("from")) request.from = read_time(*from);
+      if (auto to = object.find("to")) {
+        request.to = read_time(*to);
+        if (request.from.kind == ScalarTime::Kind::seconds && request.to.kind == ScalarTime::Kind::seconds &&
+            request.to.seconds < request.from.seconds)
+          to->fail("the window ends before it starts (\"from\" is later)");
+      }
+    }
+    requests.push_back(std::move(request));
+  }
+  return requests;
 }
 
 } // namespace
@@ -1066,6 +1190,7 @@ LoadedCase load_case(const std::filesystem::path& file) {
       for (auto& request : requests) model.outputs.push_back(std::move(request));
     }
   }
+  if (auto scalars = top.find("scalars")) loaded.scalars = read_scalars(*scalars, model);
   try {
     finalize_model(model);
   } catch (const std::invalid_argument& error) {

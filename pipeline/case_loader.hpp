@@ -1,10 +1,11 @@
 // Loads a case file (README "Case format") into a Model in SI units: includes, merge patches
-// and exclusions, strict schema checks, joint tree ordering, initial-state resolution and the
-// output requests. Every error is a CaseError naming the file and the JSON pointer.
+// and exclusions, strict schema checks, joint tree ordering, initial-state resolution, the
+// output requests and the case scalars. Every error is a CaseError naming the file and the JSON pointer.
 #pragma once
 
 #include "core/model.hpp"
 #include "pipeline/case_error.hpp"
+#include "pipeline/scalar_requests.hpp"
 
 #include <filesystem>
 #include <string>
@@ -19,6 +20,7 @@ struct LoadedCase {
   std::vector<std::filesystem::path> files_read; // the case first, then its includes depth-first
   std::string sha256_input; // concatenated bytes of every file read, in order, for hashing by the caller
   std::vector<std::string> warnings;
+  std::vector<ScalarRequest> scalars; // the case's "scalars", for compute_scalars after the run
 };
 
 LoadedCase load_case(const std::filesystem::path& file);

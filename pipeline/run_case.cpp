@@ -3,6 +3,7 @@
 #include "core/simulate.hpp"
 #include "pipeline/case_loader.hpp"
 #include "pipeline/results_file.hpp"
+#include "pipeline/scalar_requests.hpp"
 #include "pipeline/sha256.hpp"
 #include "pipeline/version.hpp"
 
@@ -27,6 +28,7 @@ CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::
     const LoadedCase loaded = load_case(case_file);
     run.warnings = loaded.warnings;
     Results results = simulate(loaded.model);
+    compute_scalars(loaded.scalars, results);
     results.messages.insert(results.messages.begin(), loaded.warnings.begin(), loaded.warnings.end());
     ResultsMetadata metadata;
     metadata.case_name = loaded.name;

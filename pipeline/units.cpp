@@ -137,7 +137,7 @@ UnitSystem make_unit_system(const std::string& length, const std::string& force,
 
 Dimension output_dimension(OutputRequest::Kind kind, const std::string& component) {
   // Every component of a kind has the kind's dimension (r is a magnitude of x, y, z), except a
-  // contact's deflection among its forces.
+  // contact's deflection among its forces and the potentiometers' radius among their angles.
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position: return Dimension::length;
@@ -145,13 +145,15 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
     case Kind::segment_acceleration:
     case Kind::accelerometer: return Dimension::acceleration;
     case Kind::segment_orientation:
-    case Kind::joint_angle: return Dimension::angle;
+    case Kind::joint_angle: return component.ends_with("_rate") ? Dimension::angular_speed : Dimension::angle;
     case Kind::segment_angular_velocity: return Dimension::angular_speed;
     case Kind::segment_angular_acceleration: return Dimension::angular_acceleration;
     case Kind::joint_force: return Dimension::force;
     case Kind::joint_torque: return Dimension::torque;
     case Kind::energy: return Dimension::energy;
     case Kind::contact: return component == "deflection" ? Dimension::length : Dimension::force;
+    case Kind::relative_orientation: return Dimension::angle;
+    case Kind::potentiometers: return component == "radius" ? Dimension::length : Dimension::angle;
   }
   return Dimension::dimensionless;
 }

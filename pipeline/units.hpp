@@ -70,7 +70,8 @@ struct OutputUnit {
 };
 
 // The dimension of one component of an output kind (e.g. segment_acceleration "x" is an
-// acceleration, energy "total" an energy, contact "force" a force and "deflection" a length).
+// acceleration, energy "total" an energy, contact "force" a force and "deflection" a length,
+// potentiometers "phi" an angle and "radius" a length).
 Dimension output_dimension(OutputRequest::Kind kind, const std::string& component);
 
 // Unit names allowed for a dimension of a result channel; the first is the SI one.

@@ -1010,6 +1010,273 @@ TEST_F(CaseLoaderTest, IncludedPlanesFunctionsAndContacts) {
                 ": /functions/honeycomb_force/table/2/0: x must increase strictly along the table");
 }
 
+// ---- Relative orientation and potentiometers ---------------------------------------------------
+
+// The pendulum with named points on both segments, for outputs of one segment against the other.
+json pendulum_with_points() {
+  json text = json::parse(pendulum_case);
+  text["segments"][0]["points"] = json::parse(R"([{"name": "pivot", "position": [0, 0, -62.6]}])");
+  text["segments"][1]["points"] = json::parse(R"([{"name": "nose", "position": [3, 0, -1]}])");
+  return text;
+}
+
+TEST_F(CaseLoaderTest, RelativeOrientationOutputs) {
+  json text = pendulum_with_points();
+  text["outputs"] = json::parse(R"([
+    {"name": "chest", "kind": "relative_orientation", "segment": "BOB", "relative_to": "PEND",
+     "frame_ypr": [0, 0, 180], "components": ["pitch"], "unit": "deg"},
+    {"name": "bob", "kind": "relative_orientation", "segment": "BOB", "relative_to": "reference"}
+  ])");
+  const Model model = load_case(write("case.json", text)).model;
+  ASSERT_EQ(model.outputs.size(), 2u);
+  const OutputRequest& chest = model.outputs[0];
+  EXPECT_EQ(chest.kind, OutputRequest::Kind::relative_orientation);
+  EXPECT_EQ(chest.segment, index_of_segment(model, "BOB"));
+  EXPECT_EQ(chest.relative_segment, index_of_segment(model, "PEND"));
+  expect_matrix_near(chest.relative_frame, ypr_matrix(0, 0, std::numbers::pi), 1e-15);
+  expect_matrix_near(chest.relative_frame, Vec3(1, -1, -1).asDiagonal().toDenseMatrix(), 1e-15);
+  EXPECT_EQ(chest.components, std::vector<std::string>{"pitch"});
+  EXPECT_EQ(chest.unit, "deg");
+  EXPECT_NEAR(chest.scale, 180 / std::numbers::pi, 1e-12);
+  const OutputRequest& bob = model.outputs[1];
+  EXPECT_EQ(bob.relative_segment, reference_frame);
+  EXPECT_EQ(bob.relative_frame, Mat3::Identity()); // frame_ypr defaults to zeros
+  EXPECT_EQ(bob.components, (std::vector<std::string>{"yaw", "pitch", "roll"}));
+  EXPECT_EQ(bob.unit, "rad");
+
+  // frame_ypr is in the case's angle unit.
+  text["units"]["angle"] = "rad";
+  text["outputs"][0]["frame_ypr"] = json::array({0.5, 0, 0});
+  text["joints"][0]["flexure"]["stop"] = 0.1;
+  expect_matrix_near(load_case(write("case.json", text)).model.outputs[0].relative_frame, ypr_matrix(0.5, 0, 0), 1e-15);
+}
+
+TEST_F(CaseLoaderTest, PotentiometerOutputs) {
+  json text = pendulum_with_points();
+  text["outputs"] = json::parse(R"([
+    {"name": "head", "kind": "potentiometers", "segment": "BOB", "relative_to": "PEND", "base_point": "pivot",
+     "frame_ypr": [0, 0, 180]},
+    {"name": "nose", "kind": "potentiometers", "segment": "BOB", "point": "nose", "relative_to": "PEND",
+     "base_point": [1, 2, 3], "components": ["theta_plus_phi", "phi"], "unit": "deg"},
+    {"name": "arm", "kind": "potentiometers", "segment": "BOB", "point": [0, 0, 2], "relative_to": "reference",
+     "base_point": [0, 0, 10], "components": ["radius"], "unit": "in"}
+  ])");
+  const Model model = load_case(write("case.json", text)).model;
+  // SI for all four components: the angles in rad, then the radius in m, both named "head".
+  ASSERT_EQ(model.outputs.size(), 4u);
+  const OutputRequest& angles = model.outputs[0];
+  const OutputRequest& radius = model.outputs[1];
+  EXPECT_EQ(angles.name, "head");
+  EXPECT_EQ(angles.kind, OutputRequest::Kind::potentiometers);
+  EXPECT_EQ(angles.components, (std::vector<std::string>{"phi", "theta", "theta_plus_phi"}));
+  EXPECT_EQ(angles.unit, "rad");
+  EXPECT_EQ(radius.name, "head");
+  EXPECT_EQ(radius.components, std::vector<std::string>{"radius"});
+  EXPECT_EQ(radius.unit, "m");
+  for (const OutputRequest* request : {&angles, &radius}) {
+    EXPECT_EQ(request->segment, index_of_segment(model, "BOB"));
+    EXPECT_EQ(request->relative_segment, index_of_segment(model, "PEND"));
+    EXPECT_EQ(request->point, Vec3::Zero()); // the CG by default
+    expect_vector_near(request->relative_point, Vec3(0, 0, -62.6 * inch), 1e-15);
+    expect_matrix_near(request->relative_frame, ypr_matrix(0, 0, std::numbers::pi), 1e-15);
+  }
+  const OutputRequest& nose = model.outputs[2];
+  EXPECT_EQ(nose.components, (std::vector<std::string>{"theta_plus_phi", "phi"}));
+  EXPECT_EQ(nose.unit, "deg");
+  EXPECT_NEAR(nose.scale, 180 / std::numbers::pi, 1e-12);
+  expect_vector_near(nose.point, Vec3(3, 0, -1) * inch, 1e-15);
+  expect_vector_near(nose.relative_point, Vec3(1, 2, 3) * inch, 1e-15);
+  EXPECT_EQ(nose.relative_frame, Mat3::Identity());
+  const OutputRequest& arm = model.outputs[3];
+  EXPECT_EQ(arm.relative_segment, reference_frame);
+  expect_vector_near(arm.point, Vec3(0, 0, 2) * inch, 1e-15);
+  expect_vector_near(arm.relative_point, Vec3(0, 0, 10) * inch, 1e-15);
+  EXPECT_EQ(arm.unit, "in");
+  EXPECT_NEAR(arm.scale, 1 / inch, 1e-12);
+
+  // The engine makes the channels of the split output in the output's order, under its name.
+  Results results;
+  OutputRecorder recorder(model, results);
+  std::vector<std::string> names, units;
+  for (const Channel& channel : results.channels) {
+    names.push_back(channel.name);
+    units.push_back(channel.unit);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"head.phi", "head.theta", "head.theta_plus_phi", "head.radius",
+                                              "nose.theta_plus_phi", "nose.phi", "arm.radius"}));
+  EXPECT_EQ(units, (std::vector<std::string>{"rad", "rad", "rad", "m", "deg", "deg", "in"}));
+}
+
+// The loader's components are the engine's, in the engine's order, with their dimensions.
+TEST(Units, RelativeOutputComponentsMatchTheEngine) {
+  using Kind = OutputRequest::Kind;
+  EXPECT_EQ(output_components(Kind::relative_orientation), (std::vector<std::string>{"yaw", "pitch", "roll"}));
+  EXPECT_EQ(output_components(Kind::potentiometers),
+            (std::vector<std::string>{"phi", "theta", "theta_plus_phi", "radius"}));
+  EXPECT_EQ(output_dimension(Kind::relative_orientation, "roll"), Dimension::angle);
+  for (const char* angle : {"phi", "theta", "theta_plus_phi"})
+    EXPECT_EQ(output_dimension(Kind::potentiometers, angle), Dimension::angle) << angle;
+  EXPECT_EQ(output_dimension(Kind::potentiometers, "radius"), Dimension::length);
+  EXPECT_NEAR(output_unit(Kind::potentiometers, "radius", "mm").scale, 1e3, 1e-12);
+  EXPECT_THROW(output_unit(Kind::potentiometers, "radius", "deg"), std::invalid_argument);
+  EXPECT_THROW(output_unit(Kind::potentiometers, "phi", "in"), std::invalid_argument);
+}
+
+TEST_F(CaseLoaderTest, RelativeOutputErrors) {
+  auto error_with_output = [this](const char* output) {
+    json text = pendulum_with_points();
+    text["outputs"] = json::array({json::parse(output)});
+    return error_of(write("case.json", text));
+  };
+  EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB", "relative_to": "HEAD"})"),
+            file_prefix() + "/outputs/0/relative_to: unknown segment \"HEAD\" (expected a segment or \"reference\")");
+  EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB"})"),
+            file_prefix() + "/outputs/0: missing required field \"relative_to\"");
+  EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB", "relative_to": "BOB"})"),
+            file_prefix() + "/outputs/0/relative_to: a segment cannot be measured against itself; name another "
+                            "segment or \"reference\"");
+  EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB", "relative_to": "PEND",
+                                  "base_point": [0, 0, 0]})"),
+            file_prefix() + "/outputs/0/base_point: unknown key; allowed here: name, kind, components, unit, notes, "
+                            "segment, relative_to, frame_ypr");
+  EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB", "relative_to": "PEND",
+                                  "frame_ypr": [0, 180]})"),
+            file_prefix() + "/outputs/0/frame_ypr: expected an array of 3 numbers");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "relative_to": "PEND"})"),
+            file_prefix() + "/outputs/0: missing required field \"base_point\"");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "relative_to": "PEND",
+                                  "base_point": "nose"})"),
+            file_prefix() + "/outputs/0/base_point: segment \"PEND\" has no point \"nose\"");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "relative_to": "reference",
+                                  "base_point": "pivot"})"),
+            file_prefix() + "/outputs/0/base_point: the reference has no named points; give the base point as "
+                            "[x, y, z] in reference axes");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "relative_to": "PEND",
+                                  "base_point": 3})"),
+            file_prefix() + "/outputs/0/base_point: expected a point name or an array of 3 numbers");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "point": "pivot",
+                                  "relative_to": "PEND", "base_point": "pivot"})"),
+            file_prefix() + "/outputs/0/point: segment \"BOB\" has no point \"pivot\"");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "relative_to": "PEND",
+                                  "base_point": "pivot", "unit": "deg"})"),
+            file_prefix() + "/outputs/0/unit: unit \"deg\" does not fit component \"radius\" (expected one of: SI, "
+                            "m, in, mm, ft); give it in another output, or use SI");
+  EXPECT_EQ(error_with_output(R"({"name": "h", "kind": "potentiometers", "segment": "BOB", "relative_to": "PEND",
+                                  "base_point": "pivot", "components": ["psi"]})"),
+            file_prefix() + "/outputs/0/components/0: unknown value \"psi\"; expected one of: phi, theta, "
+                            "theta_plus_phi, radius");
+}
+
+// ---- Case scalars -----------------------------------------------------------------------------
+
+TEST_F(CaseLoaderTest, ReadsScalars) {
+  json text = json::parse(honeycomb_case);
+  text["units"]["time"] = "ms";
+  text["solver"] = json::parse(R"({"end_time": 200})");
+  text["outputs"] = json::parse(R"([{"name": "pendulum", "kind": "segment_orientation", "segment": "PEND"}])");
+  text["scalars"] = json::parse(R"([
+    {"name": "peak_pitch", "channel": "pendulum.pitch", "statistic": "max", "description": "largest pitch",
+     "notes": "whole run"},
+    {"name": "early_min", "channel": "pendulum.pitch", "statistic": "min", "from": 10, "to": 50.5},
+    {"name": "t_low", "channel": "pendulum.pitch", "statistic": "time_of_min",
+     "from": "honeycomb.time_of_first_contact", "to": 200},
+    {"name": "pitch_at_low", "channel": "pendulum.pitch", "statistic": "value_at", "at": "t_low"},
+    {"name": "t_high", "channel": "pendulum.pitch", "statistic": "time_of_max", "to": "t_low"}
+  ])");
+  const LoadedCase loaded = load_case(write("case.json", text));
+  using Statistic = ScalarRequest::Statistic;
+  using Kind = ScalarTime::Kind;
+  ASSERT_EQ(loaded.scalars.size(), 5u);
+  const ScalarRequest& peak = loaded.scalars[0];
+  EXPECT_EQ(peak.name, "peak_pitch");
+  EXPECT_EQ(peak.channel, "pendulum.pitch");
+  EXPECT_EQ(peak.statistic, Statistic::max);
+  EXPECT_EQ(peak.description, "largest pitch");
+  EXPECT_EQ(peak.from.kind, Kind::none); // the start of the run
+  EXPECT_EQ(peak.to.kind, Kind::none);   // the end of the run
+  const ScalarRequest& early = loaded.scalars[1];
+  EXPECT_EQ(early.statistic, Statistic::min);
+  EXPECT_EQ(early.from.kind, Kind::seconds);
+  EXPECT_NEAR(early.from.seconds, 0.010, 1e-15); // case time units: ms
+  EXPECT_NEAR(early.to.seconds, 0.0505, 1e-15);
+  EXPECT_EQ(early.description, "");
+  const ScalarRequest& low = loaded.scalars[2];
+  EXPECT_EQ(low.statistic, Statistic::time_of_min);
+  EXPECT_EQ(low.from.kind, Kind::scalar);
+  EXPECT_EQ(low.from.scalar, "honeycomb.time_of_first_contact");
+  EXPECT_NEAR(low.to.seconds, 0.2, 1e-15);
+  const ScalarRequest& at_low = loaded.scalars[3];
+  EXPECT_EQ(at_low.statistic, Statistic::value_at);
+  EXPECT_EQ(at_low.at.kind, Kind::scalar);
+  EXPECT_EQ(at_low.at.scalar, "t_low");
+  EXPECT_EQ(loaded.scalars[4].statistic, Statistic::time_of_max);
+  EXPECT_EQ(loaded.scalars[4].to.scalar, "t_low");
+  EXPECT_EQ(loaded.scalars[4].from.kind, Kind::none);
+
+  // No "scalars": none.
+  text.erase("scalars");
+  EXPECT_TRUE(load_case(write("case.json", text)).scalars.empty());
+}
+
+TEST_F(CaseLoaderTest, ScalarErrors) {
+  auto error_with_scalars = [this](const char* scalars) {
+    json text = json::parse(honeycomb_case);
+    text["solver"] = json::parse(R"({"end_time": 0.2})");
+    text["scalars"] = json::parse(scalars);
+    return error_of(write("case.json", text));
+  };
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "mean"}])"),
+            file_prefix() + "/scalars/0/statistic: unknown value \"mean\"; expected one of: min, max, value_at, "
+                            "time_of_min, time_of_max");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c"}])"),
+            file_prefix() + "/scalars/0: missing required field \"statistic\"");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max"},
+                                   {"name": "v", "channel": "c", "statistic": "value_at"}])"),
+            file_prefix() + "/scalars/1: missing required field \"at\"");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "at": 0.1}])"),
+            file_prefix() + "/scalars/0/at: \"at\" is only for statistic value_at (a window is \"from\" and \"to\")");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "v", "channel": "c", "statistic": "value_at", "at": 0.1, "to": 0.2}])"),
+            file_prefix() + "/scalars/0/to: \"to\" sets a window; statistic value_at takes only \"at\"");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max"},
+                                   {"name": "s", "channel": "d", "statistic": "min"}])"),
+            file_prefix() + "/scalars/1/name: duplicate scalar name");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "honeycomb.time_of_first_contact", "channel": "c", "statistic": "max"}])"),
+            file_prefix() + "/scalars/0/name: scalar name \"honeycomb.time_of_first_contact\" is taken by the "
+                            "first-contact time of contact \"honeycomb\"");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "a/b", "channel": "c", "statistic": "max"}])"),
+            file_prefix() + "/scalars/0/name: expected a non-empty name without '/'");
+  EXPECT_EQ(error_with_scalars(R"([{"channel": "c", "statistic": "max"}])"),
+            file_prefix() + "/scalars/0: missing required field \"name\"");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "statistic": "max"}])"),
+            file_prefix() + "/scalars/0: missing required field \"channel\"");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "window": [0, 1]}])"),
+            file_prefix() + "/scalars/0/window: unknown key; allowed here: name, channel, statistic, from, to, at, "
+                            "description, notes");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "from": 0.15, "to": 0.1}])"),
+            file_prefix() + "/scalars/0/to: the window ends before it starts (\"from\" is later)");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "to": 0.3}])"),
+            file_prefix() + "/scalars/0/to: expected a time within the run (0 to the solver's end_time)");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "from": -0.1}])"),
+            file_prefix() + "/scalars/0/from: expected a time within the run (0 to the solver's end_time)");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "from": true}])"),
+            file_prefix() + "/scalars/0/from: expected a time (a number) or the name of a scalar");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "from": "s"}])"),
+            file_prefix() + "/scalars/0/from: a scalar cannot refer to itself");
+  EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max", "from": "t"},
+                                   {"name": "t", "channel": "c", "statistic": "time_of_max"}])"),
+            file_prefix() + "/scalars/0/from: scalar \"t\" comes later in \"scalars\" (/scalars/1); scalars are "
+                            "computed in order");
+  EXPECT_EQ(error_with_scalars(R"({"name": "s"})"), file_prefix() + "/scalars: expected an array");
+
+  // Only the case itself may ask for scalars.
+  write("model.json", json::parse(R"({"name": "m", "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+                                       "scalars": []})"));
+  json text = json::parse(pendulum_case);
+  text["include"] = json::array({"model.json"});
+  EXPECT_EQ(error_of(write("case.json", text)),
+            (directory_ / "model.json").string() + ": /scalars: only the top-level case may set this (this file is included)");
+}
+
 // ---- The Part 572 model -----------------------------------------------------------------------
 
 TEST_F(CaseLoaderTest, Part572ModelLoads) {
