@@ -4,6 +4,7 @@
 #include "core/results.hpp"
 #include "core/simulate.hpp"
 #include "pipeline/case_loader.hpp"
+#include "pipeline/scalar_requests.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +12,20 @@
 
 namespace cvs::test {
 
-inline Results run_verification_case(const std::string& name) {
-  const LoadedCase loaded = load_case(std::string(CVS_SOURCE_DIR) + "/cases/verification/" + name + ".json");
-  return simulate(loaded.model);
+// Runs a committed case (path under cases/, without .json) with its case scalars.
+inline Results run_committed_case(const std::string& path) {
+  const LoadedCase loaded = load_case(std::string(CVS_SOURCE_DIR) + "/cases/" + path + ".json");
+  Results results = simulate(loaded.model);
+  compute_scalars(loaded.scalars, results);
+  return results;
+}
+
+inline Results run_verification_case(const std::string& name) { return run_committed_case("verification/" + name); }
+
+inline double scalar_value(const Results& results, const std::string& name) {
+  for (const auto& scalar : results.scalars)
+    if (scalar.name == name) return scalar.value;
+  throw std::runtime_error("no scalar " + name);
 }
 
 inline const std::vector<double>& channel_values(const Results& results, const std::string& name) {
