@@ -207,7 +207,8 @@ TEST_F(CaseLoaderTest, ReadsVehicleSolverAndOutputs) {
   EXPECT_EQ(model.solver.method, IntegrationMethod::bdf);
   EXPECT_EQ(model.solver.end_time, 0.25);
   EXPECT_NEAR(model.gravity.z(), 386.088 * inch, 1e-12);
-  ASSERT_EQ(model.outputs.size(), 5u);
+  // The ball joint's default components are three angles and two rates: two requests.
+  ASSERT_EQ(model.outputs.size(), 6u);
   EXPECT_EQ(model.outputs[0].components, std::vector<std::string>{"pitch"});
   EXPECT_EQ(model.outputs[0].unit, "deg");
   EXPECT_NEAR(model.outputs[0].scale, 180 / std::numbers::pi, 1e-12);
@@ -220,7 +221,10 @@ TEST_F(CaseLoaderTest, ReadsVehicleSolverAndOutputs) {
   EXPECT_EQ(model.outputs[2].unit, "m/s^2");
   EXPECT_EQ(model.outputs[3].components, (std::vector<std::string>{"flexure", "azimuth", "torsion"}));
   EXPECT_EQ(model.outputs[3].joint, index_of_joint(model, "PB"));
-  EXPECT_EQ(model.outputs[4].components.size(), 5u);
+  EXPECT_EQ(model.outputs[3].unit, "rad");
+  EXPECT_EQ(model.outputs[4].components, (std::vector<std::string>{"flexure_rate", "torsion_rate"}));
+  EXPECT_EQ(model.outputs[4].unit, "rad/s");
+  EXPECT_EQ(model.outputs[5].components.size(), 5u);
 }
 
 TEST_F(CaseLoaderTest, ReadsATableVehicle) {
@@ -270,7 +274,7 @@ TEST_F(CaseLoaderTest, BadUnit) {
   EXPECT_EQ(error_with([](json& t) {
               t["outputs"] = json::parse(R"([{"name": "a", "kind": "joint_angle", "joint": "PT", "unit": "g"}])");
             }),
-            file_prefix() + "/outputs/0/unit: unit \"g\" does not fit this output (expected one of: SI, rad, deg)");
+            file_prefix() + "/outputs/0/unit: unit \"g\" does not fit component \"flexure\" (expected one of: SI, rad, deg); give it in another output, or use SI");
 }
 
 TEST_F(CaseLoaderTest, BadEnum) {
@@ -279,7 +283,7 @@ TEST_F(CaseLoaderTest, BadEnum) {
   EXPECT_EQ(error_with([](json& t) {
               t["outputs"] = json::parse(R"([{"name": "a", "kind": "joint_angle", "joint": "PT", "components": ["torsion"]}])");
             }),
-            file_prefix() + "/outputs/0/components/0: unknown value \"torsion\"; expected one of: flexure");
+            file_prefix() + "/outputs/0/components/0: unknown value \"torsion\"; expected one of: flexure, flexure_rate");
 }
 
 TEST_F(CaseLoaderTest, TreeErrors) {
@@ -1137,7 +1141,7 @@ TEST_F(CaseLoaderTest, RelativeOutputErrors) {
                             "segment or \"reference\"");
   EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB", "relative_to": "PEND",
                                   "base_point": [0, 0, 0]})"),
-            file_prefix() + "/outputs/0/base_point: unknown key; allowed here: name, kind, components, unit, notes, "
+            file_prefix() + "/outputs/0/base_point: unknown key; allowed here: name, kind, components, channel_names, unit, notes, "
                             "segment, relative_to, frame_ypr");
   EXPECT_EQ(error_with_output(R"({"name": "c", "kind": "relative_orientation", "segment": "BOB", "relative_to": "PEND",
                                   "frame_ypr": [0, 180]})"),
