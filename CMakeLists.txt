@@ -106,6 +106,7 @@ add_custom_target(cvs_code_version ALL
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
 file(GLOB pipeline_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pipeline/*.cpp)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pipeline/cli/*.cpp)
+file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/reports/*.cpp)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 
@@ -126,10 +127,19 @@ add_dependencies(cvs_pipeline cvs_code_version)
 target_include_directories(cvs_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cvs_pipeline PUBLIC cvs_core hdf5::hdf5 nlohmann_json::nlohmann_json)
 
+# Report generator: HTML pages with gnuplot plots, over the pipeline's comparisons.
+if(report_sources)
+  add_library(cvs_reports STATIC ${report_sources})
+  target_link_libraries(cvs_reports PUBLIC cvs_pipeline)
+else()
+  add_library(cvs_reports INTERFACE)
+  target_link_libraries(cvs_reports INTERFACE cvs_pipeline)
+endif()
+
 # Command line front end.
 if(cli_sources)
   add_executable(cvs ${cli_sources})
-  target_link_libraries(cvs PRIVATE cvs_pipeline)
+  target_link_libraries(cvs PRIVATE cvs_reports)
 endif()
 
 # Tests: GoogleTest, run from the source root so that cases/... open by relative path.
@@ -138,7 +148,7 @@ if(test_sources)
   include(GoogleTest)
   add_executable(cvs_tests ${test_sources})
   target_compile_definitions(cvs_tests PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(cvs_tests PRIVATE cvs_pipeline GTest::gmock GTest::gtest_main)
+  target_link_libraries(cvs_tests PRIVATE cvs_reports GTest::gmock GTest::gtest_main)
   gtest_discover_tests(cvs_tests
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
@@ -148,5 +158,5 @@ endif()
 if(bench_sources)
   add_executable(cvs_bench ${bench_sources})
   target_compile_definitions(cvs_bench PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(cvs_bench PRIVATE cvs_pipeline benchmark::benchmark_main)
+  target_link_libraries(cvs_bench PRIVATE cvs_reports benchmark::benchmark_main)
 endif()

@@ -30,7 +30,8 @@ using Path = std::filesystem::path;
 const std::vector<std::string> case_keys{"name",     "description", "notes",         "units",   "include",
                                          "exclude",  "gravity",     "segments",      "joints",  "planes",
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
-                                         "outputs",  "scalars"};
+                                         "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
+                                         "injury"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};
@@ -1191,6 +1192,59 @@ LoadedCase load_case(const std::filesystem::path& file) {
     }
   }
   if (auto scalars = top.find("scalars")) loaded.scalars = read_scalars(*scalars, model);
+  const Path folder = file.parent_path();
+  // A measured file, relative to the case's folder; it must exist.
+  auto measured_path = [&folder](const JsonValue& value) {
+    const Path path = folder / value.text();
+    if (!std::filesystem::exists(path)) value.fail("no such file or folder: " + path.string());
+    return path;
+  };
+  if (auto comparisons = top.find("comparisons")) {
+    for (const auto& item : comparisons->elements()) {
+      const JsonObject object = item.object();
+      object.allow_only({"channel", "measured", "measured_channel", "cfc", "from", "to", "time_zero", "weight", "notes"});
+      if (auto notes = object.find("notes")) notes->check_notes();
+      CurveComparisonRequest request;
+      request.channel = object.text("channel");
+      request.measured = measured_path(object.at("measured"));
+      request.measured_channel = object.text_or("measured_channel", request.channel);
+      if (auto cfc = object.find("cfc")) {
+        request.cfc = cfc->number();
+        if (!(request.cfc > 0.0)) cfc->fail("expected a positive channel frequency class, e.g. 60, 180, 600, 1000");
+      }
+      if (auto from = object.find("from")) request.from = from->quantity(Dimension::time);
+      if (auto to = object.find("to")) {
+        request.to = to->quantity(Dimension::time);
+        if (request.to <= request.from) to->fail("the window ends before it starts");
+      }
+      request.time_zero = object.text_or("time_zero", "");
+      if (auto weight = object.find("weight")) {
+        request.weight = weight->number();
+        if (!(request.weight > 0.0)) weight->fail("expected a positive weight");
+      }
+      loaded.comparisons.push_back(std::move(request));
+    }
+  }
+  if (auto comparisons = top.find("scalar_comparisons")) {
+    for (const auto& item : comparisons->elements()) {
+      const JsonObject object = item.object();
+      object.allow_only({"scalar", "measured", "measured_scalar", "weight", "notes"});
+      if (auto notes = object.find("notes")) notes->check_notes();
+      ScalarComparisonRequest request;
+      request.scalar = object.text("scalar");
+      request.measured = measured_path(object.at("measured"));
+      request.measured_scalar = object.text_or("measured_scalar", request.scalar);
+      if (auto weight = object.find("weight")) request.weight = weight->number();
+      loaded.scalar_comparisons.push_back(std::move(request));
+    }
+  }
+  if (auto injury = top.find("injury")) {
+    for (const auto& item : injury->elements()) {
+      const JsonObject object = item.object();
+      object.allow_only({"channel", "notes"});
+      loaded.injury_channels.push_back(object.text("channel"));
+    }
+  }
   try {
     finalize_model(model);
   } catch (const std::invalid_argument& error) {

@@ -5,6 +5,7 @@
 
 #include "core/model.hpp"
 #include "pipeline/case_error.hpp"
+#include "pipeline/comparison_requests.hpp"
 #include "pipeline/scalar_requests.hpp"
 
 #include <filesystem>
@@ -20,7 +21,10 @@ struct LoadedCase {
   std::vector<std::filesystem::path> files_read; // the case first, then its includes depth-first
   std::string sha256_input; // concatenated bytes of every file read, in order, for hashing by the caller
   std::vector<std::string> warnings;
-  std::vector<ScalarRequest> scalars; // the case's "scalars", for compute_scalars after the run
+  std::vector<ScalarRequest> scalars;
+  std::vector<CurveComparisonRequest> comparisons;
+  std::vector<ScalarComparisonRequest> scalar_comparisons;
+  std::vector<std::string> injury_channels; // resultant accelerations in g to evaluate // the case's "scalars", for compute_scalars after the run
 };
 
 LoadedCase load_case(const std::filesystem::path& file);

@@ -2,6 +2,7 @@
 
 #include "core/simulate.hpp"
 #include "pipeline/case_loader.hpp"
+#include "pipeline/compare_case.hpp"
 #include "pipeline/results_file.hpp"
 #include "pipeline/scalar_requests.hpp"
 #include "pipeline/sha256.hpp"
@@ -20,33 +21,52 @@ std::mutex hdf5_mutex;
 } // namespace
 
 CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file) {
+  const CaseValidation validation = validate_case(case_file, results_file);
   CaseRun run;
   run.case_file = case_file;
   run.results_file = results_file;
+  run.succeeded = validation.succeeded;
+  run.error = validation.error;
+  run.warnings = validation.warnings;
+  run.wall_seconds = validation.wall_seconds;
+  return run;
+}
+
+CaseValidation validate_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file) {
+  CaseValidation validation;
+  validation.case_name = case_file.stem().string();
+  validation.case_file = case_file;
+  validation.results_file = results_file;
+  validation.code_version = code_version();
   const auto start = std::chrono::steady_clock::now();
   try {
     const LoadedCase loaded = load_case(case_file);
-    run.warnings = loaded.warnings;
+    validation.case_name = loaded.name;
+    validation.warnings = loaded.warnings;
+    validation.case_sha256 = sha256_hex(loaded.sha256_input);
     Results results = simulate(loaded.model);
     compute_scalars(loaded.scalars, results);
     results.messages.insert(results.messages.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    validation.warnings = results.messages;
+    validation.solver = results.solver;
     ResultsMetadata metadata;
     metadata.case_name = loaded.name;
-    metadata.case_sha256 = sha256_hex(loaded.sha256_input);
-    metadata.code_version = code_version();
+    metadata.case_sha256 = validation.case_sha256;
+    metadata.code_version = validation.code_version;
     metadata.created_utc = utc_timestamp_now();
     {
       const std::lock_guard<std::mutex> lock(hdf5_mutex);
       write_results_file(results, metadata, results_file);
     }
-    run.succeeded = true;
+    validation.succeeded = true;
+    compare_with_measurements(loaded, results, validation);
   } catch (const CaseError& error) {
-    run.error = error.what();
+    validation.error = error.what();
   } catch (const std::exception& error) {
-    run.error = case_file.string() + ": " + error.what();
+    validation.error = case_file.string() + ": " + error.what();
   }
-  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
+  validation.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return validation;
 }
 
 std::vector<std::filesystem::path> find_case_files(const std::filesystem::path& cases_directory) {

@@ -1,6 +1,8 @@
 // Running cases end to end: load the JSON, simulate, write the HDF5 results file.
 #pragma once
 
+#include "pipeline/case_validation.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +20,10 @@ struct CaseRun {
 
 // Runs one case and writes its results atomically; never throws for a bad case or a failed run.
 CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file);
+
+// The same, then every comparison the case asks for (curves, scalars, injury criteria); a
+// comparison that cannot be made records its error and the others go on.
+CaseValidation validate_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file);
 
 // Every case file under `cases_directory` (recursively, *.json), leaving out shared models
 // (any folder named "models"), in a stable order.

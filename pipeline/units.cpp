@@ -96,6 +96,7 @@ double UnitSystem::factor(Dimension dimension) const {
     case Dimension::angular_acceleration: return angle / (time * time);
     case Dimension::linear_speed: return length / time;
     case Dimension::acceleration: return length / (time * time);
+    case Dimension::frequency: return 1.0 / time;
   }
   return 1.0;
 }

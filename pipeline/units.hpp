@@ -28,7 +28,8 @@ enum class Dimension {
   angular_speed,        // angle / time
   angular_acceleration, // angle / time^2
   linear_speed,         // length / time
-  acceleration          // length / time^2
+  acceleration,         // length / time^2
+  frequency             // 1 / time (measured data only)
 };
 
 // The base units a case file declares, with the SI value of one unit of each.

@@ -1,10 +1,16 @@
 // The `cvs` command line: run one case, or validate (run) every case of a folder.
+#include "pipeline/cfc_filter.hpp"
+#include "pipeline/curve_score.hpp"
+#include "pipeline/injury_summary.hpp"
+#include "pipeline/measured_csv.hpp"
+#include "pipeline/measured_units.hpp"
 #include "pipeline/results_file.hpp"
 #include "pipeline/run_case.hpp"
 #include "pipeline/version.hpp"
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -22,8 +28,99 @@ constexpr const char* usage = R"(usage:
   cvs show FILE.h5 [--csv CHANNEL...]   summarise a results file (scalars, channels with their
                                         range and the time of their extremes, solver statistics,
                                         messages), or print channels as CSV (time first)
+  cvs score TEST.csv CAE.csv [--json]   ISO/TS 18571 ratings (corridor, phase, magnitude, slope,
+                                        overall, grade), peak and timing errors, Sprague & Geers and
+                                        NRMSE of two curves (CSV: time column, one value column),
+                                        on a common 10 kHz base over their shared time range
+  cvs filter --cfc N IN.csv OUT.csv     SAE J211 CFC N filter of every channel of a CSV
+  cvs injury IN.csv [--json]            HIC15 and HIC36 with t1/t2, severity index (HSI/CSI) and
+                                        3 ms clip of a resultant acceleration (g or m/s^2)
   cvs version                           print the code version
 )";
+
+// The first value column of a curve CSV, in SI when `to_si`, else as written.
+cvs::Signal read_first_curve(const std::string& file, std::string* unit, double* si_per_unit) {
+  const cvs::MeasuredDataset dataset = cvs::read_measured_csv(file);
+  if (dataset.channels.empty()) throw std::runtime_error(file + ": no value column");
+  const cvs::MeasuredChannel& channel = dataset.channels.front();
+  const auto found = cvs::find_measured_unit(channel.unit);
+  *unit = channel.unit;
+  *si_per_unit = found ? found->si_per_unit : 1.0;
+  return cvs::signal_of(channel);
+}
+
+int score_command(const std::vector<std::string>& arguments) {
+  if (arguments.size() < 2) {
+    std::cerr << usage;
+    return 2;
+  }
+  const bool json = arguments.size() > 2 && arguments[2] == "--json";
+  std::string test_unit, cae_unit;
+  double test_si = 1.0, cae_si = 1.0;
+  const cvs::Signal test = read_first_curve(arguments[0], &test_unit, &test_si);
+  cvs::Signal cae = read_first_curve(arguments[1], &cae_unit, &cae_si);
+  const auto test_dimension = cvs::find_measured_unit(test_unit), cae_dimension = cvs::find_measured_unit(cae_unit);
+  if (test_dimension && cae_dimension && test_dimension->dimension != cae_dimension->dimension) {
+    std::cerr << "cvs score: the curves' units do not measure the same quantity (" << test_unit << ", " << cae_unit << ")\n";
+    return 1;
+  }
+  // The CAE curve in the test's unit.
+  for (double& value : cae.values) value *= cae_si / test_si;
+  const cvs::CurveScore score = cvs::score_curves(test, cae);
+  if (json) {
+    std::cout << cvs::to_json(score).dump(2) << "\n";
+    return 0;
+  }
+  const auto& iso = score.iso18571;
+  std::printf("ISO/TS 18571 over %.4f..%.4f s (%zu samples at 10 kHz)\n", score.start, score.end, score.samples);
+  std::printf("  corridor Z %.3f  phase EP %.3f (shift %d samples)  magnitude EM %.3f  slope ES %.3f\n", iso.corridor,
+              iso.phase, iso.phase_shift_samples, iso.magnitude, iso.slope);
+  std::printf("  overall R %.3f  grade %s\n", iso.overall, iso.grade.c_str());
+  std::printf("peak error %.2f %%, time of peak error %.2f ms\n", 100.0 * score.peak_error, 1000.0 * score.time_of_peak_error);
+  std::printf("Sprague & Geers M %.3f P %.3f C %.3f, NRMSE %.3f\n", score.sprague_geers.magnitude, score.sprague_geers.phase,
+              score.sprague_geers.comprehensive, score.normalized_rms_error);
+  return 0;
+}
+
+int filter_command(const std::vector<std::string>& arguments) {
+  if (arguments.size() != 4 || arguments[0] != "--cfc") {
+    std::cerr << usage;
+    return 2;
+  }
+  const double cfc = std::stod(arguments[1]);
+  cvs::MeasuredDataset dataset = cvs::read_measured_csv(arguments[2]);
+  for (auto& channel : dataset.channels) {
+    if (!std::isfinite(channel.sampling_interval)) {
+      std::cerr << "cvs filter: " << arguments[2] << ": channel " << channel.name << " is not uniformly sampled\n";
+      return 1;
+    }
+    channel.values = cvs::cfc_filter(channel.values, channel.sampling_interval, cfc);
+    channel.filter_class = "CFC" + arguments[1];
+  }
+  cvs::write_measured_csv(dataset, arguments[3]);
+  return 0;
+}
+
+int injury_command(const std::vector<std::string>& arguments) {
+  if (arguments.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+  std::string unit;
+  double si = 1.0;
+  cvs::Signal curve = read_first_curve(arguments[0], &unit, &si);
+  for (double& value : curve.values) value *= si / 9.80665; // to g
+  const cvs::InjurySummary summary = cvs::injury_summary(curve);
+  if (arguments.size() > 1 && arguments[1] == "--json") {
+    std::cout << cvs::to_json(summary).dump(2) << "\n";
+    return 0;
+  }
+  std::printf("HIC15 %.1f (t1 %.4f s, t2 %.4f s)\n", summary.hic15.value, summary.hic15.t1, summary.hic15.t2);
+  std::printf("HIC36 %.1f (t1 %.4f s, t2 %.4f s)\n", summary.hic36.value, summary.hic36.t1, summary.hic36.t2);
+  std::printf("severity index %.1f, 3 ms clip %.2f g (single window %.2f g)\n", summary.severity_index, summary.three_ms_clip,
+              summary.three_ms_clip_single);
+  return 0;
+}
 
 int show_command(const std::vector<std::string>& arguments) {
   if (arguments.empty()) {
@@ -148,7 +245,15 @@ int main(int argc, char** argv) {
   arguments.erase(arguments.begin());
   if (command == "run") return run_command(arguments);
   if (command == "validate") return validate_command(arguments);
-  if (command == "show") return show_command(arguments);
+  try {
+    if (command == "show") return show_command(arguments);
+    if (command == "score") return score_command(arguments);
+    if (command == "filter") return filter_command(arguments);
+    if (command == "injury") return injury_command(arguments);
+  } catch (const std::exception& error) {
+    std::cerr << "cvs " << command << ": " << error.what() << "\n";
+    return 1;
+  }
   if (command == "version") {
     std::cout << cvs::code_version() << "\n";
     return 0;

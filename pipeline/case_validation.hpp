@@ -1,0 +1,62 @@
+// What `cvs validate` learns about one case: the run, and every comparison of its results with
+// measured data (curves scored by ISO/TS 18571 and the field's other metrics, scalars by their
+// relative error), plus injury criteria. The report generator and the history read this.
+#pragma once
+
+#include "core/results.hpp"
+#include "pipeline/curve_score.hpp"
+#include "pipeline/injury_summary.hpp"
+#include "pipeline/signal.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct CurveComparison {
+  std::string channel;          // simulated channel, e.g. "honeycomb.force"
+  std::string measured_source;  // file (and channel) of the measured curve
+  std::string unit;             // of both curves as compared
+  double cfc = 0.0;             // CFC class applied to both (0: none)
+  double weight = 1.0;
+  Signal simulated;             // on the common 10 kHz base, for plots
+  Signal measured;
+  CurveScore score;
+  std::string error;            // non-empty when the comparison could not be made
+};
+
+struct ScalarComparison {
+  std::string name;             // simulated scalar
+  std::string measured_source;  // file and scalar name
+  std::string unit;
+  double simulated = 0.0;
+  double measured = 0.0;
+  double uncertainty = 0.0;     // of the measured value, NaN if unknown
+  double relative_error = 0.0;  // (simulated - measured) / |measured|
+  std::string error;
+};
+
+struct InjuryEvaluation {
+  std::string channel;          // resultant acceleration in g
+  InjurySummary summary;
+};
+
+struct CaseValidation {
+  std::string case_name;
+  std::filesystem::path case_file;
+  std::filesystem::path results_file;
+  std::string case_sha256;
+  std::string code_version;
+  std::vector<std::string> effects; // effects the case enables (none until the effect library)
+  bool succeeded = false;
+  std::string error;
+  std::vector<std::string> warnings;   // the loader's and the run's messages
+  SolverStatistics solver;
+  double wall_seconds = 0.0;
+  std::vector<CurveComparison> curves;
+  std::vector<ScalarComparison> scalars;
+  std::vector<InjuryEvaluation> injuries;
+};
+
+} // namespace cvs

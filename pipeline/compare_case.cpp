@@ -1,0 +1,141 @@
+#include "pipeline/compare_case.hpp"
+
+#include "pipeline/cfc_filter.hpp"
+#include "pipeline/iso_mme.hpp"
+#include "pipeline/measured_csv.hpp"
+#include "pipeline/measured_units.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace cvs {
+
+namespace {
+
+// Measured datasets are read once per run, whatever the number of cases using them.
+const MeasuredDataset& measured_dataset(const std::filesystem::path& path) {
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, MeasuredDataset> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto found = cache.find(path);
+  if (found != cache.end()) return found->second;
+  MeasuredDataset dataset = std::filesystem::is_directory(path) ? read_iso_mme(path) : read_measured_csv(path);
+  return cache.emplace(path, std::move(dataset)).first->second;
+}
+
+const MeasuredChannel& measured_channel(const MeasuredDataset& dataset, const std::string& name, const std::filesystem::path& path) {
+  for (const auto& channel : dataset.channels)
+    if (channel.name == name || (!channel.iso_code.empty() && channel.iso_code == name)) return channel;
+  throw std::runtime_error(path.string() + ": no channel " + name);
+}
+
+double scalar_named(const Results& results, const std::string& name) {
+  for (const auto& scalar : results.scalars)
+    if (scalar.name == name) return scalar.value;
+  throw std::runtime_error("no scalar " + name + " in the results");
+}
+
+// SI value of one unit of `unit`; 1 when the name is unknown to the measured-data table.
+double si_per(const std::string& unit) {
+  const auto found = find_measured_unit(unit);
+  return found ? found->si_per_unit : 1.0;
+}
+
+Signal window_of(const Signal& signal, double from, double to) {
+  Signal window;
+  for (std::size_t k = 0; k < signal.time.size(); ++k)
+    if (signal.time[k] >= from - 1e-12 && (to <= from || signal.time[k] <= to + 1e-12)) {
+      window.time.push_back(signal.time[k]);
+      window.values.push_back(signal.values[k]);
+    }
+  return window;
+}
+
+CurveComparison compare_curve(const CurveComparisonRequest& request, const Results& results) {
+  CurveComparison comparison;
+  comparison.channel = request.channel;
+  comparison.measured_source = request.measured.string() + " : " + request.measured_channel;
+  comparison.cfc = request.cfc;
+  comparison.weight = request.weight;
+  try {
+    const Channel* simulated_channel = results.find_channel(request.channel);
+    if (!simulated_channel) throw std::runtime_error("the results have no channel " + request.channel);
+    comparison.unit = simulated_channel->unit;
+    const MeasuredChannel& measured = measured_channel(measured_dataset(request.measured), request.measured_channel, request.measured);
+    const auto simulated_unit = find_measured_unit(simulated_channel->unit), measured_unit = find_measured_unit(measured.unit);
+    if (simulated_unit && measured_unit && simulated_unit->dimension != measured_unit->dimension)
+      throw std::runtime_error("units " + simulated_channel->unit + " and " + measured.unit + " do not measure the same quantity");
+    Signal simulated{results.time, simulated_channel->values};
+    if (!request.time_zero.empty()) {
+      const double zero = scalar_named(results, request.time_zero);
+      if (!(zero >= 0.0)) throw std::runtime_error("time zero " + request.time_zero + " did not happen in the run");
+      for (double& t : simulated.time) t -= zero;
+    }
+    Signal test = signal_of(measured);
+    const double factor = si_per(measured.unit) / si_per(simulated_channel->unit);
+    for (double& value : test.values) value *= factor;
+    // Both curves on the common base, filtered there with the same class, then windowed.
+    auto [test_base, simulated_base] = on_common_base(test, simulated);
+    if (request.cfc > 0.0) {
+      test_base = cfc_filter(test_base, request.cfc);
+      simulated_base = cfc_filter(simulated_base, request.cfc);
+    }
+    comparison.measured = window_of(test_base, request.from, request.to);
+    comparison.simulated = window_of(simulated_base, request.from, request.to);
+    comparison.score = score_curves(comparison.measured, comparison.simulated);
+  } catch (const std::exception& error) {
+    comparison.error = error.what();
+  }
+  return comparison;
+}
+
+ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Results& results) {
+  ScalarComparison comparison;
+  comparison.name = request.scalar;
+  comparison.measured_source = request.measured.string() + " : " + request.measured_scalar;
+  comparison.uncertainty = std::numeric_limits<double>::quiet_NaN();
+  try {
+    const Scalar* simulated = nullptr;
+    for (const auto& scalar : results.scalars)
+      if (scalar.name == request.scalar) simulated = &scalar;
+    if (!simulated) throw std::runtime_error("the results have no scalar " + request.scalar);
+    const std::vector<MeasuredScalar> measured = read_measured_scalars(request.measured);
+    const auto found = std::find_if(measured.begin(), measured.end(), [&](const MeasuredScalar& m) { return m.name == request.measured_scalar; });
+    if (found == measured.end()) throw std::runtime_error(request.measured.string() + ": no scalar " + request.measured_scalar);
+    // The measured value in the simulated scalar's unit.
+    const double factor = si_per(found->unit) / si_per(simulated->unit);
+    comparison.unit = simulated->unit;
+    comparison.simulated = simulated->value;
+    comparison.measured = found->value * factor;
+    comparison.uncertainty = found->uncertainty * factor;
+    comparison.relative_error = (comparison.simulated - comparison.measured) / std::abs(comparison.measured);
+  } catch (const std::exception& error) {
+    comparison.error = error.what();
+  }
+  return comparison;
+}
+
+} // namespace
+
+void compare_with_measurements(const LoadedCase& loaded, const Results& results, CaseValidation& validation) {
+  for (const auto& request : loaded.comparisons) validation.curves.push_back(compare_curve(request, results));
+  for (const auto& request : loaded.scalar_comparisons) validation.scalars.push_back(compare_scalar(request, results));
+  for (const auto& name : loaded.injury_channels) {
+    const Channel* channel = results.find_channel(name);
+    if (!channel) {
+      validation.warnings.push_back("injury criteria: the results have no channel " + name);
+      continue;
+    }
+    // To g whatever the channel's unit.
+    Signal curve{results.time, channel->values};
+    const double factor = si_per(channel->unit) / 9.80665;
+    for (double& value : curve.values) value *= factor;
+    validation.injuries.push_back({name, injury_summary(curve)});
+  }
+}
+
+} // namespace cvs

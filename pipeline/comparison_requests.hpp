@@ -1,0 +1,28 @@
+// What a case compares with measured data (its "comparisons", "scalar_comparisons" and
+// "injury" keys): files are resolved against the case file's folder at load time.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct CurveComparisonRequest {
+  std::string channel;                 // simulated channel
+  std::filesystem::path measured;      // a CSV file or an ISO-MME folder
+  std::string measured_channel;        // its name (or ISO code); default: the simulated name
+  double cfc = 0.0;                    // CFC class for both curves; 0: none
+  double from = 0.0, to = 0.0;         // s, the window (to = 0: the end)
+  std::string time_zero;               // scalar whose value is the simulated curve's time zero
+  double weight = 1.0;
+};
+
+struct ScalarComparisonRequest {
+  std::string scalar;                  // simulated (engine or case) scalar
+  std::filesystem::path measured;      // a measured-scalars JSON file
+  std::string measured_scalar;         // its name there
+  double weight = 1.0;
+};
+
+} // namespace cvs

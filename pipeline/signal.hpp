@@ -1,0 +1,35 @@
+// A sampled curve (a measured or simulated channel) and the time-base operations the validation
+// metrics need: resampling onto a uniform grid, putting a test and a CAE curve on the time range
+// they share (10 kHz by default, as ISO/TS 18571 expects), and shifting a curve in time.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+namespace cvs {
+
+// Values at strictly increasing times (s); the sampling may be uniform or not.
+struct Signal {
+  std::vector<double> time;
+  std::vector<double> values;
+};
+
+// Linear interpolation of `signal` onto t_k = start + k·interval, k = 0..floor((end − start)/interval
+// + 1e-9). Every t_k must lie within the signal's time range (a grid point beyond an end by less
+// than 1e-6·interval, a rounding artefact, takes the end value). Throws std::invalid_argument for an
+// empty signal, time and values of different sizes, times not strictly increasing, a non-positive
+// or non-finite interval, end < start, or a grid reaching outside the signal.
+Signal resample(const Signal& signal, double start, double end, double interval);
+
+// `signal` resampled onto the time range it shares with `other` (from the later start to the
+// earlier end) at the given interval. Throws std::invalid_argument when the ranges do not overlap.
+Signal common_base(const Signal& signal, const Signal& other, double interval = 1e-4);
+
+// Both curves on their shared time range, same grid and length: {test, cae}. pyisomme's
+// correlation module does the same before ISO/TS 18571 (10 kHz over the shared range).
+std::pair<Signal, Signal> on_common_base(const Signal& test, const Signal& cae, double interval = 1e-4);
+
+// The same values at time + offset (s): a positive offset delays the curve.
+Signal shift_in_time(const Signal& signal, double offset);
+
+} // namespace cvs
