@@ -35,7 +35,7 @@ HeadInjuryCriterion head_injury_criterion(const std::vector<double>& acceleratio
 HeadInjuryCriterion head_injury_criterion_exhaustive(const std::vector<double>& acceleration_g, double interval,
                                                      double start_time, double maximum_window);
 
-// HIC15 and HIC36: maximum windows of 15 ms and 36 ms (49 CFR 571.208 S6.2, S5.1.2 of FMVSS 208).
+// HIC15 and HIC36: maximum windows of 15 ms and 36 ms (49 CFR 571.208 S6.2).
 HeadInjuryCriterion hic15(const std::vector<double>& acceleration_g, double interval, double start_time = 0.0);
 HeadInjuryCriterion hic36(const std::vector<double>& acceleration_g, double interval, double start_time = 0.0);
 

@@ -1,9 +1,12 @@
 // The `cvs` command line: run one case, or validate (run) every case of a folder.
 #include "pipeline/cfc_filter.hpp"
+#include "pipeline/correlation_history.hpp"
+#include "reports/html_report.hpp"
 #include "pipeline/curve_score.hpp"
 #include "pipeline/injury_summary.hpp"
 #include "pipeline/measured_csv.hpp"
 #include "pipeline/measured_units.hpp"
+#include "pipeline/reference_data.hpp"
 #include "pipeline/results_file.hpp"
 #include "pipeline/run_case.hpp"
 #include "pipeline/version.hpp"
@@ -13,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -22,9 +26,15 @@ namespace {
 
 constexpr const char* usage = R"(usage:
   cvs run CASE.json [--out FILE.h5]     run one case (default output: out/results/<case>.h5)
-  cvs validate [--cases DIR] [--out DIR] [-j N]
-                                        run every case under DIR (default cases/), skipping
-                                        cases/models/, writing <out>/results/...; exit 1 if any failed
+  cvs validate [--cases DIR] [--out DIR] [-j N] [--history FILE] [--no-history] [--check [--threshold T]]
+                                        run every case under DIR (default cases/; not cases/models/),
+                                        compare each with its measured data, write <out>/results/...,
+                                        <out>/report/index.html and append every rating to the history
+                                        (default reports/correlation_history.tsv); exit 1 if a case
+                                        failed, 3 with --check if a rating fell by more than T (0.02)
+                                        since the previous version of the code or the case
+  cvs history [--case C] [--channel X] [--history FILE]
+                                        the ratings over versions
   cvs show FILE.h5 [--csv CHANNEL...]   summarise a results file (scalars, channels with their
                                         range and the time of their extremes, solver statistics,
                                         messages), or print channels as CSV (time first)
@@ -35,6 +45,8 @@ constexpr const char* usage = R"(usage:
   cvs filter --cfc N IN.csv OUT.csv     SAE J211 CFC N filter of every channel of a CSV
   cvs injury IN.csv [--json]            HIC15 and HIC36 with t1/t2, severity index (HSI/CSI) and
                                         3 ms clip of a resultant acceleration (g or m/s^2)
+  cvs reference [--out DIR]             write the verification cases' exact reference curves
+                                        (default measured/verification)
   cvs version                           print the code version
 )";
 
@@ -192,13 +204,19 @@ int run_command(const std::vector<std::string>& arguments) {
 }
 
 int validate_command(const std::vector<std::string>& arguments) {
-  std::filesystem::path cases = "cases", out = "out";
+  std::filesystem::path cases = "cases", out = "out", history_file = "reports/correlation_history.tsv";
   unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  bool record_history = true, check = false;
+  double threshold = 0.02;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     const std::string& a = arguments[i];
     if (a == "--cases" && i + 1 < arguments.size()) cases = arguments[++i];
     else if (a == "--out" && i + 1 < arguments.size()) out = arguments[++i];
     else if (a == "-j" && i + 1 < arguments.size()) workers = static_cast<unsigned>(std::max(1, std::stoi(arguments[++i])));
+    else if (a == "--history" && i + 1 < arguments.size()) history_file = arguments[++i];
+    else if (a == "--no-history") record_history = false;
+    else if (a == "--check") check = true;
+    else if (a == "--threshold" && i + 1 < arguments.size()) threshold = std::stod(arguments[++i]);
     else {
       std::cerr << "cvs validate: unknown argument " << a << "\n" << usage;
       return 2;
@@ -209,18 +227,31 @@ int validate_command(const std::vector<std::string>& arguments) {
     return 2;
   }
   const auto files = cvs::find_case_files(cases);
-  std::vector<cvs::CaseRun> runs(files.size());
+  std::vector<cvs::CaseValidation> validations(files.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
   auto worker = [&] {
     for (std::size_t i = next++; i < files.size(); i = next++) {
-      runs[i] = cvs::run_case(files[i], cvs::results_path_for(files[i], cases, out));
+      validations[i] = cvs::validate_case(files[i], cvs::results_path_for(files[i], cases, out));
+      const auto& v = validations[i];
       const std::lock_guard<std::mutex> lock(print);
       const std::size_t n = ++done;
-      std::printf("[%zu/%zu] %-60s %s %.2f s\n", n, files.size(), files[i].string().c_str(),
-                  runs[i].succeeded ? "ok    " : "FAILED", runs[i].wall_seconds);
-      for (const auto& warning : runs[i].warnings) std::printf("        warning: %s\n", warning.c_str());
-      if (!runs[i].succeeded) std::printf("        %s\n", runs[i].error.c_str());
+      std::printf("[%zu/%zu] %-60s %s %.2f s\n", n, files.size(), files[i].string().c_str(), v.succeeded ? "ok    " : "FAILED",
+                  v.wall_seconds);
+      if (!v.succeeded) std::printf("        %s\n", v.error.c_str());
+      for (const auto& curve : v.curves) {
+        if (curve.error.empty())
+          std::printf("        %-34s ISO 18571 %.3f %s\n", curve.channel.c_str(), curve.score.iso18571.overall,
+                      curve.score.iso18571.grade.c_str());
+        else
+          std::printf("        %-34s not compared: %s\n", curve.channel.c_str(), curve.error.c_str());
+      }
+      for (const auto& scalar : v.scalars)
+        if (scalar.error.empty())
+          std::printf("        %-34s %.4g against %.4g measured (%+.1f %%)\n", scalar.name.c_str(), scalar.simulated,
+                      scalar.measured, 100.0 * scalar.relative_error);
+        else
+          std::printf("        %-34s not compared: %s\n", scalar.name.c_str(), scalar.error.c_str());
       std::fflush(stdout);
     }
   };
@@ -228,9 +259,61 @@ int validate_command(const std::vector<std::string>& arguments) {
   for (unsigned w = 0; w < std::min<std::size_t>(workers, files.size()); ++w) pool.emplace_back(worker);
   for (auto& thread : pool) thread.join();
   std::size_t failed = 0;
-  for (const auto& run : runs) failed += run.succeeded ? 0 : 1;
-  std::printf("%zu cases: %zu succeeded, %zu failed\n", runs.size(), runs.size() - failed, failed);
-  return failed == 0 ? 0 : 1;
+  for (const auto& v : validations) failed += v.succeeded ? 0 : 1;
+
+  // History: every comparison of this run, appended to the tracked file.
+  std::vector<cvs::HistoryRow> history;
+  if (record_history) {
+    const std::string now = cvs::utc_timestamp_now();
+    std::vector<cvs::HistoryRow> rows;
+    for (const auto& v : validations) {
+      const auto case_rows = cvs::history_rows(v, now);
+      rows.insert(rows.end(), case_rows.begin(), case_rows.end());
+    }
+    cvs::append_history(history_file, rows);
+  }
+  if (std::filesystem::exists(history_file)) history = cvs::read_history(history_file);
+
+  // The report, with each comparison's trend.
+  std::map<std::string, std::vector<cvs::HistoryPoint>> trends;
+  for (const auto& row : history)
+    trends[cvs::history_key(row.case_name, row.comparison)].push_back({row.code_version, row.created_utc, row.overall});
+  const std::filesystem::path report = out / "report";
+  cvs::write_html_report(validations, report, trends);
+  std::printf("%zu cases: %zu succeeded, %zu failed; report %s\n", validations.size(), validations.size() - failed, failed,
+              (report / "index.html").string().c_str());
+
+  int status = failed == 0 ? 0 : 1;
+  if (check) {
+    for (const auto& drop : cvs::rating_drops(history, threshold)) {
+      std::printf("rating fell: %s %s %.3f (%s) -> %.3f (%s)\n", drop.case_name.c_str(), drop.comparison.c_str(),
+                  drop.previous, drop.previous_version.c_str(), drop.now, drop.version.c_str());
+      status = 3;
+    }
+  }
+  return status;
+}
+
+int history_command(const std::vector<std::string>& arguments) {
+  std::filesystem::path file = "reports/correlation_history.tsv";
+  std::string case_filter, channel_filter;
+  for (std::size_t i = 0; i + 1 < arguments.size(); i += 2) {
+    if (arguments[i] == "--case") case_filter = arguments[i + 1];
+    else if (arguments[i] == "--channel") channel_filter = arguments[i + 1];
+    else if (arguments[i] == "--history") file = arguments[i + 1];
+    else {
+      std::cerr << usage;
+      return 2;
+    }
+  }
+  std::printf("%-22s %-26s %-40s %-32s %8s %s\n", "created", "code version", "case", "comparison", "rating", "grade");
+  for (const auto& row : cvs::read_history(file)) {
+    if (!case_filter.empty() && row.case_name.find(case_filter) == std::string::npos) continue;
+    if (!channel_filter.empty() && row.comparison.find(channel_filter) == std::string::npos) continue;
+    std::printf("%-22s %-26s %-40s %-32s %8.3f %s\n", row.created_utc.c_str(), row.code_version.c_str(), row.case_name.c_str(),
+                row.comparison.c_str(), row.overall, row.grade.c_str());
+  }
+  return 0;
 }
 
 } // namespace
@@ -244,12 +327,19 @@ int main(int argc, char** argv) {
   const std::string command = arguments.front();
   arguments.erase(arguments.begin());
   if (command == "run") return run_command(arguments);
-  if (command == "validate") return validate_command(arguments);
+  if (command == "history") return history_command(arguments);
   try {
     if (command == "show") return show_command(arguments);
+    if (command == "validate") return validate_command(arguments);
     if (command == "score") return score_command(arguments);
     if (command == "filter") return filter_command(arguments);
     if (command == "injury") return injury_command(arguments);
+    if (command == "reference") {
+      const std::filesystem::path out = arguments.size() == 2 && arguments[0] == "--out" ? arguments[1] : "measured/verification";
+      cvs::write_reference_curves(out);
+      std::cout << "wrote " << out.string() << "\n";
+      return 0;
+    }
   } catch (const std::exception& error) {
     std::cerr << "cvs " << command << ": " << error.what() << "\n";
     return 1;

@@ -254,6 +254,7 @@ TEST(ScalarRequests, RunCaseWritesTheCaseScalars) {
   std::ifstream source(fs::path(CVS_SOURCE_DIR) / "cases/verification/compound_pendulum.json");
   nlohmann::json text = nlohmann::json::parse(source);
   text["solver"]["output_interval"] = 0.001;
+  text.erase("comparisons"); // its reference curve is found relative to the case's own folder
   text["scalars"] = nlohmann::json::parse(R"([
     {"name": "t_vertical", "channel": "energy.kinetic", "statistic": "time_of_max"},
     {"name": "pitch_at_vertical", "channel": "pendulum.pitch", "statistic": "value_at", "at": "t_vertical",

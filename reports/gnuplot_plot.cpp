@@ -1,0 +1,368 @@
+#include "reports/gnuplot_plot.hpp"
+
+#include "reports/atomic_file.hpp"
+#include "reports/text_escape.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace cvs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Point = std::pair<double, double>; // time (ms), value
+
+// Shortest round-trip text of `value`, independent of the locale.
+std::string number_text(double value) {
+  if (!std::isfinite(value)) return "NaN";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+// A gnuplot single-quoted string: no escapes are processed inside one except '' for a quote.
+// Line breaks would end the command, so they become spaces.
+std::string gnuplot_string(std::string_view text) {
+  std::string out = "'";
+  for (const char c : sanitize_utf8(text)) {
+    if (c == '\'') out += "''";
+    else if (c == '\n' || c == '\r' || c == '\t') out += ' ';
+    else out += c;
+  }
+  return out + "'";
+}
+
+// Two lines as a gnuplot string expression: 'first'."\n".'second'.
+std::string gnuplot_lines(std::string_view first, std::string_view second) {
+  return gnuplot_string(first) + ".\"\\n\"." + gnuplot_string(second);
+}
+
+// A path for a gnuplot string: absolute, and without control characters (which gnuplot could not
+// take in a string and which would have to be mangled).
+std::string gnuplot_path(const fs::path& path) {
+  const std::string text = fs::absolute(path).string();
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+      throw std::invalid_argument("gnuplot plot: the path " + sanitize_utf8(text) + " holds a control character");
+  return gnuplot_string(text);
+}
+
+// The samples with a finite time and value, in ms, ordered by time.
+std::vector<Point> finite_points(const Signal& signal) {
+  std::vector<Point> points;
+  const std::size_t count = std::min(signal.time.size(), signal.values.size());
+  points.reserve(count);
+  for (std::size_t k = 0; k < count; ++k)
+    if (std::isfinite(signal.time[k]) && std::isfinite(signal.values[k]))
+      points.emplace_back(signal.time[k] * 1e3, signal.values[k]);
+  std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.first < b.first; });
+  return points;
+}
+
+// simulated − measured at each measured time inside the simulated time range.
+std::vector<Point> residual_of(const std::vector<Point>& measured, const std::vector<Point>& simulated) {
+  std::vector<Point> residual;
+  if (simulated.empty()) return residual;
+  std::size_t j = 0;
+  for (const auto& [t, m] : measured) {
+    if (t < simulated.front().first || t > simulated.back().first) continue;
+    while (j + 1 < simulated.size() && simulated[j + 1].first < t) ++j;
+    double s = simulated[j].second;
+    if (j + 1 < simulated.size() && simulated[j].first < t) {
+      const auto& [t0, s0] = simulated[j];
+      const auto& [t1, s1] = simulated[j + 1];
+      s = t1 > t0 ? s0 + (s1 - s0) * (t - t0) / (t1 - t0) : s1;
+    }
+    residual.emplace_back(t, s - m);
+  }
+  return residual;
+}
+
+// At most about `limit` points: beyond it, the minimum and the maximum of each of limit/2 runs of
+// consecutive samples, in time order, so that every peak survives (900 pixels need no more).
+std::vector<Point> decimated(const std::vector<Point>& points, std::size_t limit = 2000) {
+  if (points.size() <= limit) return points;
+  const std::size_t runs = limit / 2;
+  const auto by_value = [](const Point& a, const Point& b) { return a.second < b.second; };
+  std::vector<Point> out;
+  out.reserve(limit);
+  for (std::size_t run = 0; run < runs; ++run) {
+    const auto begin = points.begin() + static_cast<std::ptrdiff_t>(points.size() * run / runs);
+    const auto end = points.begin() + static_cast<std::ptrdiff_t>(points.size() * (run + 1) / runs);
+    if (begin == end) continue;
+    const auto [low, high] = std::minmax_element(begin, end, by_value);
+    const auto first = std::min(low, high), second = std::max(low, high);
+    out.push_back(*first);
+    if (second != first) out.push_back(*second);
+  }
+  return out;
+}
+
+std::string fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("gnuplot plot: cannot write " + file.string());
+}
+
+std::string tail_of(const fs::path& log, std::size_t limit = 600) {
+  std::ifstream in(log, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  if (text.size() > limit) text = "..." + text.substr(text.size() - limit);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return sanitize_utf8(text);
+}
+
+// Runs `gnuplot <script>` without a shell; returns the wait status.
+int run_gnuplot(const fs::path& script, const fs::path& log) {
+  posix_spawn_file_actions_t actions;
+  if (int rc = posix_spawn_file_actions_init(&actions); rc != 0)
+    throw std::runtime_error(std::string("gnuplot plot: posix_spawn_file_actions_init: ") + std::strerror(rc));
+  const std::string log_text = log.string();
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_text.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::string program = "gnuplot";
+  std::string script_text = script.string();
+  char* argv[] = {program.data(), script_text.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0)
+    throw std::runtime_error("gnuplot plot: cannot run gnuplot (" + std::string(std::strerror(rc)) + "); script " +
+                             script.string());
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR)
+      throw std::runtime_error(std::string("gnuplot plot: waitpid: ") + std::strerror(errno) + "; script " +
+                               script.string());
+  }
+  return status;
+}
+
+// The common frame of both plots: terminal, encoding, output to a hidden sibling of svg_file.
+std::string preamble(const fs::path& temporary_svg) {
+  return "set terminal svg enhanced standalone size 900,600 font 'sans,11' background '#ffffff'\n"
+         "set encoding utf8\n"
+         "set datafile missing 'NaN'\n"
+         "set output " + gnuplot_path(temporary_svg) + "\n";
+}
+
+// Writes data and script into a temporary directory, runs gnuplot, renames its SVG over svg_file.
+void render(const fs::path& svg_file, const std::string& data, const std::string& script_body,
+            const std::string& prefix) {
+  const fs::path destination = fs::absolute(svg_file);
+  (void)gnuplot_path(destination); // rejects control characters before anything is written
+  TemporaryDirectory work(fs::temp_directory_path(), prefix);
+  const fs::path data_file = fs::absolute(work.path() / "data.dat");
+  const fs::path script_file = fs::absolute(work.path() / "plot.gp");
+  const fs::path log_file = work.path() / "gnuplot.log";
+  const fs::path temporary_svg = temporary_sibling(destination);
+
+  write_text(data_file, data);
+  std::string script = preamble(temporary_svg);
+  script += "data = " + gnuplot_path(data_file) + "\n";
+  script += script_body;
+  script += "unset output\n";
+  write_text(script_file, script);
+
+  const int status = run_gnuplot(script_file, log_file);
+  std::error_code ec;
+  const bool exited_cleanly = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!exited_cleanly || !fs::exists(temporary_svg, ec) || fs::file_size(temporary_svg, ec) == 0) {
+    fs::remove(temporary_svg, ec);
+    work.keep();
+    std::string how;
+    if (WIFEXITED(status)) how = "exit status " + std::to_string(WEXITSTATUS(status));
+    else if (WIFSIGNALED(status)) how = "signal " + std::to_string(WTERMSIG(status));
+    else how = "wait status " + std::to_string(status);
+    if (exited_cleanly) how += " but wrote no SVG";
+    const std::string output = tail_of(log_file);
+    throw std::runtime_error("gnuplot failed (" + how + "); script " + script_file.string() +
+                             (output.empty() ? std::string() : ": " + output));
+  }
+  fs::rename(temporary_svg, destination, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temporary_svg, ignored);
+    throw std::runtime_error("gnuplot plot: cannot rename the SVG to " + destination.string() + ": " + ec.message());
+  }
+}
+
+void append_block(std::string& data, const std::vector<Point>& points) {
+  for (const auto& [t, v] : points) data += number_text(t) + " " + number_text(v) + "\n";
+  data += "\n\n"; // two blank lines end a data set (gnuplot `index`)
+}
+
+} // namespace
+
+void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_file) {
+  const std::vector<Point> measured = finite_points(comparison.measured);
+  const std::vector<Point> simulated = finite_points(comparison.simulated);
+  if (measured.empty() && simulated.empty())
+    throw std::invalid_argument("plot_overlay_svg: " + sanitize_utf8(comparison.channel) +
+                                ": neither curve has a finite sample");
+  const std::vector<Point> residual = residual_of(measured, simulated);
+
+  double peak = 0.0;
+  for (const auto& point : measured) peak = std::max(peak, std::abs(point.second));
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  for (const auto* points : {&measured, &simulated}) {
+    if (points->empty()) continue;
+    x_min = std::min(x_min, points->front().first);
+    x_max = std::max(x_max, points->back().first);
+  }
+  if (!(x_max > x_min)) x_min -= 0.5, x_max += 0.5;
+
+  std::string data;
+  append_block(data, decimated(measured));  // index 0
+  append_block(data, decimated(simulated)); // index 1
+  append_block(data, decimated(residual));  // index 2
+
+  std::string heading = comparison.channel.empty() ? "(unnamed channel)" : comparison.channel;
+  if (!comparison.unit.empty()) heading += " [" + comparison.unit + "]";
+  if (comparison.cfc > 0) heading += ", CFC " + number_text(comparison.cfc);
+  std::string rating;
+  if (comparison.error.empty()) {
+    const Iso18571Rating& r = comparison.score.iso18571;
+    rating = "ISO/TS 18571 R = " + fixed(r.overall, 3) + " (" + r.grade + "): corridor " + fixed(r.corridor, 3) +
+             ", phase " + fixed(r.phase, 3) + ", magnitude " + fixed(r.magnitude, 3) + ", slope " +
+             fixed(r.slope, 3);
+  } else {
+    std::string error = comparison.error;
+    if (error.size() > 140) error = error.substr(0, 140) + "...";
+    rating = "not rated: " + error;
+  }
+  const std::string unit = comparison.unit.empty() ? std::string() : " (" + comparison.unit + ")";
+  const std::string value_label = (comparison.channel.empty() ? std::string("value") : comparison.channel) + unit;
+
+  std::ostringstream s;
+  s << "set multiplot\n"
+    << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
+    << "set xrange [" << number_text(x_min) << ":" << number_text(x_max) << "]\n"
+    << "set grid lc rgb '#d0d0d0'\n"
+    << "set format y '%g'\n"
+    << "set label 1 " << gnuplot_string(heading) << " at screen 0.5, screen 0.965 center noenhanced\n"
+    << "set label 2 " << gnuplot_string(rating) << " at screen 0.5, screen 0.932 center noenhanced\n"
+    << "set key at screen 0.54, screen 0.91 center top horizontal maxcols 2 noenhanced samplen 3\n"
+    << "set ylabel " << gnuplot_string(value_label) << " noenhanced\n"
+    << "inner = " << number_text(0.05 * peak) << "\nouter = " << number_text(0.5 * peak) << "\n";
+  const bool with_residual = !residual.empty();
+  if (with_residual) {
+    s << "set tmargin at screen 0.82\nset bmargin at screen 0.40\n"
+      << "set format x ''\nunset xlabel\n";
+  } else {
+    s << "set tmargin at screen 0.82\nset bmargin at screen 0.10\n"
+      << "set format x '%g'\nset xlabel 'time (ms)'\n";
+  }
+  std::vector<std::string> clauses;
+  if (!measured.empty()) {
+    clauses.push_back("data index 0 using 1:($2-outer):($2+outer) with filledcurves fc rgb '#e4ecf7' "
+                      "fs solid 1.0 noborder title 'outer corridor \u00b10.5\u00b7max|test|'");
+    clauses.push_back("data index 0 using 1:($2-inner):($2+inner) with filledcurves fc rgb '#a9c4e6' "
+                      "fs solid 1.0 noborder title 'inner corridor \u00b10.05\u00b7max|test|'");
+    clauses.push_back("data index 0 using 1:2 with lines lw 2 lc rgb '#000000' title 'measured'");
+  }
+  if (!simulated.empty())
+    clauses.push_back("data index 1 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated'");
+  s << "plot ";
+  for (std::size_t k = 0; k < clauses.size(); ++k) s << (k ? ", \\\n     " : "") << clauses[k];
+  s << "\n";
+  if (with_residual) {
+    s << "unset label 1\nunset label 2\nunset key\n"
+      << "set tmargin at screen 0.35\nset bmargin at screen 0.09\n"
+      << "set format x '%g'\nset xlabel 'time (ms)'\n"
+      << "set ylabel " << gnuplot_string("simulated \u2212 measured" + unit) << " noenhanced\n"
+      << "plot data index 2 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual', \\\n"
+      << "     0 with lines dt 2 lc rgb '#000000' notitle\n";
+  }
+  s << "unset multiplot\n";
+  render(svg_file, data, s.str(), "cvs-overlay-");
+}
+
+void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string& title, const fs::path& svg_file) {
+  // A data-file string column: double quotes delimit it, so none may appear inside; empty ones
+  // would be skipped.
+  const auto column = [](std::string text) {
+    text = sanitize_utf8(text);
+    for (char& c : text)
+      if (c == '"') c = '\'';
+      else if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    std::string out = "\"";
+    out += text.empty() ? std::string("-") : text;
+    out += '"';
+    return out;
+  };
+  const auto date_of = [](const std::string& created) {
+    const std::size_t t = created.find('T');
+    return t == std::string::npos ? created : created.substr(0, t);
+  };
+
+  std::string data;
+  std::size_t finite = 0;
+  for (std::size_t k = 0; k < history.size(); ++k) {
+    const HistoryPoint& point = history[k];
+    if (std::isfinite(point.overall)) ++finite;
+    data += std::to_string(k) + " " + column(point.code_version) + " " + column(date_of(point.created_utc)) + " " +
+            number_text(point.overall) + "\n";
+  }
+  if (finite == 0)
+    throw std::invalid_argument("plot_trend_svg: " + sanitize_utf8(title) + ": no point has a finite rating");
+
+  const std::size_t n = history.size();
+  const std::size_t label_every = n <= 16 ? 1 : (n + 15) / 16;
+  double y_min = 0.0;
+  for (const auto& point : history)
+    if (std::isfinite(point.overall)) y_min = std::min(y_min, point.overall - 0.05);
+
+  std::ostringstream s;
+  s << "set title " << gnuplot_lines(title, "ISO/TS 18571 overall rating by code version") << " noenhanced\n"
+    << "set lmargin at screen 0.09\nset rmargin at screen 0.97\nset tmargin at screen 0.88\nset bmargin at screen 0.24\n"
+    << "set xrange [-0.5:" << number_text(static_cast<double>(n) - 0.5) << "]\n"
+    << "set yrange [" << number_text(y_min) << ":1.05]\n"
+    << "set ylabel 'overall rating R'\n"
+    << "set xlabel 'code version (date)'\n"
+    << "set xtics rotate by -30 left noenhanced\n"
+    << "set grid ytics lc rgb '#d0d0d0'\n"
+    << "set key inside bottom left opaque box lc rgb '#a0a0a0' noenhanced\n"
+    << "set object 1 rect from graph 0, first 0.94 to graph 1, first 1.05 fc rgb '#dff0d8' fs solid 1.0 noborder behind\n"
+    << "set object 2 rect from graph 0, first 0.80 to graph 1, first 0.94 fc rgb '#eef6d8' fs solid 1.0 noborder behind\n"
+    << "set object 3 rect from graph 0, first 0.58 to graph 1, first 0.80 fc rgb '#fcf3d7' fs solid 1.0 noborder behind\n"
+    << "set object 4 rect from graph 0, graph 0 to graph 1, first 0.58 fc rgb '#f9e0de' fs solid 1.0 noborder behind\n"
+    << "set label 1 'excellent' at graph 0.99, first 0.995 right front\n"
+    << "set label 2 'good' at graph 0.99, first 0.87 right front\n"
+    << "set label 3 'fair' at graph 0.99, first 0.69 right front\n"
+    << "set label 4 'poor' at graph 0.99, first 0.53 right front\n"
+    << "plot data using 1:4:xtic(int($1) % " << label_every
+    << " == 0 ? stringcolumn(2).\"\\n\".stringcolumn(3) : '') with linespoints lw 2 pt 7 ps 0.8 "
+       "lc rgb '#1f5fa8' title 'overall R'\n";
+  render(svg_file, data, s.str(), "cvs-trend-");
+}
+
+} // namespace cvs

@@ -1,0 +1,43 @@
+// SVG plots for the validation report, drawn by gnuplot (run as an external program, no shell):
+// the overlay of a measured and a simulated curve with the ISO/TS 18571 corridors and the
+// residual, and the trend of a channel's rating over code versions.
+//
+// Each call writes its data file and script into a fresh temporary directory, runs
+// `gnuplot <script>` (found on PATH) with stdin from /dev/null and its output captured, and has
+// gnuplot write a hidden temporary sibling of the SVG that is renamed over `svg_file` once gnuplot
+// succeeded, so the SVG appears whole or not at all. The SVG is self-contained (terminal svg
+// enhanced standalone, 900x600, font "sans,11"): no script, no external reference. Every text
+// taken from the data (channel, unit, error, versions) is sanitised to UTF-8 without control
+// characters and set noenhanced, so gnuplot prints it literally and escapes it for XML.
+#pragma once
+
+#include "pipeline/case_validation.hpp"
+#include "reports/history_point.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+// Top panel: the measured curve with its ISO/TS 18571 corridors as filled bands (inner
+// ±0.05·max|measured|, outer ±0.5·max|measured|) and the simulated curve; bottom panel: the
+// residual simulated − measured at the measured sample times within the simulated time range (the
+// simulated curve linearly interpolated). Time in ms. Title: channel, unit, CFC, and the overall
+// rating with its grade and components (or "not rated" and the comparison's error). Samples that
+// are not finite are left out; a panel without data is left out.
+// Throws std::invalid_argument when neither curve has a finite sample or a path holds a control
+// character, std::runtime_error when gnuplot cannot be started or fails: the message gives its
+// exit status, the script path and the tail of its output, and the script and data are kept.
+// The parent directory of `svg_file` must exist.
+void plot_overlay_svg(const CurveComparison& comparison, const std::filesystem::path& svg_file);
+
+// The overall rating of each point in the given order (one x position per point, labelled with its
+// code version and creation date) over the grade bands excellent (> 0.94), good (> 0.80), fair
+// (> 0.58) and poor. `title` names the curve, e.g. "case/channel". Points whose rating is not
+// finite are left out. Throws as plot_overlay_svg, and std::invalid_argument when no point has a
+// finite rating.
+void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string& title,
+                    const std::filesystem::path& svg_file);
+
+} // namespace cvs

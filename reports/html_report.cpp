@@ -1,0 +1,629 @@
+#include "reports/html_report.hpp"
+
+#include "reports/atomic_file.hpp"
+#include "reports/gnuplot_plot.hpp"
+#include "reports/text_escape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <tuple>
+
+namespace cvs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* manifest_name = ".cvs-report-manifest";
+constexpr const char* dash = "\u2014";
+
+constexpr const char* style_sheet = R"(
+body { font-family: sans-serif; font-size: 14px; margin: 1.5em 2em; color: #1a1a1a; background: #ffffff; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; }
+h2 { font-size: 1.25em; margin-top: 1.6em; border-bottom: 1px solid #c8c8c8; }
+h3 { font-size: 1.05em; margin-top: 1.4em; }
+table { border-collapse: collapse; margin: 0.5em 0 1em 0; }
+th, td { border: 1px solid #c8c8c8; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
+th { background: #f0f0f0; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+table.keys th { text-align: left; font-weight: normal; background: #f7f7f7; }
+code, .mono { font-family: monospace; word-break: break-all; }
+.grade { font-weight: bold; }
+.grade-excellent { background: #c9ebc4; color: #14521a; }
+.grade-good { background: #e0f1c0; color: #3b5a0a; }
+.grade-fair { background: #fbe6b0; color: #7a4d00; }
+.grade-poor { background: #f6c3bd; color: #8a1408; }
+.failed { background: #fde3e0; }
+.status-failed { color: #b0170a; font-weight: bold; }
+.status-passed { color: #1f6e25; font-weight: bold; }
+.notice { color: #7a4d00; }
+.count { font-size: 1.1em; font-weight: bold; }
+img.plot { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
+ul.messages li { font-family: monospace; white-space: pre-wrap; }
+)";
+
+// ---------------------------------------------------------------------------------------------
+// Formatting. Every function returns plain text; html_escape is applied where it is emitted.
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+std::string number(double value) { return std::isfinite(value) ? format("%.5g", value) : dash; }
+std::string rating(double value) { return std::isfinite(value) ? format("%.3f", value) : dash; }
+std::string percent(double fraction) {
+  return std::isfinite(fraction) ? format("%+.1f %%", 100.0 * fraction) : dash;
+}
+std::string unsigned_percent(double fraction) {
+  return std::isfinite(fraction) ? format("%.1f %%", 100.0 * fraction) : dash;
+}
+std::string milliseconds(double seconds) { return std::isfinite(seconds) ? format("%.2f ms", 1e3 * seconds) : dash; }
+std::string signed_milliseconds(double seconds) {
+  return std::isfinite(seconds) ? format("%+.2f ms", 1e3 * seconds) : dash;
+}
+std::string wall_time(double seconds) { return std::isfinite(seconds) ? format("%.3f s", seconds) : dash; }
+std::string or_dash(const std::string& text) { return text.empty() ? dash : text; }
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm parts{};
+  gmtime_r(&now, &parts);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M:%S UTC", &parts);
+  return buffer;
+}
+
+std::string grade_class(const std::string& grade) {
+  if (grade == "excellent" || grade == "good" || grade == "fair" || grade == "poor") return "grade grade-" + grade;
+  return "grade";
+}
+
+// ---------------------------------------------------------------------------------------------
+// HTML building blocks.
+
+std::string td(const std::string& text) { return "<td>" + html_escape(text) + "</td>"; }
+std::string td_num(const std::string& text) { return "<td class=\"num\">" + html_escape(text) + "</td>"; }
+std::string td_grade(const std::string& grade) {
+  return "<td class=\"" + grade_class(grade) + "\">" + html_escape(or_dash(grade)) + "</td>";
+}
+std::string link(const std::string& href, const std::string& text) {
+  return "<a href=\"" + html_escape(href) + "\">" + html_escape(text) + "</a>";
+}
+std::string header_row(std::initializer_list<const char*> names) {
+  std::string row = "<tr>";
+  for (const char* name : names) row += std::string("<th>") + name + "</th>";
+  return row + "</tr>\n";
+}
+std::string key_row(const std::string& key, const std::string& value_html) {
+  return "<tr><th>" + html_escape(key) + "</th><td>" + value_html + "</td></tr>\n";
+}
+
+std::string page_start(const std::string& title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
+         "</title>\n<style>" + style_sheet + "</style>\n</head>\n<body>\n";
+}
+const char* page_end() { return "</body>\n</html>\n"; }
+
+// ---------------------------------------------------------------------------------------------
+// File names.
+
+std::string slug_of(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                       c == '_' || c == '.';
+    out += plain ? c : '_';
+  }
+  if (out.size() > 80) out.resize(80);
+  if (out.empty()) out = "unnamed";
+  if (out.front() == '.') out.front() = '_'; // neither hidden nor "." or ".."
+  return out;
+}
+
+// Unique names, compared without case so that case-insensitive file systems do not merge them.
+class UniqueNames {
+public:
+  std::string take(std::string_view text) {
+    const std::string base = slug_of(text);
+    std::string name = base;
+    for (int k = 2; !used_.insert(lower(name)).second; ++k) name = base + "-" + std::to_string(k);
+    return name;
+  }
+
+private:
+  static std::string lower(std::string text) {
+    for (char& c : text)
+      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return text;
+  }
+  std::set<std::string> used_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// What the pages show and where each file goes (paths relative to the report directory).
+
+struct Plot {
+  std::string file;  // e.g. "plots/case/overlay-x.svg"; empty when there is no plot
+  std::string error; // why the plot is missing
+};
+
+struct CurvePlan {
+  const CurveComparison* curve = nullptr;
+  Plot overlay;
+};
+
+struct TrendPlan {
+  std::string channel;
+  const std::vector<HistoryPoint>* points = nullptr;
+  Plot plot;
+};
+
+struct CasePlan {
+  const CaseValidation* validation = nullptr;
+  std::string slug;
+  std::string page; // "cases/<slug>.html"
+  std::vector<CurvePlan> curves;
+  std::vector<TrendPlan> trends;
+};
+
+bool rated(const CurveComparison& curve) { return curve.error.empty() && std::isfinite(curve.score.iso18571.overall); }
+
+bool has_finite_sample(const Signal& signal) {
+  const std::size_t count = std::min(signal.time.size(), signal.values.size());
+  for (std::size_t k = 0; k < count; ++k)
+    if (std::isfinite(signal.time[k]) && std::isfinite(signal.values[k])) return true;
+  return false;
+}
+
+// Runs a plot function; a failure becomes the plot's error instead of ending the report.
+template <typename Draw>
+Plot draw(const fs::path& staging, const std::string& file, Draw&& function) {
+  Plot plot;
+  try {
+    function(staging / file);
+    plot.file = file;
+  } catch (const std::exception& error) {
+    plot.error = error.what();
+  }
+  return plot;
+}
+
+std::vector<CasePlan> plan_and_plot(const std::vector<CaseValidation>& cases,
+                                    const std::map<std::string, std::vector<HistoryPoint>>& history,
+                                    const fs::path& staging) {
+  std::vector<CasePlan> plans;
+  UniqueNames case_names;
+  for (const CaseValidation& validation : cases) {
+    CasePlan plan;
+    plan.validation = &validation;
+    plan.slug = case_names.take(validation.case_name);
+    plan.page = "cases/" + plan.slug + ".html";
+    const std::string plot_directory = "plots/" + plan.slug;
+    UniqueNames channel_names;
+    std::set<std::string> trend_channels;
+    for (const CurveComparison& curve : validation.curves) {
+      CurvePlan curve_plan;
+      curve_plan.curve = &curve;
+      const std::string channel_slug = channel_names.take(curve.channel);
+      if (has_finite_sample(curve.measured) || has_finite_sample(curve.simulated)) {
+        fs::create_directories(staging / plot_directory);
+        curve_plan.overlay = draw(staging, plot_directory + "/overlay-" + channel_slug + ".svg",
+                                  [&](const fs::path& svg) { plot_overlay_svg(curve, svg); });
+      } else {
+        curve_plan.overlay.error = "no samples to plot";
+      }
+      plan.curves.push_back(std::move(curve_plan));
+
+      if (!trend_channels.insert(curve.channel).second) continue; // one trend per channel
+      const auto found = history.find(history_key(validation.case_name, curve.channel));
+      if (found == history.end() || found->second.size() < 2) continue;
+      TrendPlan trend;
+      trend.channel = curve.channel;
+      trend.points = &found->second;
+      fs::create_directories(staging / plot_directory);
+      trend.plot = draw(staging, plot_directory + "/trend-" + channel_slug + ".svg", [&](const fs::path& svg) {
+        plot_trend_svg(found->second, history_key(validation.case_name, curve.channel), svg);
+      });
+      plan.trends.push_back(std::move(trend));
+    }
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ordering: worst first.
+
+// Failed cases, then comparisons that could not be made, then rated ones by rising overall rating.
+int curve_rank(const CurveComparison& curve) { return rated(curve) ? 2 : 1; }
+
+std::vector<const CurvePlan*> curves_worst_first(const CasePlan& plan) {
+  std::vector<const CurvePlan*> order;
+  for (const CurvePlan& curve : plan.curves) order.push_back(&curve);
+  std::stable_sort(order.begin(), order.end(), [](const CurvePlan* a, const CurvePlan* b) {
+    const int rank_a = curve_rank(*a->curve), rank_b = curve_rank(*b->curve);
+    if (rank_a != rank_b) return rank_a < rank_b;
+    if (rank_a == 2 && a->curve->score.iso18571.overall != b->curve->score.iso18571.overall)
+      return a->curve->score.iso18571.overall < b->curve->score.iso18571.overall;
+    return a->curve->channel < b->curve->channel;
+  });
+  return order;
+}
+
+double scalar_badness(const ScalarComparison& scalar) {
+  if (!scalar.error.empty() || !std::isfinite(scalar.relative_error)) return INFINITY;
+  return std::abs(scalar.relative_error);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shared table rows.
+
+// The metric cells of a curve after its channel cell: overall, grade, corridor, phase, magnitude,
+// slope, peak error, time-of-peak error (8 cells).
+std::string metric_cells(const CurveComparison& curve) {
+  if (!curve.error.empty())
+    return "<td colspan=\"8\" class=\"notice\">not compared: " + html_escape(curve.error) + "</td>";
+  const Iso18571Rating& r = curve.score.iso18571;
+  return td_num(rating(r.overall)) + td_grade(r.grade) + td_num(rating(r.corridor)) + td_num(rating(r.phase)) +
+         td_num(rating(r.magnitude)) + td_num(rating(r.slope)) + td_num(percent(curve.score.peak_error)) +
+         td_num(signed_milliseconds(curve.score.time_of_peak_error));
+}
+
+std::string uncertainty_text(const ScalarComparison& scalar) {
+  return std::isfinite(scalar.uncertainty) ? "\u00b1" + number(scalar.uncertainty) : "unknown";
+}
+
+std::string status_html(const CaseValidation& validation) {
+  return validation.succeeded ? "<span class=\"status-passed\">passed</span>"
+                              : "<span class=\"status-failed\">FAILED</span>";
+}
+
+// ---------------------------------------------------------------------------------------------
+// index.html
+
+std::string index_page(const std::vector<CasePlan>& plans) {
+  std::size_t failed = 0, compared = 0, not_compared = 0, plot_failures = 0;
+  std::map<std::string, std::size_t> grades;
+  std::set<std::string> versions;
+  for (const CasePlan& plan : plans) {
+    if (!plan.validation->succeeded) ++failed;
+    if (!plan.validation->code_version.empty()) versions.insert(plan.validation->code_version);
+    for (const CurvePlan& curve : plan.curves) {
+      if (rated(*curve.curve)) ++compared, ++grades[curve.curve->score.iso18571.grade];
+      else ++not_compared;
+      if (curve.overlay.file.empty() && curve.overlay.error != "no samples to plot") ++plot_failures;
+    }
+    for (const TrendPlan& trend : plan.trends)
+      if (trend.plot.file.empty()) ++plot_failures;
+  }
+
+  std::string html = page_start("CVS validation report");
+  html += "<h1>CVS validation report</h1>\n";
+  std::string version_text;
+  for (const std::string& version : versions) version_text += (version_text.empty() ? "" : ", ") + version;
+  html += "<p>Generated " + html_escape(utc_now()) + "; code version " + html_escape(or_dash(version_text)) + ".</p>\n";
+  html += "<p class=\"count\">" + std::to_string(plans.size()) + " cases, " + std::to_string(failed) + " failed</p>\n";
+  html += "<p>" + std::to_string(compared) + " curve comparisons rated";
+  for (const char* grade : {"excellent", "good", "fair", "poor"})
+    html += std::string(", ") + "<span class=\"" + grade_class(grade) + "\">" + std::to_string(grades[grade]) + " " +
+            grade + "</span>";
+  html += "; " + std::to_string(not_compared) + " not compared.</p>\n";
+  if (plot_failures > 0)
+    html += "<p class=\"notice\">" + std::to_string(plot_failures) +
+            " plots could not be drawn; the case pages give the reasons.</p>\n";
+
+  // Summary, worst first.
+  struct Row {
+    int rank;      // 0 failed case, 1 comparison not made, 2 rated, 3 case without curve comparisons
+    double overall;
+    const CasePlan* plan;
+    const CurveComparison* curve;
+  };
+  std::vector<Row> rows;
+  for (const CasePlan& plan : plans) {
+    if (!plan.validation->succeeded) rows.push_back({0, 0.0, &plan, nullptr});
+    for (const CurvePlan& curve : plan.curves)
+      rows.push_back({curve_rank(*curve.curve), curve.curve->score.iso18571.overall, &plan, curve.curve});
+    if (plan.validation->succeeded && plan.curves.empty()) rows.push_back({3, 0.0, &plan, nullptr});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    if (a.rank != b.rank) return a.rank < b.rank;
+    if (a.rank == 2 && a.overall != b.overall) return a.overall < b.overall;
+    const std::string& case_a = a.plan->validation->case_name;
+    const std::string& case_b = b.plan->validation->case_name;
+    if (case_a != case_b) return case_a < case_b;
+    return a.curve && b.curve && a.curve->channel < b.curve->channel;
+  });
+
+  html += "<h2>Cases and compared channels, worst first</h2>\n<table>\n";
+  html += header_row({"Case", "Channel", "ISO 18571 overall", "Grade", "Corridor", "Phase", "Magnitude", "Slope",
+                      "Peak error", "Time-of-peak error"});
+  for (const Row& row : rows) {
+    const std::string case_cell = "<td>" + link(row.plan->page, row.plan->validation->case_name) + "</td>";
+    switch (row.rank) {
+      case 0:
+        html += "<tr class=\"failed\">" + case_cell + "<td colspan=\"9\"><span class=\"status-failed\">FAILED</span>: " +
+                html_escape(or_dash(row.plan->validation->error)) + "</td></tr>\n";
+        break;
+      case 3:
+        html += "<tr>" + case_cell + "<td colspan=\"9\">" + status_html(*row.plan->validation) +
+                "; no curve comparisons</td></tr>\n";
+        break;
+      default:
+        html += "<tr>" + case_cell + td(row.curve->channel) + metric_cells(*row.curve) + "</tr>\n";
+    }
+  }
+  html += "</table>\n";
+
+  // Scalars, worst first.
+  std::vector<std::pair<const CasePlan*, const ScalarComparison*>> scalars;
+  for (const CasePlan& plan : plans)
+    for (const ScalarComparison& scalar : plan.validation->scalars) scalars.emplace_back(&plan, &scalar);
+  std::stable_sort(scalars.begin(), scalars.end(), [](const auto& a, const auto& b) {
+    return scalar_badness(*a.second) > scalar_badness(*b.second);
+  });
+  html += "<h2>Scalar comparisons, worst first</h2>\n";
+  if (scalars.empty()) {
+    html += "<p>No scalar comparisons.</p>\n";
+  } else {
+    html += "<table>\n" + header_row({"Case", "Scalar", "Measured", "Uncertainty", "Simulated", "Unit", "Relative error"});
+    for (const auto& [plan, scalar] : scalars) {
+      html += "<tr><td>" + link(plan->page, plan->validation->case_name) + "</td>" + td(scalar->name);
+      if (!scalar->error.empty())
+        html += "<td colspan=\"5\" class=\"notice\">not compared: " + html_escape(scalar->error) + "</td>";
+      else
+        html += td_num(number(scalar->measured)) + td_num(uncertainty_text(*scalar)) + td_num(number(scalar->simulated)) +
+                td(scalar->unit) + td_num(percent(scalar->relative_error));
+      html += "</tr>\n";
+    }
+    html += "</table>\n";
+  }
+
+  // Every case.
+  html += "<h2>Cases</h2>\n<table>\n" +
+          header_row({"Case", "Status", "Curves", "Scalars", "Injury channels", "Code version", "Wall time"});
+  for (const CasePlan& plan : plans) {
+    const CaseValidation& v = *plan.validation;
+    html += std::string(v.succeeded ? "<tr>" : "<tr class=\"failed\">") + "<td>" + link(plan.page, v.case_name) +
+            "</td><td>" + status_html(v) + "</td>" + td_num(std::to_string(v.curves.size())) +
+            td_num(std::to_string(v.scalars.size())) + td_num(std::to_string(v.injuries.size())) +
+            td(or_dash(v.code_version)) + td_num(wall_time(v.wall_seconds)) + "</tr>\n";
+  }
+  html += "</table>\n";
+  html += page_end();
+  return html;
+}
+
+// ---------------------------------------------------------------------------------------------
+// cases/<case>.html
+
+std::string plot_html(const Plot& plot, const std::string& alt) {
+  if (!plot.file.empty())
+    return "<p><img class=\"plot\" src=\"../" + html_escape(plot.file) + "\" alt=\"" + html_escape(alt) +
+           "\" width=\"900\" height=\"600\"></p>\n";
+  return "<p class=\"notice\">No plot: " + html_escape(plot.error) + "</p>\n";
+}
+
+std::string curve_details(const CurvePlan& plan) {
+  const CurveComparison& curve = *plan.curve;
+  const CurveScore& score = curve.score;
+  const Iso18571Rating& r = score.iso18571;
+  std::string html = "<h3>" + html_escape(or_dash(curve.channel)) + "</h3>\n";
+  html += "<p>Measured: <span class=\"mono\">" + html_escape(or_dash(curve.measured_source)) + "</span>; unit " +
+          html_escape(or_dash(curve.unit)) + "; " + (curve.cfc > 0 ? "CFC " + html_escape(number(curve.cfc)) : "unfiltered") +
+          "; weight " + html_escape(number(curve.weight)) + ".</p>\n";
+  if (!curve.error.empty())
+    html += "<p class=\"notice\">Not compared: " + html_escape(curve.error) + "</p>\n";
+  html += plot_html(plan.overlay, "measured and simulated " + curve.channel);
+  if (!curve.error.empty()) return html;
+
+  const double interval = score.samples > 1 ? (score.end - score.start) / static_cast<double>(score.samples - 1) : 0.0;
+  html += "<table class=\"keys\">\n";
+  html += key_row("ISO/TS 18571 overall R", html_escape(rating(r.overall)) + " <span class=\"" + grade_class(r.grade) +
+                                                "\">" + html_escape(or_dash(r.grade)) + "</span>");
+  html += key_row("Corridor Z", html_escape(rating(r.corridor)));
+  html += key_row("Phase EP", html_escape(rating(r.phase)));
+  html += key_row("Magnitude EM", html_escape(rating(r.magnitude)));
+  html += key_row("Slope ES", html_escape(rating(r.slope)));
+  html += key_row("Phase shift", html_escape(std::to_string(r.phase_shift_samples) + " samples (" +
+                                             signed_milliseconds(r.phase_shift_samples * interval) + ")"));
+  html += key_row("Peak error", html_escape(percent(score.peak_error)));
+  html += key_row("Time-of-peak error", html_escape(signed_milliseconds(score.time_of_peak_error)));
+  html += key_row("Sprague & Geers M / P / C",
+                  html_escape(number(score.sprague_geers.magnitude) + " / " + number(score.sprague_geers.phase) + " / " +
+                              number(score.sprague_geers.comprehensive)));
+  html += key_row("Normalised RMS error", html_escape(unsigned_percent(score.normalized_rms_error)));
+  html += key_row("Scored range", html_escape(milliseconds(score.start) + " to " + milliseconds(score.end) + ", " +
+                                              std::to_string(score.samples) + " samples"));
+  html += "</table>\n";
+  return html;
+}
+
+std::string case_page(const CasePlan& plan) {
+  const CaseValidation& v = *plan.validation;
+  std::string html = page_start(v.case_name + " \u2014 CVS validation");
+  html += "<p><a href=\"../index.html\">\u2190 all cases</a></p>\n";
+  html += "<h1>" + html_escape(or_dash(v.case_name)) + "</h1>\n";
+  if (v.succeeded)
+    html += "<p>Status: <span class=\"status-passed\">passed</span></p>\n";
+  else
+    html += "<p class=\"failed\">Status: <span class=\"status-failed\">FAILED</span>: " + html_escape(or_dash(v.error)) +
+            "</p>\n";
+
+  if (!v.warnings.empty()) {
+    html += "<h2>Warnings and messages</h2>\n<ul class=\"messages\">\n";
+    for (const std::string& warning : v.warnings) html += "<li>" + html_escape(warning) + "</li>\n";
+    html += "</ul>\n";
+  }
+
+  if (!plan.curves.empty()) {
+    const auto order = curves_worst_first(plan);
+    html += "<h2>Curve comparisons, worst first</h2>\n<table>\n";
+    html += header_row({"Channel", "ISO 18571 overall", "Grade", "Corridor", "Phase", "Magnitude", "Slope", "Peak error",
+                        "Time-of-peak error"});
+    for (const CurvePlan* curve : order) html += "<tr>" + td(curve->curve->channel) + metric_cells(*curve->curve) + "</tr>\n";
+    html += "</table>\n";
+    for (const CurvePlan* curve : order) html += curve_details(*curve);
+  }
+
+  if (!v.scalars.empty()) {
+    html += "<h2>Scalar comparisons</h2>\n<table>\n";
+    html += header_row({"Scalar", "Measured source", "Measured", "Uncertainty", "Simulated", "Unit", "Relative error"});
+    for (const ScalarComparison& scalar : v.scalars) {
+      html += "<tr>" + td(scalar.name) + "<td class=\"mono\">" + html_escape(or_dash(scalar.measured_source)) + "</td>";
+      if (!scalar.error.empty())
+        html += "<td colspan=\"5\" class=\"notice\">not compared: " + html_escape(scalar.error) + "</td>";
+      else
+        html += td_num(number(scalar.measured)) + td_num(uncertainty_text(scalar)) + td_num(number(scalar.simulated)) +
+                td(scalar.unit) + td_num(percent(scalar.relative_error));
+      html += "</tr>\n";
+    }
+    html += "</table>\n";
+  }
+
+  if (!v.injuries.empty()) {
+    html += "<h2>Injury criteria</h2>\n<table>\n";
+    html += header_row({"Channel (g)", "HIC15", "HIC15 t1", "HIC15 t2", "HIC36", "HIC36 t1", "HIC36 t2",
+                        "Severity index", "3 ms clip (cumulative)", "3 ms clip (single peak)"});
+    for (const InjuryEvaluation& injury : v.injuries) {
+      const InjurySummary& s = injury.summary;
+      html += "<tr>" + td(injury.channel) + td_num(number(s.hic15.value)) + td_num(milliseconds(s.hic15.t1)) +
+              td_num(milliseconds(s.hic15.t2)) + td_num(number(s.hic36.value)) + td_num(milliseconds(s.hic36.t1)) +
+              td_num(milliseconds(s.hic36.t2)) + td_num(number(s.severity_index)) +
+              td_num(number(s.three_ms_clip) + " g") + td_num(number(s.three_ms_clip_single) + " g") + "</tr>\n";
+    }
+    html += "</table>\n";
+  }
+
+  if (!plan.trends.empty()) {
+    html += "<h2>Rating history</h2>\n";
+    for (const TrendPlan& trend : plan.trends) {
+      html += "<h3>" + html_escape(or_dash(trend.channel)) + "</h3>\n";
+      html += plot_html(trend.plot, "ISO/TS 18571 rating history of " + trend.channel);
+      html += "<table>\n" + header_row({"Code version", "Created (UTC)", "ISO 18571 overall", "Grade"});
+      for (const HistoryPoint& point : *trend.points)
+        html += "<tr>" + td(or_dash(point.code_version)) + td(or_dash(point.created_utc)) +
+                td_num(rating(point.overall)) +
+                (std::isfinite(point.overall) ? td_grade(iso18571_grade(point.overall)) : td(dash)) + "</tr>\n";
+      html += "</table>\n";
+    }
+  }
+
+  const SolverStatistics& solver = v.solver;
+  std::string effects;
+  for (const std::string& effect : v.effects) effects += (effects.empty() ? "" : ", ") + effect;
+  const auto mono = [](const std::string& text) { return "<span class=\"mono\">" + html_escape(or_dash(text)) + "</span>"; };
+  html += "<h2>Provenance</h2>\n<table class=\"keys\">\n";
+  html += key_row("Case file", mono(v.case_file.string()));
+  html += key_row("Case SHA-256", mono(v.case_sha256));
+  html += key_row("Code version", mono(v.code_version));
+  html += key_row("Results file", mono(v.results_file.string()));
+  html += key_row("Effects", html_escape(effects.empty() ? "none" : effects));
+  html += key_row("Solver method", html_escape(or_dash(solver.method)));
+  html += key_row("Tolerances (relative / absolute)",
+                  html_escape(number(solver.relative_tolerance) + " / " + number(solver.absolute_tolerance)));
+  html += key_row("Steps", html_escape(std::to_string(solver.steps)));
+  html += key_row("Right-hand side evaluations", html_escape(std::to_string(solver.rhs_evaluations)));
+  html += key_row("Events", html_escape(std::to_string(solver.events)));
+  html += key_row("Reinitialisations", html_escape(std::to_string(solver.reinitializations)));
+  html += key_row("Solver wall time", html_escape(wall_time(solver.wall_seconds)));
+  html += key_row("Case wall time", html_escape(wall_time(v.wall_seconds)));
+  html += "</table>\n";
+  html += page_end();
+  return html;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Publishing.
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("write_html_report: cannot write " + file.string());
+}
+
+std::vector<std::string> read_manifest(const fs::path& file) {
+  std::vector<std::string> entries;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line.front() != '#') entries.push_back(line);
+  return entries;
+}
+
+// A manifest entry this generator may remove: relative, under cases/ or plots/, no "." or "..".
+bool removable(const std::string& entry) {
+  const fs::path path(entry);
+  if (path.empty() || path.is_absolute()) return false;
+  bool first = true;
+  for (const fs::path& part : path) {
+    const std::string text = part.string();
+    if (text.empty() || text == "." || text == "..") return false;
+    if (first && text != "cases" && text != "plots") return false;
+    first = false;
+  }
+  return !first;
+}
+
+} // namespace
+
+void write_html_report(const std::vector<CaseValidation>& cases, const fs::path& report_directory,
+                       const std::map<std::string, std::vector<HistoryPoint>>& history) {
+  fs::create_directories(report_directory);
+  TemporaryDirectory staging(report_directory, ".cvs-report-staging-");
+  fs::create_directories(staging.path() / "cases");
+
+  const std::vector<CasePlan> plans = plan_and_plot(cases, history, staging.path());
+
+  // Files in publishing order: plots, then the pages that show them, then the index.
+  std::vector<std::string> files;
+  for (const CasePlan& plan : plans) {
+    for (const CurvePlan& curve : plan.curves)
+      if (!curve.overlay.file.empty()) files.push_back(curve.overlay.file);
+    for (const TrendPlan& trend : plan.trends)
+      if (!trend.plot.file.empty()) files.push_back(trend.plot.file);
+  }
+  for (const CasePlan& plan : plans) {
+    write_text(staging.path() / plan.page, case_page(plan));
+    files.push_back(plan.page);
+  }
+  write_text(staging.path() / "index.html", index_page(plans));
+  files.push_back("index.html");
+
+  const std::vector<std::string> previous = read_manifest(report_directory / manifest_name);
+  for (const std::string& file : files) {
+    const fs::path destination = report_directory / file;
+    fs::create_directories(destination.parent_path());
+    fs::rename(staging.path() / file, destination);
+  }
+  std::string manifest = "# files of the last CVS validation report (write_html_report); do not edit\n";
+  for (const std::string& file : files) manifest += file + "\n";
+  write_file_atomically(report_directory / manifest_name, manifest);
+
+  // Stale files of the previous report, then plot directories left empty.
+  const std::set<std::string> current(files.begin(), files.end());
+  for (const std::string& entry : previous) {
+    if (current.count(entry) || !removable(entry)) continue;
+    std::error_code ec;
+    if (fs::is_regular_file(fs::symlink_status(report_directory / entry, ec))) fs::remove(report_directory / entry, ec);
+  }
+  std::error_code ec;
+  if (fs::is_directory(report_directory / "plots", ec)) {
+    std::vector<fs::path> directories;
+    for (const auto& entry : fs::directory_iterator(report_directory / "plots", ec))
+      if (entry.is_directory(ec) && !entry.is_symlink(ec)) directories.push_back(entry.path());
+    for (const fs::path& directory : directories)
+      if (fs::is_empty(directory, ec)) fs::remove(directory, ec);
+  }
+}
+
+} // namespace cvs

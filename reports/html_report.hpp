@@ -1,0 +1,43 @@
+// The validation report: static HTML pages over the CaseValidation of every case, with gnuplot
+// SVG overlays of the compared curves and trend plots of their rating history.
+//
+// Layout under report_directory:
+//   index.html               summary of every case and compared channel, worst first; scalars; cases
+//   cases/<case>.html        one page per case: status, curves with overlays and metrics, scalars,
+//                            injury criteria, rating history, warnings, provenance
+//   plots/<case>/overlay-<channel>.svg   measured vs simulated with corridors, and the residual
+//   plots/<case>/trend-<channel>.svg     the rating over code versions (history of >= 2 points)
+//   .cvs-report-manifest     the files of the last report, so that the next one removes its stale ones
+// <case> and <channel> are the names reduced to [A-Za-z0-9._-] (others become '_'), made unique.
+//
+// Plain HTML 5 with a small inline style sheet: no script, no network resource, UTF-8, every text
+// from the data HTML-escaped (invalid UTF-8 and control characters replaced by U+FFFD). Every link
+// and image source is relative and resolves to a file of the report.
+//
+// Atomicity: everything is built in a hidden staging directory inside report_directory, then each
+// file is renamed into place (plots, then case pages, then index.html), so no page is ever seen
+// half written and a page only appears after the plots it shows. Files of the previous report that
+// this one no longer has (listed in the manifest, under cases/ or plots/) are removed afterwards;
+// nothing else in report_directory is touched.
+#pragma once
+
+#include "pipeline/case_validation.hpp"
+#include "reports/history_point.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+// Writes the report of `cases` into `report_directory` (created if missing). `history` maps
+// history_key(case, channel) to that channel's earlier ratings in chronological order; a channel
+// with at least two points gets a trend plot. A plot that gnuplot cannot draw is replaced on its
+// page by the error, and index.html counts such plots. Throws std::runtime_error or
+// std::filesystem::filesystem_error when the report cannot be written; the previous report then
+// stays as it was, except for the files already renamed into place.
+void write_html_report(const std::vector<CaseValidation>& cases, const std::filesystem::path& report_directory,
+                       const std::map<std::string, std::vector<HistoryPoint>>& history = {});
+
+} // namespace cvs

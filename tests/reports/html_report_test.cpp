@@ -1,0 +1,296 @@
+#include "reports/html_report.hpp"
+
+#include "pipeline/curve_score.hpp"
+#include "pipeline/injury_summary.hpp"
+#include "tests/reports/report_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <regex>
+#include <set>
+
+namespace cvs {
+namespace {
+
+using report_test::read_all;
+using report_test::ScratchDirectory;
+namespace fs = std::filesystem;
+
+const std::string failed_error = "line 3: expected '<' & '>' around \"name\"";
+
+// A half-sine pulse of `amplitude` over 100 ms from `start`, sampled at 10 kHz over 0..120 ms.
+Signal half_sine(double start, double amplitude) {
+  Signal signal;
+  for (int k = 0; k <= 1200; ++k) {
+    const double t = k * 1e-4;
+    const double phase = (t - start) / 0.1;
+    signal.time.push_back(t);
+    signal.values.push_back(phase > 0.0 && phase < 1.0 ? amplitude * std::sin(std::numbers::pi * phase) : 0.0);
+  }
+  return signal;
+}
+
+CurveComparison curve(const std::string& channel, const std::string& unit, double shift, double scale) {
+  CurveComparison c;
+  c.channel = channel;
+  c.measured_source = "measured/run4.csv:" + channel;
+  c.unit = unit;
+  c.cfc = 180;
+  c.measured = half_sine(0.01, 1000.0);
+  c.simulated = shift_in_time(half_sine(0.01, 1000.0 * scale), shift); // a shifted copy
+  c.score = score_curves(c.measured, c.simulated);
+  return c;
+}
+
+CaseValidation pendulum_case() {
+  CaseValidation v;
+  v.case_name = "pendulum/run 4";
+  v.case_file = "cases/pendulum/run4.json";
+  v.results_file = "out/pendulum/run4.h5";
+  v.case_sha256 = "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
+  v.code_version = "v0.4-7-gdeadbee";
+  v.succeeded = true;
+  v.warnings = {"joint P: stop angle reached <1 ms after the start"};
+  v.solver.method = "bdf";
+  v.solver.relative_tolerance = 1e-6;
+  v.solver.absolute_tolerance = 1e-8;
+  v.solver.steps = 1234;
+  v.solver.rhs_evaluations = 4321;
+  v.solver.events = 3;
+  v.solver.wall_seconds = 0.25;
+  v.wall_seconds = 0.4;
+  v.curves.push_back(curve("honeycomb.force", "N", 0.001, 1.02));         // close: good or better
+  v.curves.push_back(curve("head.acceleration.x", "m/s^2", 0.012, 1.4)); // far: worse
+  ScalarComparison scalar;
+  scalar.name = "head.peak_acceleration";
+  scalar.measured_source = "measured/report/table_4_1.json:run 4";
+  scalar.unit = "g";
+  scalar.measured = 42.0;
+  scalar.uncertainty = 2.0;
+  scalar.simulated = 45.0;
+  scalar.relative_error = (45.0 - 42.0) / 42.0;
+  v.scalars.push_back(scalar);
+  InjuryEvaluation injury;
+  injury.channel = "head.acceleration.resultant";
+  Signal pulse = half_sine(0.01, 80.0);
+  injury.summary = injury_summary(pulse);
+  v.injuries.push_back(injury);
+  return v;
+}
+
+CaseValidation failed_case() {
+  CaseValidation v;
+  v.case_name = "broken <case> & co";
+  v.case_file = "cases/broken.json";
+  v.code_version = "v0.4-7-gdeadbee";
+  v.succeeded = false;
+  v.error = failed_error;
+  return v;
+}
+
+CaseValidation verification_case() {
+  CaseValidation v;
+  v.case_name = "verification_free_fall";
+  v.case_file = "cases/verification/free_fall.json";
+  v.results_file = "out/verification/free_fall.h5";
+  v.case_sha256 = "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef";
+  v.code_version = "v0.4-7-gdeadbee";
+  v.succeeded = true;
+  v.solver.method = "adams";
+  v.solver.steps = 77;
+  return v;
+}
+
+std::map<std::string, std::vector<HistoryPoint>> pendulum_history() {
+  return {{history_key("pendulum/run 4", "honeycomb.force"),
+           {{"v0.2", "2024-05-01T10:00:00Z", 0.71}, {"v0.3", "2024-05-02T10:00:00Z", 0.83},
+            {"v0.4-7-gdeadbee", "2024-05-03T10:00:00Z", 0.9}}},
+          {history_key("pendulum/run 4", "head.acceleration.x"), {{"v0.4-7-gdeadbee", "2024-05-03T10:00:00Z", 0.5}}}};
+}
+
+std::vector<fs::path> files_with_extension(const fs::path& directory, const std::string& extension) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(directory))
+    if (entry.is_regular_file() && entry.path().extension() == extension) files.push_back(entry.path());
+  return files;
+}
+
+std::vector<std::string> attribute_values(const std::string& html, const std::string& attribute) {
+  std::vector<std::string> values;
+  const std::regex pattern("\\b" + attribute + "\\s*=\\s*\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), pattern); it != std::sregex_iterator(); ++it)
+    values.push_back((*it)[1].str());
+  return values;
+}
+
+// Every "http://" or "https://" in `text` is the value of an xmlns attribute.
+void expect_no_network_references(const std::string& text, const fs::path& file) {
+  const std::regex xmlns_before("xmlns(:[A-Za-z_][A-Za-z0-9_.-]*)?\\s*=\\s*[\"']$");
+  for (const char* scheme : {"http://", "https://"}) {
+    for (std::size_t at = text.find(scheme); at != std::string::npos; at = text.find(scheme, at + 1)) {
+      const std::size_t from = at >= 40 ? at - 40 : 0;
+      EXPECT_TRUE(std::regex_search(text.substr(from, at - from), xmlns_before))
+          << file << ": a network reference at " << at << ": " << text.substr(from, 80);
+    }
+  }
+}
+
+class HtmlReport : public ::testing::Test {
+protected:
+  void SetUp() override {
+    cases_ = {pendulum_case(), failed_case(), verification_case()};
+    report_ = scratch_.path() / "report";
+    write_html_report(cases_, report_, pendulum_history());
+    index_ = read_all(report_ / "index.html");
+  }
+
+  ScratchDirectory scratch_;
+  std::vector<CaseValidation> cases_;
+  fs::path report_;
+  std::string index_;
+};
+
+TEST_F(HtmlReport, IndexListsEveryCaseWorstFirst) {
+  ASSERT_TRUE(fs::exists(report_ / "index.html"));
+  EXPECT_NE(index_.find("<meta charset=\"utf-8\">"), std::string::npos);
+  EXPECT_NE(index_.find("3 cases, 1 failed"), std::string::npos);
+  EXPECT_NE(index_.find("pendulum/run 4"), std::string::npos);
+  EXPECT_NE(index_.find("verification_free_fall"), std::string::npos);
+
+  const double close = cases_[0].curves[0].score.iso18571.overall;
+  const double far = cases_[0].curves[1].score.iso18571.overall;
+  ASSERT_LT(far, close) << "the test's premise: the further shifted copy rates worse";
+  const std::size_t failed_row = index_.find("FAILED");
+  const std::size_t far_row = index_.find("<td>head.acceleration.x</td>");
+  const std::size_t close_row = index_.find("<td>honeycomb.force</td>");
+  const std::size_t verification_row = index_.find("no curve comparisons");
+  ASSERT_NE(failed_row, std::string::npos);
+  ASSERT_NE(far_row, std::string::npos);
+  ASSERT_NE(close_row, std::string::npos);
+  ASSERT_NE(verification_row, std::string::npos);
+  EXPECT_LT(failed_row, far_row);
+  EXPECT_LT(far_row, close_row);
+  EXPECT_LT(close_row, verification_row);
+
+  // Both grades are shown with their colour class.
+  EXPECT_NE(index_.find("grade-" + cases_[0].curves[0].score.iso18571.grade + "\">" +
+                        cases_[0].curves[0].score.iso18571.grade + "</td>"),
+            std::string::npos);
+  EXPECT_NE(index_.find("head.peak_acceleration"), std::string::npos) << "the scalar comparisons table";
+  EXPECT_NE(index_.find("+7.1 %"), std::string::npos) << "its relative error";
+}
+
+TEST_F(HtmlReport, FailedCaseIsMarkedAndItsErrorEscaped) {
+  EXPECT_NE(index_.find("<span class=\"status-failed\">FAILED</span>: line 3: expected &#39;&lt;&#39; &amp; "
+                        "&#39;&gt;&#39; around &quot;name&quot;"),
+            std::string::npos);
+  EXPECT_NE(index_.find("broken &lt;case&gt; &amp; co"), std::string::npos);
+  EXPECT_EQ(index_.find(failed_error), std::string::npos) << "the raw error must not appear";
+  EXPECT_EQ(index_.find("broken <case>"), std::string::npos);
+  for (const fs::path& page : files_with_extension(report_, ".html")) {
+    const std::string html = read_all(page);
+    EXPECT_EQ(html.find("<case>"), std::string::npos) << page;
+    EXPECT_EQ(html.find(failed_error), std::string::npos) << page;
+  }
+}
+
+TEST_F(HtmlReport, EveryCaseHasItsPage) {
+  std::set<std::string> pages;
+  for (const std::string& href : attribute_values(index_, "href"))
+    if (href.rfind("cases/", 0) == 0) pages.insert(href);
+  EXPECT_EQ(pages.size(), 3u);
+  for (const std::string& page : pages) EXPECT_TRUE(fs::is_regular_file(report_ / page)) << page;
+  EXPECT_EQ(files_with_extension(report_ / "cases", ".html").size(), 3u);
+
+  const std::string pendulum = read_all(report_ / "cases" / "pendulum_run_4.html");
+  for (const char* expected : {"Curve comparisons", "Scalar comparisons", "Injury criteria", "HIC15", "HIC36",
+                               "Severity index", "3 ms clip", "Rating history", "Provenance", "9f86d081884c7d659a2f",
+                               "v0.4-7-gdeadbee", "out/pendulum/run4.h5", "cases/pendulum/run4.json", "bdf", "4321",
+                               "stop angle reached &lt;1 ms", "Sprague", "\u00b12", "measured/report/table_4_1.json"})
+    EXPECT_NE(pendulum.find(expected), std::string::npos) << expected;
+  EXPECT_NE(pendulum.find("trend-honeycomb.force.svg"), std::string::npos) << "history of 3 points";
+  EXPECT_EQ(pendulum.find("trend-head.acceleration.x.svg"), std::string::npos) << "history of 1 point";
+
+  // A case without comparisons shows its status and provenance only.
+  const std::string verification = read_all(report_ / "cases" / "verification_free_fall.html");
+  EXPECT_NE(verification.find("status-passed"), std::string::npos);
+  EXPECT_NE(verification.find("Provenance"), std::string::npos);
+  EXPECT_NE(verification.find("adams"), std::string::npos);
+  for (const char* absent : {"Curve comparisons", "Scalar comparisons", "Injury criteria", "Rating history", "<img"})
+    EXPECT_EQ(verification.find(absent), std::string::npos) << absent;
+
+  const std::string failed = read_all(report_ / "cases" / "broken__case____co.html");
+  EXPECT_NE(failed.find("FAILED"), std::string::npos);
+  EXPECT_NE(failed.find("expected &#39;&lt;&#39; &amp;"), std::string::npos);
+}
+
+TEST_F(HtmlReport, EveryLinkAndImageResolves) {
+  std::size_t images = 0;
+  for (const fs::path& page : files_with_extension(report_, ".html")) {
+    const std::string html = read_all(page);
+    EXPECT_EQ(html.find("<script"), std::string::npos) << page;
+    std::vector<std::string> targets = attribute_values(html, "href");
+    const std::vector<std::string> sources = attribute_values(html, "src");
+    images += sources.size();
+    targets.insert(targets.end(), sources.begin(), sources.end());
+    for (const std::string& target : targets) {
+      EXPECT_FALSE(target.empty()) << page;
+      EXPECT_EQ(target.find(':'), std::string::npos) << page << ": not a relative file: " << target;
+      EXPECT_FALSE(fs::path(target).is_absolute()) << page << ": " << target;
+      EXPECT_TRUE(fs::is_regular_file(page.parent_path() / target)) << page << ": " << target << " does not resolve";
+    }
+  }
+  EXPECT_EQ(images, 3u) << "two overlays and one trend";
+}
+
+TEST_F(HtmlReport, EverySvgIsSelfContained) {
+  const std::vector<fs::path> svgs = files_with_extension(report_, ".svg");
+  EXPECT_EQ(svgs.size(), 3u);
+  for (const fs::path& svg : svgs) {
+    const std::string text = read_all(svg);
+    EXPECT_TRUE(text.rfind("<?xml", 0) == 0 || text.rfind("<svg", 0) == 0) << svg;
+    EXPECT_NE(text.find("<svg"), std::string::npos) << svg;
+    EXPECT_EQ(text.find("<script"), std::string::npos) << svg;
+  }
+}
+
+TEST_F(HtmlReport, NoNetworkResources) {
+  for (const auto& entry : fs::recursive_directory_iterator(report_))
+    if (entry.is_regular_file()) expect_no_network_references(read_all(entry.path()), entry.path());
+}
+
+TEST_F(HtmlReport, RewritingReplacesTheReportAndKeepsOtherFiles) {
+  const std::string user_file = "notes.txt";
+  { std::ofstream(report_ / user_file) << "mine"; }
+  write_html_report({verification_case()}, report_);
+
+  EXPECT_TRUE(fs::exists(report_ / user_file)) << "files the report did not write are left alone";
+  EXPECT_TRUE(fs::exists(report_ / "cases" / "verification_free_fall.html"));
+  EXPECT_FALSE(fs::exists(report_ / "cases" / "pendulum_run_4.html")) << "stale page removed";
+  EXPECT_FALSE(fs::exists(report_ / "plots" / "pendulum_run_4")) << "stale plots removed";
+  EXPECT_NE(read_all(report_ / "index.html").find("1 cases, 0 failed"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(report_)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+    EXPECT_EQ(name.find("staging"), std::string::npos) << name;
+  }
+}
+
+TEST(HtmlReportEdges, NoCasesAndDuplicateNames) {
+  ScratchDirectory scratch;
+  write_html_report({}, scratch.path() / "empty");
+  EXPECT_NE(read_all(scratch.path() / "empty" / "index.html").find("0 cases, 0 failed"), std::string::npos);
+
+  // Names that reduce to the same file name get distinct pages.
+  CaseValidation a = verification_case(), b = verification_case();
+  a.case_name = "a/b";
+  b.case_name = "a_b";
+  write_html_report({a, b}, scratch.path() / "dup");
+  EXPECT_TRUE(fs::exists(scratch.path() / "dup" / "cases" / "a_b.html"));
+  EXPECT_TRUE(fs::exists(scratch.path() / "dup" / "cases" / "a_b-2.html"));
+}
+
+} // namespace
+} // namespace cvs
