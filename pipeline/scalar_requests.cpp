@@ -10,7 +10,8 @@
 namespace cvs {
 
 const std::vector<std::string>& scalar_statistic_names() {
-  static const std::vector<std::string> names{"min", "max", "value_at", "time_of_min", "time_of_max"};
+  static const std::vector<std::string> names{"min", "max", "value_at", "time_of_min", "time_of_max", "frequency",
+                                              "peak_ratio"};
   return names;
 }
 
@@ -53,6 +54,8 @@ std::string composed_description(const ScalarRequest& request) {
   const char* what = request.statistic == Statistic::min           ? "minimum of "
                      : request.statistic == Statistic::max         ? "maximum of "
                      : request.statistic == Statistic::time_of_min ? "time of the minimum of "
+                     : request.statistic == Statistic::frequency   ? "frequency of the oscillation of "
+                     : request.statistic == Statistic::peak_ratio  ? "mean ratio of successive peaks of "
                                                                    : "time of the maximum of ";
   return what + request.channel + " from " + time_text(request.from, "the start") + " to " +
          time_text(request.to, "the end");
@@ -82,7 +85,9 @@ class Evaluation {
     scalar.description = request_.description.empty() ? composed_description(request_) : request_.description;
     scalar.value = not_a_number;
     const Channel* channel = results_.find_channel(request_.channel);
-    scalar.unit = is_time ? "s" : channel ? channel->unit : "";
+    scalar.unit = is_time ? "s" : request_.statistic == Statistic::frequency ? "Hz"
+                            : request_.statistic == Statistic::peak_ratio ? "1"
+                            : channel ? channel->unit : "";
     if (!channel) return failed(scalar, "no channel " + quoted(request_.channel) + " in the results");
     const std::vector<double>& time = results_.time;
     if (time.empty()) return failed(scalar, "the results hold no samples");
@@ -113,6 +118,9 @@ class Evaluation {
                                 " s lies outside the sampled time " + number_text(first) + " to " + number_text(last) + " s");
     const double start = std::clamp(*from, first, last), end = std::clamp(*to, first, last);
 
+    if (request_.statistic == Statistic::frequency || request_.statistic == Statistic::peak_ratio)
+      return oscillation(scalar, *channel, start, end);
+
     // The interpolated start, every sample strictly inside, the interpolated end; NaNs skipped.
     const bool want_max = request_.statistic == Statistic::max || request_.statistic == Statistic::time_of_max;
     bool found = false;
@@ -135,6 +143,37 @@ class Evaluation {
   }
 
  private:
+  // Frequency from upward zero crossings (interpolated), peak ratio from successive extremes.
+  Scalar oscillation(Scalar scalar, const Channel& channel, double start, double end) {
+    const std::vector<double>& time = results_.time;
+    const std::vector<double>& values = channel.values;
+    std::vector<double> crossings, extremes;
+    for (std::size_t i = 1; i < time.size(); ++i) {
+      if (time[i - 1] < start || time[i] > end || std::isnan(values[i - 1]) || std::isnan(values[i])) continue;
+      if (values[i - 1] < 0.0 && values[i] >= 0.0)
+        crossings.push_back(time[i - 1] + (0.0 - values[i - 1]) / (values[i] - values[i - 1]) * (time[i] - time[i - 1]));
+      if (i + 1 < time.size() && time[i + 1] <= end && !std::isnan(values[i + 1])) {
+        const double before = values[i - 1], here = values[i], after = values[i + 1];
+        if ((here > before && here >= after) || (here < before && here <= after)) extremes.push_back(std::abs(here));
+      }
+    }
+    if (request_.statistic == ScalarRequest::Statistic::frequency) {
+      if (crossings.size() < 2) return failed(scalar, "fewer than two upward zero crossings in the window");
+      scalar.value = (crossings.size() - 1) / (crossings.back() - crossings.front());
+      return scalar;
+    }
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t k = 1; k < extremes.size(); ++k)
+      if (extremes[k] > 0.0) {
+        sum += extremes[k - 1] / extremes[k];
+        ++count;
+      }
+    if (count == 0) return failed(scalar, "fewer than two peaks in the window");
+    scalar.value = sum / count;
+    return scalar;
+  }
+
   // The time a reference stands for, in s; nullopt (with why_) when it cannot be had.
   std::optional<double> resolve(const ScalarTime& reference, const char* key, double fallback) {
     switch (reference.kind) {

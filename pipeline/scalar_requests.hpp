@@ -24,7 +24,9 @@ struct ScalarTime {
 };
 
 struct ScalarRequest {
-  enum class Statistic { min, max, value_at, time_of_min, time_of_max };
+  // frequency: upward zero crossings per second (a channel oscillating about zero), Hz;
+  // peak_ratio: the mean ratio of successive extremes' magnitudes (the report's Section 3.3 decay).
+  enum class Statistic { min, max, value_at, time_of_min, time_of_max, frequency, peak_ratio };
   std::string name;    // the scalar's name in the Results (unique)
   std::string channel; // the channel it is taken from, e.g. "spine.flexion"
   Statistic statistic = Statistic::max;
@@ -33,7 +35,7 @@ struct ScalarRequest {
   std::string description; // empty: one is composed from the request
 };
 
-// "min", "max", "value_at", "time_of_min", "time_of_max", in the order of the enum.
+// "min", "max", "value_at", "time_of_min", "time_of_max", "frequency", "peak_ratio", in the order of the enum.
 const std::vector<std::string>& scalar_statistic_names();
 ScalarRequest::Statistic scalar_statistic(const std::string& name); // throws std::invalid_argument
 const std::string& scalar_statistic_name(ScalarRequest::Statistic statistic);

@@ -4,6 +4,9 @@
 #include "pipeline/run_case.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -285,3 +288,34 @@ TEST(ScalarRequests, RunCaseWritesTheCaseScalars) {
 
 } // namespace
 } // namespace cvs
+
+namespace {
+
+// A damped sine exp(-a t) sin(2 pi f t) sampled at 10 kHz: its frequency statistic is f, its
+// peak ratio exp(a / (2 f)) (successive extremes are half a period apart).
+TEST(ScalarRequestsOscillation, FrequencyAndPeakRatioOfADampedSine) {
+  cvs::Results results;
+  cvs::Channel channel;
+  channel.name = "x";
+  channel.unit = "deg";
+  const double f = 7.0, a = 3.0;
+  for (int k = 0; k <= 10000; ++k) {
+    const double t = k * 1e-4;
+    results.time.push_back(t);
+    channel.values.push_back(std::exp(-a * t) * std::sin(2 * std::numbers::pi * f * t));
+  }
+  results.channels.push_back(channel);
+  cvs::ScalarRequest frequency;
+  frequency.name = "f";
+  frequency.channel = "x";
+  frequency.statistic = cvs::scalar_statistic("frequency");
+  cvs::ScalarRequest ratio = frequency;
+  ratio.name = "ratio";
+  ratio.statistic = cvs::scalar_statistic("peak_ratio");
+  cvs::compute_scalars({frequency, ratio}, results);
+  EXPECT_EQ(results.scalars.at(0).unit, "Hz");
+  EXPECT_NEAR(results.scalars.at(0).value, f, 1e-3);
+  EXPECT_NEAR(results.scalars.at(1).value, std::exp(a / (2 * f)), 2e-3);
+}
+
+} // namespace
