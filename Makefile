@@ -5,7 +5,7 @@ BUILD_DIR := build
 BUILD_TYPE := Release
 JOBS := 2
 DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
-                   nlohmann-json3-dev gnuplot-nox libgtest-dev libbenchmark-dev
+                   nlohmann-json3-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium
 
 .PHONY: all build configure deps test validate bench clean
 
