@@ -43,11 +43,16 @@ void joint_space_inward(JointWorkspace& work, const Eigen::Matrix<double, N, 1>&
   Eigen::Map<Eigen::Matrix<double, N, 1>> bias_force(work.bias_force.data());
   inertia_times_subspace.noalias() = work.articulated_inertia * subspace;
   const Square joint_inertia = subspace.transpose() * inertia_times_subspace;
-  if constexpr (N <= 3)
-    inverse_joint_inertia = joint_inertia.inverse();
-  else
-    inverse_joint_inertia = joint_inertia.llt().solve(Square::Identity());
   bias_force.noalias() = generalized - subspace.transpose() * work.articulated_bias;
+  if constexpr (N <= 3) {
+    inverse_joint_inertia = joint_inertia.inverse();
+  } else {
+    // A free joint: keep the Cholesky factor and solve with vectors (no explicit inverse)
+    // unless the joint has a parent to pass its articulated inertia to.
+    work.free_joint_factor.compute(joint_inertia);
+    if (!has_parent) return;
+    inverse_joint_inertia = work.free_joint_factor.solve(Square::Identity());
+  }
   if (!has_parent) return;
   const Subspace u_d_inverse = inertia_times_subspace * inverse_joint_inertia;
   transmitted_inertia = work.articulated_inertia;
@@ -64,8 +69,11 @@ void joint_space_outward(const JointWorkspace& work, Vec6& acceleration, double*
   const Eigen::Map<const Subspace> inertia_times_subspace(work.inertia_times_subspace.data());
   const Eigen::Map<const Eigen::Matrix<double, N, N>> inverse_joint_inertia(work.inverse_joint_inertia.data());
   const Eigen::Map<const Eigen::Matrix<double, N, 1>> bias_force(work.bias_force.data());
-  const Eigen::Matrix<double, N, 1> result =
-      inverse_joint_inertia * (bias_force - inertia_times_subspace.transpose() * acceleration);
+  Eigen::Matrix<double, N, 1> result;
+  if constexpr (N <= 3)
+    result.noalias() = inverse_joint_inertia * (bias_force - inertia_times_subspace.transpose() * acceleration);
+  else
+    result = work.free_joint_factor.solve(Eigen::Matrix<double, N, 1>(bias_force - inertia_times_subspace.transpose() * acceleration));
   acceleration.noalias() += subspace * result;
   Eigen::Map<Eigen::Matrix<double, N, 1>> out(joint_acceleration);
   out = result;

@@ -81,7 +81,9 @@ void compute_kinematics(const Model& model, State& state) {
         case JointType::free: break;
       }
       // Parent segment frame to child segment frame through the two joint frames.
-      const Mat3 rotation = joint.frame_in_child.transpose() * work.relative_rotation * joint.frame_in_parent;
+      Mat3 turned, rotation;
+      turned.noalias() = work.relative_rotation.lazyProduct(joint.frame_in_parent);
+      rotation.noalias() = joint.frame_in_child.transpose().lazyProduct(turned);
       work.parent_to_child.rotation = rotation;
       work.parent_to_child.translation = joint.location_in_parent - rotation.transpose() * joint.location_in_child;
     }

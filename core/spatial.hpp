@@ -47,14 +47,26 @@ struct SpatialTransform {
 // I = [A B; B^T C], the rotated blocks A', B', C' and S = [r]x:
 // [A' - B'S + S B'^T - S C' S, B' + S C'; (B' + S C')^T, C'].
 inline Mat6 inertia_to_parent(const SpatialTransform& x, const Mat6& inertia) {
+  // Fixed-size 3x3 products, evaluated lazily (coefficient-wise): no general product kernels.
   const Eigen::Matrix3d& e = x.rotation;
-  const Eigen::Matrix3d a = e.transpose() * inertia.topLeftCorner<3, 3>() * e;
-  const Eigen::Matrix3d b = e.transpose() * inertia.topRightCorner<3, 3>() * e;
-  const Eigen::Matrix3d c = e.transpose() * inertia.bottomRightCorner<3, 3>() * e;
+  auto rotated = [&e](const Eigen::Matrix3d& block) {
+    Eigen::Matrix3d half, full;
+    half.noalias() = block.lazyProduct(e);
+    full.noalias() = e.transpose().lazyProduct(half);
+    return full;
+  };
+  const Eigen::Matrix3d a = rotated(inertia.topLeftCorner<3, 3>());
+  const Eigen::Matrix3d b = rotated(inertia.topRightCorner<3, 3>());
+  const Eigen::Matrix3d c = rotated(inertia.bottomRightCorner<3, 3>());
   const Eigen::Matrix3d s = skew(x.translation);
-  const Eigen::Matrix3d top_right = b + s * c;
+  Eigen::Matrix3d s_c, top_right, b_s, s_b, s_c_s;
+  s_c.noalias() = s.lazyProduct(c);
+  top_right = b + s_c;
+  b_s.noalias() = b.lazyProduct(s);
+  s_b.noalias() = s.lazyProduct(b.transpose());
+  s_c_s.noalias() = s_c.lazyProduct(s);
   Mat6 out;
-  out.topLeftCorner<3, 3>() = a - b * s + s * b.transpose() - s * c * s;
+  out.topLeftCorner<3, 3>() = a - b_s + s_b - s_c_s;
   out.topRightCorner<3, 3>() = top_right;
   out.bottomLeftCorner<3, 3>() = top_right.transpose();
   out.bottomRightCorner<3, 3>() = c;

@@ -8,6 +8,7 @@
 #include "core/plane_geometry.hpp"
 #include "core/spatial.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <array>
@@ -61,6 +62,7 @@ struct JointWorkspace {
   MotionSubspace inertia_times_subspace; // U = I^A S
   SmallMatrix inverse_joint_inertia;     // D^-1 = (S^T U)^-1
   SmallVector bias_force;                // u = tau - S^T p^A
+  Eigen::LLT<Mat6> free_joint_factor;     // Cholesky factor of D for a six-dof (free) joint
   // Force of the parent on the child across the joint, child segment axes, at the child CG.
   Vec6 reaction = Vec6::Zero();
 };
