@@ -62,7 +62,8 @@ const Scalar& scalar(const Results& results, const std::string& name) {
 }
 
 TEST(ScalarRequests, StatisticNames) {
-  EXPECT_EQ(scalar_statistic_names(), (std::vector<std::string>{"min", "max", "value_at", "time_of_min", "time_of_max"}));
+  EXPECT_EQ(scalar_statistic_names(), (std::vector<std::string>{"min", "max", "value_at", "time_of_min", "time_of_max",
+                                                               "frequency", "peak_ratio"}));
   for (const auto& name : scalar_statistic_names()) EXPECT_EQ(scalar_statistic_name(scalar_statistic(name)), name);
   EXPECT_THROW(scalar_statistic("mean"), std::invalid_argument);
 }
