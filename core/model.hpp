@@ -117,16 +117,20 @@ struct Plane {
   Vec3 corner_3 = Vec3::Zero();
 };
 
-// A contact between a segment's ellipsoid and a plane (report cards F.1; ATB PLSEGF), with the
-// CVS function set: force against deflection, optional R (energy absorption) and G (permanent
+// A contact of a segment's ellipsoid with a plane (report cards F.1; ATB PLSEGF) or with another
+// segment's ellipsoid (ATB SEGSEG), with the CVS function set: force against deflection, optional R (energy absorption) and G (permanent
 // set) factors as functions of the maximum deflection, and a friction coefficient as a function
 // of the deflection. A constant force function gives a constant normal force while in contact
 // (the friction panel of the report's runs 24 and 25: 0.01 lb with a coefficient of 10000).
-struct PlaneContact {
+struct Contact {
+  enum class Target { plane, ellipsoid };
   std::string name;
-  int plane = 0;
+  Target target = Target::plane;
+  int plane = 0;           // Target::plane
   int segment = 0;
   int ellipsoid = 0;
+  int other_segment = 0;   // Target::ellipsoid: the ellipsoid it strikes
+  int other_ellipsoid = 0;
   ForceFunction force_deflection;       // N against m
   bool has_energy_absorption = false;   // R factor given (else R = 1: elastic)
   ForceFunction energy_absorption;      // R against m
@@ -226,7 +230,7 @@ struct Model {
   VehicleMotion vehicle;
   SolverSettings solver;
   std::vector<Plane> planes;
-  std::vector<PlaneContact> plane_contacts;
+  std::vector<Contact> contacts;
   std::vector<OutputRequest> outputs;
   // Index of the joint whose child is each segment (every segment has exactly one).
   std::vector<int> joint_of_segment;

@@ -135,7 +135,7 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results) : results_(
       if (request.segment >= 0) channel.source = "segment " + model.segments[request.segment].name;
       if (request.joint >= 0) channel.source = "joint " + model.joints[request.joint].name;
       if (request.kind == OutputRequest::Kind::energy) channel.source = "system";
-      if (request.contact >= 0) channel.source = "contact " + model.plane_contacts[request.contact].name;
+      if (request.contact >= 0) channel.source = "contact " + model.contacts[request.contact].name;
       sources_.push_back({r, static_cast<int>(found - names.begin()), static_cast<int>(results.channels.size())});
       results.channels.push_back(std::move(channel));
     }

@@ -4,7 +4,7 @@
 #include "core/joint_events.hpp"
 #include "core/kinematics.hpp"
 #include "core/outputs.hpp"
-#include "core/plane_contact.hpp"
+#include "core/contact_forces.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -51,7 +51,7 @@ struct Integration {
   State* state = nullptr;
   std::vector<JointEvent> events;
   // After the joint events' roots come one per contact: its contact measure (contact onset).
-  int root_count() const { return static_cast<int>(events.size() + model->plane_contacts.size()); }
+  int root_count() const { return static_cast<int>(events.size() + model->contacts.size()); }
 };
 
 int right_hand_side(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -135,7 +135,7 @@ void report_unloading_fallbacks(const Model& model, const std::vector<UnloadingA
     std::snprintf(text, sizeof text,
                   "contact %s: R = %.4g and G = %.4g are inconsistent at its maximum deflection, %.4g m; the unloading "
                   "fell back to a %s, so it returns R = %.4g of the loading energy, not %.4g",
-                  model.plane_contacts[c].name.c_str(), at.requested_r, at.g, at.deflection,
+                  model.contacts[c].name.c_str(), at.requested_r, at.g, at.deflection,
                   at.unloading == Unloading::zero_slope ? "zero-slope quadratic" : "straight line", at.obtained_r,
                   at.requested_r);
     results.messages.push_back(text);
@@ -193,10 +193,10 @@ Results simulate(const Model& model) {
   long next_output = 1;
 
   long reinitializations = 0, steps = 0, rhs_evaluations = 0;
-  std::vector<double> first_contact_time(model.plane_contacts.size(), -1.0);
-  std::vector<UnloadingAtMaximum> unloading_at_maximum(model.plane_contacts.size());
+  std::vector<double> first_contact_time(model.contacts.size(), -1.0);
+  std::vector<UnloadingAtMaximum> unloading_at_maximum(model.contacts.size());
   // A contact that holds from the start has its first contact at t = 0.
-  for (std::size_t c = 0; c < model.plane_contacts.size(); ++c)
+  for (std::size_t c = 0; c < model.contacts.size(); ++c)
     if (state.contacts[c].in_contact) first_contact_time[c] = 0.0;
 
   // CVODE's counters restart at every re-initialisation; add them up.
@@ -218,7 +218,7 @@ Results simulate(const Model& model) {
       ++next_output;
     }
     // Contacts remember their loading only at accepted steps.
-    if (!model.plane_contacts.empty()) {
+    if (!model.contacts.empty()) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
       accept_contact_step(model, state);
@@ -238,7 +238,7 @@ Results simulate(const Model& model) {
         ++events;
       }
       if (state_changed) events += unlock_overloaded_joints(model, state);
-      for (std::size_t c = 0; c < model.plane_contacts.size(); ++c)
+      for (std::size_t c = 0; c < model.contacts.size(); ++c)
         if (found[pending.size() + c] != 0 && first_contact_time[c] < 0.0) first_contact_time[c] = time;
       if (state_changed) {
         store_state(state, N_VGetArrayPointer(cvode.y));
@@ -253,9 +253,9 @@ Results simulate(const Model& model) {
 
   add_counters();
   report_unloading_fallbacks(model, unloading_at_maximum, results);
-  for (std::size_t c = 0; c < model.plane_contacts.size(); ++c) {
+  for (std::size_t c = 0; c < model.contacts.size(); ++c) {
     Scalar scalar;
-    scalar.name = model.plane_contacts[c].name + ".time_of_first_contact";
+    scalar.name = model.contacts[c].name + ".time_of_first_contact";
     scalar.value = first_contact_time[c];
     scalar.unit = "s";
     scalar.description = first_contact_time[c] < 0.0 ? "no contact during the run (-1)"

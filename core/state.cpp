@@ -60,8 +60,8 @@ State make_state(const Model& model) {
 
   for (const Plane& plane : model.planes)
     state.planes.push_back(plane_from_points(plane.corner_1, plane.corner_2, plane.corner_3));
-  state.contacts.resize(model.plane_contacts.size());
-  state.contact_histories.resize(model.plane_contacts.size());
+  state.contacts.resize(model.contacts.size());
+  state.contact_histories.resize(model.contacts.size());
 
   for (int j = 0; j < joint_count; ++j) {
     const Joint& joint = model.joints[j];

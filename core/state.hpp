@@ -102,7 +102,7 @@ struct State {
   std::vector<SegmentWorkspace> segments;
   Vec3 vehicle_acceleration = Vec3::Zero(); // m/s^2, reference axes, inertial
   std::vector<PlaneGeometry> planes;         // derived from Model::planes
-  std::vector<ContactWorkspace> contacts;    // one per Model::plane_contacts
+  std::vector<ContactWorkspace> contacts;    // one per Model::contacts
   // Loading memory of each contact, changed only at accepted integrator steps.
   std::vector<ForceDeflectionHistory> contact_histories;
   int position_size = 0;

@@ -11,6 +11,7 @@
 #include "pipeline/units.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -765,52 +766,70 @@ Plane read_plane(const Entry& entry) {
   return plane;
 }
 
-const std::vector<std::string> contact_types{"ellipsoid_plane"};
+const std::vector<std::string> contact_types{"ellipsoid_plane", "ellipsoid_ellipsoid"};
 
-PlaneContact read_contact(const Entry& entry, const Model& model, const NamedFunctions& functions) {
-  const JsonObject object = entry.object();
-  const JsonValue type = object.at("type");
-  if (std::find(contact_types.begin(), contact_types.end(), type.text()) == contact_types.end())
-    type.fail("unknown contact type " + in_quotes(type.text()) + "; only ellipsoid-plane contacts exist so far " +
-              "(expected one of: " + joined(contact_types) + ")");
-  object.allow_only({"name", "notes", "type", "plane", "segment", "ellipsoid", "force_deflection",
-                     "energy_absorption", "permanent_set", "friction", "contact_point_factor"});
-  if (auto notes = object.find("notes")) notes->check_notes();
-  PlaneContact contact;
-  contact.name = entry.name;
-
-  const JsonValue plane = object.at("plane");
-  const std::string plane_name = plane.text();
-  contact.plane = -1;
-  for (int p = 0; p < static_cast<int>(model.planes.size()); ++p)
-    if (model.planes[p].name == plane_name) contact.plane = p;
-  if (contact.plane < 0) plane.fail("unknown plane " + in_quotes(plane_name));
-
-  const JsonValue segment_value = object.at("segment");
+// A segment by name, and one of its ellipsoids by name or by its index (from 0) in its list.
+std::pair<int, int> read_segment_ellipsoid(const JsonObject& object, const char* segment_key, const char* ellipsoid_key,
+                                           const Model& model) {
+  const JsonValue segment_value = object.at(segment_key);
   const std::string segment_name = segment_value.text();
-  contact.segment = -1;
+  int segment = -1;
   for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
-    if (model.segments[s].name == segment_name) contact.segment = s;
-  if (contact.segment < 0) segment_value.fail("unknown segment " + in_quotes(segment_name));
-
-  // The ellipsoid by name within the segment, or by its index (from 0) in the segment's list.
-  const JsonValue ellipsoid = object.at("ellipsoid");
-  const auto& ellipsoids = model.segments[contact.segment].ellipsoids;
+    if (model.segments[s].name == segment_name) segment = s;
+  if (segment < 0) segment_value.fail("unknown segment " + in_quotes(segment_name));
+  const JsonValue ellipsoid = object.at(ellipsoid_key);
+  const auto& ellipsoids = model.segments[segment].ellipsoids;
   const std::string owner = "segment " + in_quotes(segment_name);
   if (ellipsoid.raw().is_string()) {
     const std::string name = ellipsoid.text();
     const auto found =
         std::find_if(ellipsoids.begin(), ellipsoids.end(), [&name](const Ellipsoid& e) { return e.name == name; });
     if (found == ellipsoids.end()) ellipsoid.fail(owner + " has no ellipsoid " + in_quotes(name));
-    contact.ellipsoid = static_cast<int>(found - ellipsoids.begin());
-  } else if (ellipsoid.raw().is_number_unsigned()) {
+    return {segment, static_cast<int>(found - ellipsoids.begin())};
+  }
+  if (ellipsoid.raw().is_number_unsigned()) {
     const std::uint64_t index = ellipsoid.raw().get<std::uint64_t>();
     if (index >= ellipsoids.size())
       ellipsoid.fail(owner + " has no ellipsoid " + std::to_string(index) + " (it has " +
                      std::to_string(ellipsoids.size()) + "; indices start at 0)");
-    contact.ellipsoid = static_cast<int>(index);
+    return {segment, static_cast<int>(index)};
+  }
+  ellipsoid.fail("expected an ellipsoid name or an index from 0");
+  return {segment, 0};
+}
+
+Contact read_contact(const Entry& entry, const Model& model, const NamedFunctions& functions) {
+  const JsonObject object = entry.object();
+  const JsonValue type = object.at("type");
+  if (std::find(contact_types.begin(), contact_types.end(), type.text()) == contact_types.end())
+    type.fail("unknown contact type " + in_quotes(type.text()) + " (expected one of: " + joined(contact_types) + ")");
+  const bool pair = type.text() == "ellipsoid_ellipsoid";
+  std::vector<std::string> allowed{"name", "notes", "type", "segment", "ellipsoid", "force_deflection",
+                                   "energy_absorption", "permanent_set", "friction"};
+  if (pair) {
+    allowed.insert(allowed.end(), {"other_segment", "other_ellipsoid"});
   } else {
-    ellipsoid.fail("expected an ellipsoid name or an index from 0");
+    allowed.insert(allowed.end(), {"plane", "contact_point_factor"});
+  }
+  object.allow_only(allowed);
+  if (auto notes = object.find("notes")) notes->check_notes();
+  Contact contact;
+  contact.name = entry.name;
+  contact.target = pair ? Contact::Target::ellipsoid : Contact::Target::plane;
+  if (!pair) {
+    const JsonValue plane = object.at("plane");
+    const std::string plane_name = plane.text();
+    contact.plane = -1;
+    for (int p = 0; p < static_cast<int>(model.planes.size()); ++p)
+      if (model.planes[p].name == plane_name) contact.plane = p;
+    if (contact.plane < 0) plane.fail("unknown plane " + in_quotes(plane_name));
+  }
+  std::tie(contact.segment, contact.ellipsoid) = read_segment_ellipsoid(object, "segment", "ellipsoid", model);
+  if (pair) {
+    std::tie(contact.other_segment, contact.other_ellipsoid) =
+        read_segment_ellipsoid(object, "other_segment", "other_ellipsoid", model);
+    if (contact.other_segment == contact.segment)
+      object.at("other_segment").fail("a segment cannot strike its own ellipsoids");
   }
 
   contact.force_deflection = read_function(object.at("force_deflection"), Dimension::length, Dimension::force, functions);
@@ -986,8 +1005,8 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
   if (has_key("contact")) {
     const JsonValue contact = object.at("contact");
     const std::string contact_name = contact.text();
-    for (int c = 0; c < static_cast<int>(model.plane_contacts.size()); ++c)
-      if (model.plane_contacts[c].name == contact_name) request.contact = c;
+    for (int c = 0; c < static_cast<int>(model.contacts.size()); ++c)
+      if (model.contacts[c].name == contact_name) request.contact = c;
     if (request.contact < 0) contact.fail("unknown contact " + in_quotes(contact_name));
   }
   if (has_key("point")) {
@@ -1085,7 +1104,7 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
 std::vector<ScalarRequest> read_scalars(const JsonValue& value, const Model& model) {
   const std::vector<JsonValue> items = value.elements();
   std::map<std::string, std::string> engine_names; // scalar -> what writes it
-  for (const auto& contact : model.plane_contacts)
+  for (const auto& contact : model.contacts)
     engine_names[contact.name + ".time_of_first_contact"] = "the first-contact time of contact " + in_quotes(contact.name);
   // Every case scalar's name by position, for forward references.
   std::map<std::string, std::size_t> position;
@@ -1178,7 +1197,7 @@ LoadedCase load_case(const std::filesystem::path& file) {
     functions.emplace(entry.name, entry.value());
   }
   for (const auto& entry : entries.planes) model.planes.push_back(read_plane(entry));
-  for (const auto& entry : entries.contacts) model.plane_contacts.push_back(read_contact(entry, model, functions));
+  for (const auto& entry : entries.contacts) model.contacts.push_back(read_contact(entry, model, functions));
 
   model.gravity = top.vector_or("gravity", Dimension::acceleration, Vec3(0.0, 0.0, standard_gravity));
   if (auto vehicle = top.find("vehicle")) model.vehicle = read_vehicle(*vehicle);

@@ -1,6 +1,6 @@
 // The integrator's right-hand side must not touch the heap: a counting global operator new
 // proves it for a 15-segment chain with every joint type and a contact in its unloading memory.
-#include "core/plane_contact.hpp"
+#include "core/contact_forces.hpp"
 #include "core/simulate.hpp"
 #include "tests/core/test_models.hpp"
 
@@ -38,7 +38,7 @@ TEST(RightHandSide, AllocatesNothing) {
   surface.semi_axes = Vec3(0.1, 0.08, 0.12);
   model.segments[0].ellipsoids.push_back(surface);
   model.planes.push_back({"wall", Vec3(0.09, -1, 1), Vec3(0.09, 1, 1), Vec3(0.09, -1, -1)});
-  PlaneContact contact;
+  Contact contact;
   contact.name = "wall";
   contact.force_deflection = table_function({0.0, 0.005, 0.02, 0.1}, {0.0, 2000.0, 4000.0, 4000.0});
   contact.has_energy_absorption = true;
@@ -46,7 +46,7 @@ TEST(RightHandSide, AllocatesNothing) {
   contact.has_permanent_set = true;
   contact.permanent_set = constant_function(0.95);
   contact.friction = constant_function(0.25);
-  model.plane_contacts.push_back(contact);
+  model.contacts.push_back(contact);
   State state = make_state(model);
   for (std::size_t j = 1; j < model.joints.size(); j += 4) state.locked[j] = {true, false, true};
   std::vector<double> y(flat_state_size(state)), dydt(y.size());

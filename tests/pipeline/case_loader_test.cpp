@@ -686,8 +686,8 @@ TEST_F(CaseLoaderTest, AppendixBHoneycombLoadsInSI) {
   expect_vector_near(model.planes[0].corner_3, Vec3(2.5, -5, 60.25) * inch, 1e-15);
   expect_vector_near(model.planes[1].corner_2, Vec3(5, 5, 67) * inch, 1e-15);
 
-  ASSERT_EQ(model.plane_contacts.size(), 2u);
-  const PlaneContact& honeycomb = model.plane_contacts[0];
+  ASSERT_EQ(model.contacts.size(), 2u);
+  const Contact& honeycomb = model.contacts[0];
   EXPECT_EQ(honeycomb.name, "honeycomb");
   EXPECT_EQ(honeycomb.plane, 0);
   EXPECT_EQ(honeycomb.segment, 0);
@@ -720,7 +720,7 @@ TEST_F(CaseLoaderTest, AppendixBHoneycombLoadsInSI) {
   EXPECT_NEAR(evaluate(honeycomb.friction, 0.01), 0.25, 1e-15);
 
   // The same named function as a force: 0.01 lb.
-  const PlaneContact& panel = model.plane_contacts[1];
+  const Contact& panel = model.contacts[1];
   EXPECT_EQ(panel.plane, 1);
   EXPECT_EQ(panel.ellipsoid, 1); // by index
   EXPECT_NEAR(evaluate(panel.force_deflection, 0.01), 0.01 * pound, 1e-15);
@@ -734,7 +734,7 @@ TEST_F(CaseLoaderTest, FrictionDefaultsToZero) {
   json text = json::parse(honeycomb_case);
   text["contacts"][0].erase("friction");
   const Model model = load_case(write("case.json", text)).model;
-  EXPECT_EQ(evaluate(model.plane_contacts[0].friction, 0.1), 0.0);
+  EXPECT_EQ(evaluate(model.contacts[0].friction, 0.1), 0.0);
 }
 
 TEST_F(CaseLoaderTest, NamedAndInlineFunctionsAreTheSame) {
@@ -744,12 +744,12 @@ TEST_F(CaseLoaderTest, NamedAndInlineFunctionsAreTheSame) {
   text["functions"]["friction_0.25"] = json::parse(R"({"constant": 0.25})");
   text["contacts"][0]["friction"] = "friction_0.25";
   const Model model = load_case(write("case.json", text)).model;
-  const ForceFunction& named = model.plane_contacts[0].force_deflection;
-  const ForceFunction& inline_copy = model.plane_contacts[1].force_deflection;
+  const ForceFunction& named = model.contacts[0].force_deflection;
+  const ForceFunction& inline_copy = model.contacts[1].force_deflection;
   EXPECT_EQ(inline_copy.parts[0].x, named.parts[0].x);
   EXPECT_EQ(inline_copy.parts[0].y, named.parts[0].y);
   for (double x : {0.0, 0.001, 0.01, 0.02, 0.2})
-    EXPECT_EQ(evaluate(model.plane_contacts[0].friction, x), evaluate(model.plane_contacts[1].friction, x));
+    EXPECT_EQ(evaluate(model.contacts[0].friction, x), evaluate(model.contacts[1].friction, x));
 }
 
 TEST_F(CaseLoaderTest, PolynomialAndTwoPartFunctions) {
@@ -767,7 +767,7 @@ TEST_F(CaseLoaderTest, PolynomialAndTwoPartFunctions) {
   text["contacts"][1]["friction"] = "step";
   const Model model = load_case(write("case.json", text)).model;
 
-  const ForceFunction& poly = model.plane_contacts[0].force_deflection;
+  const ForceFunction& poly = model.contacts[0].force_deflection;
   ASSERT_EQ(poly.parts.size(), 1u);
   EXPECT_EQ(poly.parts[0].kind, FunctionPart::Kind::polynomial);
   EXPECT_NEAR(poly.start, 0.5 * inch, 1e-15);
@@ -778,7 +778,7 @@ TEST_F(CaseLoaderTest, PolynomialAndTwoPartFunctions) {
   EXPECT_EQ(poly.parts[0].coefficients[3], 0.0);
   EXPECT_NEAR(evaluate(poly, 2 * inch), (10 + 40 + 12) * pound, 1e-9);
 
-  const ForceFunction& two_part = model.plane_contacts[1].force_deflection;
+  const ForceFunction& two_part = model.contacts[1].force_deflection;
   ASSERT_EQ(two_part.parts.size(), 2u);
   EXPECT_NEAR(two_part.start, 0.25 * inch, 1e-15);
   EXPECT_EQ(two_part.parts[0].kind, FunctionPart::Kind::table);
@@ -789,7 +789,7 @@ TEST_F(CaseLoaderTest, PolynomialAndTwoPartFunctions) {
   EXPECT_NEAR(evaluate(two_part, 2 * inch), 150 * pound, 1e-9);
   EXPECT_NEAR(evaluate(two_part, 4 * inch), 200 * pound, 1e-9); // held above the last end
 
-  const ForceFunction& step = model.plane_contacts[1].friction;
+  const ForceFunction& step = model.contacts[1].friction;
   ASSERT_EQ(step.parts.size(), 2u);
   EXPECT_EQ(step.parts[0].kind, FunctionPart::Kind::constant);
   EXPECT_NEAR(step.parts[0].end, inch, 1e-15);
@@ -854,9 +854,13 @@ TEST_F(CaseLoaderTest, ContactErrors) {
             file_prefix() + "/contacts/1/ellipsoid: segment \"PEND\" has no ellipsoid 2 (it has 2; indices start at 0)");
   EXPECT_EQ(error_with_contact([](json& t) { t["contacts"][1]["ellipsoid"] = -1; }),
             file_prefix() + "/contacts/1/ellipsoid: expected an ellipsoid name or an index from 0");
+  EXPECT_EQ(error_with_contact([](json& t) { t["contacts"][0]["type"] = "ellipsoid_cylinder"; }),
+            file_prefix() + "/contacts/0/type: unknown contact type \"ellipsoid_cylinder\" (expected one of: "
+                            "ellipsoid_plane, ellipsoid_ellipsoid)");
+  // A segment-segment contact names the other segment's ellipsoid instead of a plane.
   EXPECT_EQ(error_with_contact([](json& t) { t["contacts"][0]["type"] = "ellipsoid_ellipsoid"; }),
-            file_prefix() + "/contacts/0/type: unknown contact type \"ellipsoid_ellipsoid\"; only ellipsoid-plane "
-                            "contacts exist so far (expected one of: ellipsoid_plane)");
+            file_prefix() + "/contacts/0/plane: unknown key; allowed here: name, notes, type, segment, ellipsoid, "
+                            "force_deflection, energy_absorption, permanent_set, friction, other_segment, other_ellipsoid");
   EXPECT_EQ(error_with_contact([](json& t) { t["contacts"][0].erase("type"); }),
             file_prefix() + "/contacts/0: missing required field \"type\"");
   EXPECT_EQ(error_with_contact([](json& t) { t["contacts"][0]["force_deflection"] = "honeycomb"; }),
@@ -963,14 +967,14 @@ TEST_F(CaseLoaderTest, IncludedPlanesFunctionsAndContacts) {
   const Model model = load_case(write("case.json", case_file)).model;
   ASSERT_EQ(model.planes.size(), 3u);
   expect_vector_near(model.planes[2].corner_2, Vec3(0, 1, 1), 1e-15);
-  ASSERT_EQ(model.plane_contacts.size(), 3u);
-  const PlaneContact& honeycomb = model.plane_contacts[0];
+  ASSERT_EQ(model.contacts.size(), 3u);
+  const Contact& honeycomb = model.contacts[0];
   EXPECT_NEAR(evaluate(honeycomb.energy_absorption, 0.0), 0.02, 1e-15); // patched function
   EXPECT_FALSE(honeycomb.has_permanent_set);                            // deleted by the patch
   EXPECT_NEAR(evaluate(honeycomb.force_deflection, 0.005), 500.0, 1e-9); // the case's mm and N
-  EXPECT_NEAR(evaluate(model.plane_contacts[1].force_deflection, 0.0), 0.02, 1e-15); // 0.02 N now
+  EXPECT_NEAR(evaluate(model.contacts[1].force_deflection, 0.0), 0.02, 1e-15); // 0.02 N now
   // The model's table, in the model's inches and pounds, used by the case's contact.
-  const PlaneContact& floor = model.plane_contacts[2];
+  const Contact& floor = model.contacts[2];
   EXPECT_EQ(floor.plane, 2);
   EXPECT_EQ(floor.ellipsoid, 0);
   EXPECT_NEAR(evaluate(floor.force_deflection, 0.1 * inch), 50 * pound, 1e-9);
@@ -984,14 +988,14 @@ TEST_F(CaseLoaderTest, IncludedPlanesFunctionsAndContacts) {
   const LoadedCase loaded = load_case(write("case.json", excluding));
   ASSERT_EQ(loaded.model.planes.size(), 2u);
   EXPECT_EQ(loaded.model.planes[0].name, "friction_panel");
-  ASSERT_EQ(loaded.model.plane_contacts.size(), 1u); // "honeycomb" went by name
-  EXPECT_EQ(loaded.model.plane_contacts[0].name, "friction_panel");
-  EXPECT_EQ(loaded.model.plane_contacts[0].plane, 0);
+  ASSERT_EQ(loaded.model.contacts.size(), 1u); // "honeycomb" went by name
+  EXPECT_EQ(loaded.model.contacts[0].name, "friction_panel");
+  EXPECT_EQ(loaded.model.contacts[0].plane, 0);
   EXPECT_TRUE(loaded.warnings.empty());
   excluding["exclude"] = json::array({"friction_panel"});
   const LoadedCase without_panel = load_case(write("case.json", excluding));
-  ASSERT_EQ(without_panel.model.plane_contacts.size(), 1u);
-  EXPECT_EQ(without_panel.model.plane_contacts[0].name, "honeycomb");
+  ASSERT_EQ(without_panel.model.contacts.size(), 1u);
+  EXPECT_EQ(without_panel.model.contacts[0].name, "honeycomb");
   ASSERT_EQ(without_panel.warnings.size(), 0u); // the plane and the contact share the name
   excluding["include"] = json::array({"models/rig2.json"});
   json renamed = model_file;
@@ -1000,7 +1004,7 @@ TEST_F(CaseLoaderTest, IncludedPlanesFunctionsAndContacts) {
   write("models/rig2.json", renamed);
   excluding["exclude"] = json::array({"panel"});
   const LoadedCase dropped = load_case(write("case.json", excluding));
-  ASSERT_EQ(dropped.model.plane_contacts.size(), 1u);
+  ASSERT_EQ(dropped.model.contacts.size(), 1u);
   ASSERT_EQ(dropped.warnings.size(), 1u);
   EXPECT_NE(dropped.warnings[0].find("/exclude/0: contact \"friction_panel\" dropped: its plane \"panel\" is excluded"),
             std::string::npos)

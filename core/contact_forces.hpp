@@ -1,6 +1,6 @@
-// Forces of ellipsoid-plane contacts (ATB PLSEGF): the CVS force-deflection function with its R
-// and G memory along the plane normal, and friction against the sliding velocity of the contact
-// point, ramping up at low speed.
+// Forces of contacts, ellipsoid against plane (ATB PLSEGF) or against another segment's ellipsoid
+// (ATB SEGSEG): the CVS force-deflection function with its R and G memory along the contact
+// normal, and friction against the sliding velocity at the contact point, ramping up at low speed.
 #pragma once
 
 #include "core/model.hpp"
@@ -18,7 +18,7 @@ Vec3 friction_direction_factor(const Vec3& sliding_velocity);
 
 // Needs compute_kinematics. Fills State::contacts and adds the forces to the segments'
 // external forces; adds their power to State::dissipation_power. Allocation-free.
-void apply_plane_contact_forces(const Model& model, State& state);
+void apply_contact_forces(const Model& model, State& state);
 
 // Deflections of every contact at the current state (kinematics done), without forces.
 void compute_contact_deflections(const Model& model, State& state);

@@ -1,4 +1,4 @@
-#include "core/plane_contact.hpp"
+#include "core/contact_forces.hpp"
 
 #include "core/simulate.hpp"
 #include "tests/core/test_models.hpp"
@@ -29,10 +29,10 @@ Model sphere_above_floor(double height, const Vec3& launch_velocity, const Force
   initial.linear_velocity = launch_velocity;
   model.initial_state.push_back(initial);
   model.planes.push_back({"floor", Vec3(-10, -10, 0), Vec3(-10, 10, 0), Vec3(10, -10, 0)});
-  PlaneContact contact;
+  Contact contact;
   contact.name = "floor";
   contact.force_deflection = force;
-  model.plane_contacts.push_back(contact);
+  model.contacts.push_back(contact);
   OutputRequest position;
   position.name = "ball.position";
   position.kind = OutputRequest::Kind::segment_position;
@@ -66,7 +66,7 @@ ForceFunction linear_spring(double stiffness) {
   return polynomial_function(coefficients, 0.0, 1.0);
 }
 
-TEST(PlaneContact, FloorNormalFacesUpAndFrictionRampsParabolically) {
+TEST(Contact, FloorNormalFacesUpAndFrictionRampsParabolically) {
   const PlaneGeometry floor = plane_from_points(Vec3(-10, -10, 0), Vec3(-10, 10, 0), Vec3(10, -10, 0));
   EXPECT_NEAR((floor.normal - Vec3(0, 0, -1)).norm(), 0.0, 1e-15);
   EXPECT_NEAR(friction_direction_factor(Vec3(1.0, 0, 0)).x(), -1.0, 1e-15);
@@ -75,7 +75,7 @@ TEST(PlaneContact, FloorNormalFacesUpAndFrictionRampsParabolically) {
   EXPECT_NEAR(friction_direction_factor(Vec3(friction_ramp_speed, 0, 0)).x(), -1.0, 1e-12);
 }
 
-TEST(PlaneContact, ElasticSphereBouncesBackToItsDropHeight) {
+TEST(Contact, ElasticSphereBouncesBackToItsDropHeight) {
   // A linear spring contact with R = 1 and no friction returns all the energy: the sphere
   // climbs back to the height it fell from, and the contact's work returns to zero.
   const double height = 0.2;
@@ -103,10 +103,10 @@ struct Rebound {
 };
 Rebound drop_with_r_and_g(double k, double r, double g_factor, double v0) {
   Model model = sphere_above_floor(0.0, Vec3(0, 0, v0), linear_spring(k));
-  model.plane_contacts[0].has_energy_absorption = true;
-  model.plane_contacts[0].energy_absorption = constant_function(r);
-  model.plane_contacts[0].has_permanent_set = true;
-  model.plane_contacts[0].permanent_set = constant_function(g_factor);
+  model.contacts[0].has_energy_absorption = true;
+  model.contacts[0].energy_absorption = constant_function(r);
+  model.contacts[0].has_permanent_set = true;
+  model.contacts[0].permanent_set = constant_function(g_factor);
   model.solver.end_time = 0.05;
   Rebound rebound;
   rebound.results = simulate(model);
@@ -120,7 +120,7 @@ Rebound drop_with_r_and_g(double k, double r, double g_factor, double v0) {
   return rebound;
 }
 
-TEST(PlaneContact, RAndGSetTheEnergyTheReboundKeeps) {
+TEST(Contact, RAndGSetTheEnergyTheReboundKeeps) {
   // Linear loading k d, R = 0.3, G = 0.6 (consistent: 2Rq <= 1 - G <= 3Rq with q = 1/2):
   // unloading returns R (1/2) k d_max^2 while rising (1 - G) d_max against gravity.
   const double k = 2e5, r = 0.3, g_factor = 0.6, v0 = 3.0;
@@ -132,7 +132,7 @@ TEST(PlaneContact, RAndGSetTheEnergyTheReboundKeeps) {
   EXPECT_TRUE(rebound.results.messages.empty());
 }
 
-TEST(PlaneContact, InconsistentRAndGFallBackAndTheRunSaysWhichRWasUsed) {
+TEST(Contact, InconsistentRAndGFallBackAndTheRunSaysWhichRWasUsed) {
   // G = 0.5 with R = 0.3 needs a1 < 0: the zero-slope quadratic returns Y2 (1 - G) d_max / 3
   // instead of R times the loading energy (the report: such inputs silently change R).
   const double k = 2e5, r = 0.3, g_factor = 0.5, v0 = 3.0;
@@ -145,15 +145,15 @@ TEST(PlaneContact, InconsistentRAndGFallBackAndTheRunSaysWhichRWasUsed) {
   EXPECT_NE(rebound.results.messages[0].find("R = 0.3333"), std::string::npos) << rebound.results.messages[0];
 }
 
-TEST(PlaneContact, FrictionTurnsASlidingSphereIntoARollingOneAtFiveSevenths) {
+TEST(Contact, FrictionTurnsASlidingSphereIntoARollingOneAtFiveSevenths) {
   // A sphere launched sliding at v0 on a floor with friction mu: friction decelerates it at
   // mu g and spins it up until it rolls, at 5/7 v0 (angular momentum about the contact point
   // is conserved), after t = 2 v0 / (7 mu g).
   const double k = 2e5, mu = 0.3, v0 = 2.0;
   const double resting = mass * standard_gravity / k;
   Model model = sphere_above_floor(-resting, Vec3(v0, 0, 0), constant_function(0.0));
-  model.plane_contacts[0].force_deflection = linear_spring(k);
-  model.plane_contacts[0].friction = constant_function(mu);
+  model.contacts[0].force_deflection = linear_spring(k);
+  model.contacts[0].friction = constant_function(mu);
   model.solver.end_time = 0.4;
   const Results results = simulate(model);
   const auto& vx = results.find_channel("ball.velocity.x")->values;
@@ -163,6 +163,61 @@ TEST(PlaneContact, FrictionTurnsASlidingSphereIntoARollingOneAtFiveSevenths) {
     if (t < 0.9 * transition) EXPECT_NEAR(vx[i], v0 - mu * standard_gravity * t, 2e-3 * v0) << t;
     if (t > 1.2 * transition) EXPECT_NEAR(vx[i], 5.0 / 7.0 * v0, 2e-3 * v0) << t;
   }
+}
+
+} // namespace
+} // namespace cvs
+
+namespace cvs {
+namespace {
+
+TEST(EllipsoidContact, EqualSpheresExchangeTheirVelocitiesInAnElasticHeadOnCollision) {
+  // Two free spheres of equal mass, no gravity, a linear elastic contact between them: the
+  // moving one stops and the other leaves with its speed (momentum and energy conserved).
+  Model model;
+  model.gravity.setZero();
+  for (int s = 0; s < 2; ++s) {
+    Segment sphere = test::make_segment(s == 0 ? "a" : "b", mass, Vec3::Constant(0.4 * mass * radius * radius));
+    Ellipsoid surface;
+    surface.name = "surface";
+    surface.semi_axes = Vec3::Constant(radius);
+    sphere.ellipsoids.push_back(surface);
+    model.segments.push_back(sphere);
+    model.joints.push_back(test::make_joint(sphere.name + ".free", JointType::free, reference_frame, s, Vec3::Zero(), Vec3::Zero()));
+  }
+  JointInitialState a, b;
+  a.position = Vec3(-0.2, 0, 0);
+  a.linear_velocity = Vec3(2.0, 0, 0);
+  b.position = Vec3(0.2, 0, 0);
+  model.initial_state = {a, b};
+  Contact contact;
+  contact.name = "collision";
+  contact.target = Contact::Target::ellipsoid;
+  contact.segment = 0;
+  contact.other_segment = 1;
+  contact.force_deflection = linear_spring(2e5);
+  model.contacts.push_back(contact);
+  OutputRequest velocity;
+  velocity.name = "b.velocity";
+  velocity.kind = OutputRequest::Kind::segment_velocity;
+  velocity.segment = 1;
+  velocity.components = {"x"};
+  OutputRequest other = velocity;
+  other.name = "a.velocity";
+  other.segment = 0;
+  model.outputs = {velocity, other};
+  model.solver.method = IntegrationMethod::adams;
+  model.solver.relative_tolerance = 1e-10;
+  model.solver.absolute_tolerance = 1e-12;
+  model.solver.max_step = 1e-4;
+  model.solver.end_time = 0.3;
+  model.solver.output_interval = 1e-3;
+  finalize_model(model);
+  const Results results = simulate(model);
+  // Contact begins when the gap of 0.3 m closes at 2 m/s.
+  EXPECT_NEAR(results.scalars.at(0).value, 0.3 / 2.0, 1e-6);
+  EXPECT_NEAR(results.find_channel("b.velocity.x")->values.back(), 2.0, 1e-6);
+  EXPECT_NEAR(results.find_channel("a.velocity.x")->values.back(), 0.0, 1e-6);
 }
 
 } // namespace
