@@ -1214,7 +1214,7 @@ LoadedCase load_case(const std::filesystem::path& file) {
   const Path folder = file.parent_path();
   // A measured file, relative to the case's folder; it must exist.
   auto measured_path = [&folder](const JsonValue& value) {
-    const Path path = folder / value.text();
+    const Path path = (folder / value.text()).lexically_normal();
     if (!std::filesystem::exists(path)) value.fail("no such file or folder: " + path.string());
     return path;
   };
