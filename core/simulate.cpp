@@ -64,9 +64,16 @@ int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) 
   auto* integration = static_cast<Integration*>(user_data);
   State& state = *integration->state;
   load_state(state, t, N_VGetArrayPointer(y));
-  forward_dynamics(*integration->model, state);
-  compute_joint_reactions(*integration->model, state);
   const std::size_t joint_events = integration->events.size();
+  if (joint_events > 0) {
+    // Joint events test torques: the whole dynamics and the reactions.
+    forward_dynamics(*integration->model, state);
+    compute_joint_reactions(*integration->model, state);
+  } else {
+    // Contact onsets need only the geometry.
+    compute_kinematics(*integration->model, state);
+    compute_contact_deflections(*integration->model, state);
+  }
   for (std::size_t i = 0; i < joint_events; ++i)
     g[i] = joint_event_function(*integration->model, state, integration->events[i]);
   for (std::size_t c = 0; c < state.contacts.size(); ++c) g[joint_events + c] = state.contacts[c].contact_measure;
