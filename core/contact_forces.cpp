@@ -60,27 +60,28 @@ void apply_force(SegmentWorkspace& segment, const Vec3& arm_in_segment, const Ve
   segment.external_force.tail<3>() += force_in_segment;
 }
 
+// The geometry of contact c into its workspace, which it returns.
+ContactGeometry store_geometry(const Model& model, State& state, std::size_t c) {
+  const ContactGeometry geometry = contact_geometry(model, state, static_cast<int>(c));
+  ContactWorkspace& work = state.contacts[c];
+  work.deflection = geometry.deflection;
+  work.in_contact = geometry.in_contact;
+  work.contact_measure = geometry.measure;
+  work.point = geometry.point;
+  return geometry;
+}
+
 } // namespace
 
 void compute_contact_deflections(const Model& model, State& state) {
-  for (std::size_t c = 0; c < model.contacts.size(); ++c) {
-    const ContactGeometry geometry = contact_geometry(model, state, static_cast<int>(c));
-    state.contacts[c].deflection = geometry.deflection;
-    state.contacts[c].in_contact = geometry.in_contact;
-    state.contacts[c].contact_measure = geometry.measure;
-    state.contacts[c].point = geometry.point;
-  }
+  for (std::size_t c = 0; c < model.contacts.size(); ++c) store_geometry(model, state, c);
 }
 
 void apply_contact_forces(const Model& model, State& state) {
   for (std::size_t c = 0; c < model.contacts.size(); ++c) {
     const Contact& contact = model.contacts[c];
+    const ContactGeometry geometry = store_geometry(model, state, c);
     ContactWorkspace& work = state.contacts[c];
-    const ContactGeometry geometry = contact_geometry(model, state, static_cast<int>(c));
-    work.deflection = geometry.deflection;
-    work.in_contact = geometry.in_contact;
-    work.contact_measure = geometry.measure;
-    work.point = geometry.point;
     work.normal_force = 0.0;
     work.friction_force = 0.0;
     work.force.setZero();
