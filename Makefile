@@ -5,7 +5,7 @@ BUILD_DIR := build
 BUILD_TYPE := Release
 JOBS := 2
 DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
-                   nlohmann-json3-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium
+                   nlohmann-json3-dev libnlopt-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium
 
 .PHONY: all build configure deps test validate bench clean
 
@@ -39,9 +39,16 @@ test: deps
 	@$(MAKE) --no-print-directory build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
+# The hidden-effect exercises are diagnosed first, so that the report links their pages; a
+# failing diagnosis does not stop the others or the validation, but makes the target fail.
 validate: deps
 	@$(MAKE) --no-print-directory build
-	$(BUILD_DIR)/cvs validate --cases cases --out out
+	@status=0; \
+	for case in cases/hidden_effects/*.json; do \
+	  $(BUILD_DIR)/cvs diagnose "$$case" --depth 2 -j $(JOBS) || status=1; \
+	done; \
+	$(BUILD_DIR)/cvs validate --cases cases --out out || status=1; \
+	exit $$status
 
 bench: build
 	$(BUILD_DIR)/cvs_bench

@@ -2,6 +2,7 @@
 
 #include "core/ellipsoid_pair_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cvs {
@@ -94,8 +95,15 @@ void apply_contact_forces(const Model& model, State& state) {
     const Vec3& normal = geometry.normal;
     const Vec3 sliding = velocity - velocity.dot(normal) * normal;
     work.normal_force = contact_force(contact.force_deflection, state.contact_histories[c], work.deflection);
+    // Surface friction goes with the CVS normal force; the effects' normal forces add after it.
     const double coefficient = evaluate(contact.friction, work.deflection);
     const Vec3 friction = std::abs(work.normal_force) * coefficient * friction_direction_factor(sliding);
+    if (!contact.force_terms.empty()) {
+      const ContactMotion motion{work.deflection, -velocity.dot(normal), work.normal_force};
+      double extra = 0.0;
+      for (const ContactForceTerm& term : contact.force_terms) extra += term.force(term.parameters, motion);
+      work.normal_force = std::max(0.0, work.normal_force + extra);
+    }
     work.friction_force = friction.norm();
     work.force = work.normal_force * normal + friction;
     apply_force(segment, arm, work.force);

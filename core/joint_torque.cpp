@@ -9,6 +9,14 @@ namespace cvs {
 
 namespace {
 
+// Sum of the enabled effects' torques on one axis of a joint (Model hooks, core/effects/).
+double effect_torque(const Joint& joint, int axis, const JointAxisMotion& motion) {
+  double torque = 0.0;
+  for (const JointTorqueTerm& term : joint.torque_terms)
+    if (term.axis == axis) torque += term.torque(term.parameters, motion);
+  return torque;
+}
+
 // Below this sine of the flexure angle the flexure direction is undefined and its torque zero.
 constexpr double smallest_flexure_sine = 1e-12;
 
@@ -32,8 +40,13 @@ void ball_joint_torque(const Joint& joint, JointWorkspace& work, const Eigen::Re
 
   const JointSpring& flexure_spring = joint.axes[0].spring;
   const JointSpring& torsion_spring = joint.axes[1].spring;
-  const double flexure_torque = spring_torque(flexure_spring, flexure, flexure_rate);
-  const double torsion_torque = spring_torque(torsion_spring, torsion, torsion_rate);
+  double flexure_torque = spring_torque(flexure_spring, flexure, flexure_rate);
+  double torsion_torque = spring_torque(torsion_spring, torsion, torsion_rate);
+  if (!joint.torque_terms.empty()) {
+    const double flexure_extra = effect_torque(joint, 0, {flexure, flexure_rate, azimuth, flexure_torque});
+    torsion_torque += effect_torque(joint, 1, {torsion, torsion_rate, 0.0, torsion_torque});
+    flexure_torque += flexure_extra;
+  }
   const double damping = damping_coefficient(joint.axes[0].damping, relative_velocity.norm());
 
   Vec3 torque_on_parent = torsion_torque * child_z + damping * relative_velocity;
@@ -57,7 +70,9 @@ void ball_joint_torque(const Joint& joint, JointWorkspace& work, const Eigen::Re
 // Pin joint: the same characteristics about the joint y axis, with a signed angle.
 void pin_joint_torque(const Joint& joint, JointWorkspace& work, double angle, double rate) {
   const JointAxis& axis = joint.axes[0];
-  const double torque = spring_torque(axis.spring, angle, rate) + damping_coefficient(axis.damping, rate) * rate;
+  const double spring = spring_torque(axis.spring, angle, rate);
+  double torque = spring + damping_coefficient(axis.damping, rate) * rate;
+  if (!joint.torque_terms.empty()) torque += effect_torque(joint, 0, {angle, rate, 0.0, spring});
   work.angles = Vec3(angle, 0.0, 0.0);
   work.spring_rates = Vec3(rate, 0.0, 0.0);
   work.generalized_force[0] = -torque;
@@ -78,7 +93,9 @@ void euler_joint_torque(const Joint& joint, JointWorkspace& work, const Eigen::R
     const JointAxis& axis = joint.axes[axis_index];
     const double angle = q[axis_index] - joint.symmetry_center[axis_index];
     const double rate = v[axis_index];
-    const double torque = spring_torque(axis.spring, angle, rate) + damping_coefficient(axis.damping, rate) * rate;
+    const double spring = spring_torque(axis.spring, angle, rate);
+    double torque = spring + damping_coefficient(axis.damping, rate) * rate;
+    if (!joint.torque_terms.empty()) torque += effect_torque(joint, axis_index, {angle, rate, 0.0, spring});
     const Vec3 direction = work.full_subspace.col(axis_index).head<3>();
     torque_on_parent += torque * direction;
     relative_velocity += rate * direction;

@@ -19,6 +19,50 @@ using Mat3 = Eigen::Matrix3d;
 // Standard gravity in the report's units, 386.088 in/s^2, here in m/s^2.
 inline constexpr double standard_gravity = 9.80665;
 
+// ---- Hooks of optional effects (core/effects/): off unless a case enables one -----------------
+
+// Parameters of one enabled effect, SI, in the order of its descriptor.
+using EffectParameters = std::array<double, 6>;
+
+// What an effect's joint torque sees of one spring axis: the CVS angle (flexure, pin angle or
+// Euler angle from its centre), its rate, the ball joint's flexure azimuth (0 otherwise) and the
+// torque of the CVS characteristics (report Table 3-6) at this state.
+struct JointAxisMotion {
+  double angle = 0.0;         // rad
+  double rate = 0.0;          // rad/s
+  double azimuth = 0.0;       // rad, ball joints: direction of the flexure in the joint x-y plane
+  double spring_torque = 0.0; // N m, resisting a positive angle
+};
+// An extra torque on one axis (same sign convention as the spring's), N m.
+using JointTorqueFunction = double (*)(const EffectParameters&, const JointAxisMotion&);
+struct JointTorqueTerm {
+  int axis = 0; // ball: 0 flexure, 1 torsion; pin: 0; Euler: 0, 1, 2
+  JointTorqueFunction torque = nullptr;
+  EffectParameters parameters{};
+};
+
+// What an effect's contact force sees: deflection, its rate (> 0 while penetrating) and the
+// CVS normal force (force-deflection with R/G memory) at this state.
+struct ContactMotion {
+  double deflection = 0.0;      // m
+  double deflection_rate = 0.0; // m/s
+  double normal_force = 0.0;    // N, pushing the segment out of the surface
+};
+// An extra normal force, N; the total normal force is kept from pulling (>= 0).
+using ContactForceFunction = double (*)(const EffectParameters&, const ContactMotion&);
+struct ContactForceTerm {
+  ContactForceFunction force = nullptr;
+  EffectParameters parameters{};
+};
+
+// A change of what an accelerometer reports, applied to its whole record after the run: the
+// acceleration in sensor axes (m/s^2) at the output times (s), modified in place.
+using SensorFunction = void (*)(const EffectParameters&, const std::vector<double>& time, std::vector<Vec3>& acceleration);
+struct SensorTerm {
+  SensorFunction apply = nullptr;
+  EffectParameters parameters{};
+};
+
 // A contact ellipsoid fixed in a segment (report Table 3-3); data only in the engine so far.
 struct Ellipsoid {
   std::string name;
@@ -106,6 +150,8 @@ struct Joint {
   // Appendix B, joint PT). The engine always makes the reference the parent; this flag keeps the
   // case's sense for outputs: pin angle sign, and force/torque printed as the CVS proximal's.
   bool proximal_is_child = false;
+  // Torques of enabled effects on its axes.
+  std::vector<JointTorqueTerm> torque_terms;
 };
 
 // A finite plane fixed in the reference frame (report cards D.2): a parallelogram from three
@@ -138,6 +184,8 @@ struct Contact {
   ForceFunction permanent_set;          // G against m
   ForceFunction friction = constant_function(0.0); // coefficient against m
   double contact_point_factor = 0.0;    // rho (card E D4): 0 deepest point, 1 contact ellipse centre
+  // Normal forces of enabled effects.
+  std::vector<ContactForceTerm> force_terms;
 };
 
 // Prescribed translational motion of the reference frame (report cards C): none, a half-sine
@@ -218,6 +266,8 @@ struct OutputRequest {
   std::vector<std::string> channel_names;
   std::string unit = "SI";                  // unit the channel is written in (see units.hpp)
   double scale = 1.0;                       // SI value times scale = value in `unit`
+  // Accelerometers: changes of enabled effects to what the sensor reports, in order.
+  std::vector<SensorTerm> sensor_terms;
 };
 
 // The whole system. Joints are stored so that every parent precedes its child (tree order).

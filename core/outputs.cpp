@@ -117,7 +117,8 @@ Mat3 relative_attitude(const State& state, const OutputRequest& request) {
 
 } // namespace
 
-OutputRecorder::OutputRecorder(const Model& model, Results& results) : results_(results) {
+OutputRecorder::OutputRecorder(const Model& model, Results& results)
+    : results_(results), sensor_records_(model.outputs.size()) {
   for (int r = 0; r < static_cast<int>(model.outputs.size()); ++r) {
     const OutputRequest& request = model.outputs[r];
     const JointType joint_type = request.joint >= 0 ? model.joints[request.joint].type : JointType::ball;
@@ -145,6 +146,11 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results) : results_(
 void OutputRecorder::record(const Model& model, const State& state, double time) {
   using Kind = OutputRequest::Kind;
   results_.time.push_back(time);
+  for (std::size_t r = 0; r < model.outputs.size(); ++r) {
+    const OutputRequest& request = model.outputs[r];
+    if (request.kind == Kind::accelerometer && !request.sensor_terms.empty())
+      sensor_records_[r].push_back(request.sensor_axes * point_acceleration(state, request.segment, request.point));
+  }
   Energies energies;
   bool energies_ready = false;
   for (const Source& source : sources_) {
@@ -252,6 +258,22 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       }
     }
     results_.channels[source.channel].values.push_back(value * request.scale);
+  }
+}
+
+void OutputRecorder::finish(const Model& model) {
+  for (std::size_t r = 0; r < model.outputs.size(); ++r) {
+    const OutputRequest& request = model.outputs[r];
+    std::vector<Vec3>& record = sensor_records_[r];
+    if (record.empty()) continue;
+    for (const SensorTerm& term : request.sensor_terms) term.apply(term.parameters, results_.time, record);
+    // Rewrite the request's channels from the modified record (x, y, z, r as requested).
+    for (const Source& source : sources_) {
+      if (source.request != static_cast<int>(r)) continue;
+      std::vector<double>& values = results_.channels[source.channel].values;
+      for (std::size_t k = 0; k < record.size() && k < values.size(); ++k)
+        values[k] = component_of(record[k], source.component) * request.scale;
+    }
   }
 }
 

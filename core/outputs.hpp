@@ -28,6 +28,8 @@ public:
   OutputRecorder(const Model& model, Results& results);
   // Appends one sample; the state must have forward_dynamics and compute_joint_reactions done.
   void record(const Model& model, const State& state, double time);
+  // After the last sample: applies the accelerometers' sensor terms (effects) to their records.
+  void finish(const Model& model);
 
 private:
   struct Source {
@@ -37,6 +39,8 @@ private:
   };
   Results& results_;
   std::vector<Source> sources_;
+  // Accelerometers with sensor terms: their acceleration in sensor axes, m/s^2, per sample.
+  std::vector<std::vector<Vec3>> sensor_records_; // one per request (empty when unused)
 };
 
 // The component names of an output kind, in order (used by the loader to check requests).

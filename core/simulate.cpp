@@ -257,6 +257,7 @@ Results simulate(const Model& model) {
     }
     if (time >= settings.end_time) break;
   }
+  recorder.finish(model);
 
   add_counters();
   report_unloading_fallbacks(model, unloading_at_maximum, results);

@@ -9,6 +9,7 @@
 #include "pipeline/joint_coordinates.hpp"
 #include "pipeline/json_reader.hpp"
 #include "pipeline/units.hpp"
+#include "pipeline/effect_loader.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -32,7 +33,7 @@ const std::vector<std::string> case_keys{"name",     "description", "notes",    
                                          "exclude",  "gravity",     "segments",      "joints",  "planes",
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
                                          "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
-                                         "injury"};
+                                         "injury",   "effects"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};
@@ -1269,6 +1270,8 @@ LoadedCase load_case(const std::filesystem::path& file) {
   } catch (const std::invalid_argument& error) {
     throw CaseError(file, "", error.what());
   }
+  loaded.units = root_of(case_file).units();
+  if (auto effects = top.find("effects")) enable_effects(loaded, effects->raw(), effects->file(), effects->units(), effects->pointer());
   return loaded;
 }
 

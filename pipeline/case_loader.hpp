@@ -3,10 +3,12 @@
 // output requests and the case scalars. Every error is a CaseError naming the file and the JSON pointer.
 #pragma once
 
+#include "core/effects/effect.hpp"
 #include "core/model.hpp"
 #include "pipeline/case_error.hpp"
 #include "pipeline/comparison_requests.hpp"
 #include "pipeline/scalar_requests.hpp"
+#include "pipeline/units.hpp"
 
 #include <filesystem>
 #include <string>
@@ -24,7 +26,9 @@ struct LoadedCase {
   std::vector<ScalarRequest> scalars;
   std::vector<CurveComparisonRequest> comparisons;
   std::vector<ScalarComparisonRequest> scalar_comparisons;
-  std::vector<std::string> injury_channels; // resultant accelerations in g to evaluate // the case's "scalars", for compute_scalars after the run
+  std::vector<std::string> injury_channels; // resultant accelerations in g to evaluate
+  UnitSystem units;                         // of the case file itself
+  std::vector<EnabledEffect> effects;       // the case's "effects", enabled in `model`
 };
 
 LoadedCase load_case(const std::filesystem::path& file);

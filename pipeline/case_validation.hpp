@@ -48,7 +48,7 @@ struct CaseValidation {
   std::filesystem::path results_file;
   std::string case_sha256;
   std::string code_version;
-  std::vector<std::string> effects; // effects the case enables (none until the effect library)
+  std::vector<std::string> effects; // effects the case enables, "type@element"
   bool succeeded = false;
   std::string error;
   std::vector<std::string> warnings;   // the loader's and the run's messages

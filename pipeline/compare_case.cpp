@@ -45,6 +45,16 @@ double si_per(const std::string& unit) {
   return found ? found->si_per_unit : 1.0;
 }
 
+// Whether the measured channel's recorded filter class is "CFC<cfc>".
+bool already_filtered_at(const MeasuredChannel& channel, double cfc) {
+  if (channel.filter_class.rfind("CFC", 0) != 0) return false;
+  try {
+    return std::abs(std::stod(channel.filter_class.substr(3)) - cfc) < 1e-9;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 Signal window_of(const Signal& signal, double from, double to) {
   Signal window;
   for (std::size_t k = 0; k < signal.time.size(); ++k)
@@ -81,7 +91,9 @@ CurveComparison compare_curve(const CurveComparisonRequest& request, const Resul
     // Both curves on the common base, filtered there with the same class, then windowed.
     auto [test_base, simulated_base] = on_common_base(test, simulated);
     if (request.cfc > 0.0) {
-      test_base = cfc_filter(test_base, request.cfc);
+      // A measured curve the lab already filtered at this class (ISO-MME records it) is not
+      // filtered twice; the simulated one is filtered as the lab filtered the test.
+      if (!already_filtered_at(measured, request.cfc)) test_base = cfc_filter(test_base, request.cfc);
       simulated_base = cfc_filter(simulated_base, request.cfc);
     }
     comparison.measured = window_of(test_base, request.from, request.to);

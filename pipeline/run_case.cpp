@@ -44,6 +44,7 @@ CaseValidation validate_case(const std::filesystem::path& case_file, const std::
     validation.case_name = loaded.name;
     validation.warnings = loaded.warnings;
     validation.case_sha256 = sha256_hex(loaded.sha256_input);
+    for (const auto& effect : loaded.effects) validation.effects.push_back(effect.type + "@" + effect.on);
     Results results = simulate(loaded.model);
     compute_scalars(loaded.scalars, results);
     results.messages.insert(results.messages.begin(), loaded.warnings.begin(), loaded.warnings.end());

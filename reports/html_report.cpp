@@ -4,6 +4,8 @@
 #include "reports/gnuplot_plot.hpp"
 #include "reports/text_escape.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -288,9 +290,135 @@ std::string status_html(const CaseValidation& validation) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Diagnosis pages (`cvs diagnose`, reports/diagnosis_page.hpp) to link from index.html.
+
+struct DiagnosisLink {
+  std::string case_name, verdict, reason, effects;
+  double rating_before = NAN, rating_after = NAN, noise_floor = NAN, noise_floor_tolerance = NAN;
+  std::string href;  // relative to the report directory, percent-encoded; empty when none could be made
+  std::string error; // why diagnosis.json could not be read
+};
+
+// A relative path as a URL path: every byte other than [A-Za-z0-9._~/-] percent-encoded (so that a
+// space, '#', '?', '%' or ':' in a directory name cannot change the link's meaning).
+std::string url_path(const fs::path& relative) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : relative.generic_string()) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                       c == '_' || c == '.' || c == '~' || c == '/';
+    if (plain) out += c;
+    else out += std::string("%") + hex[byte >> 4] + hex[byte & 15];
+  }
+  return out;
+}
+
+bool is_diagnosis_page(const fs::path& directory) {
+  std::error_code ec;
+  return fs::is_regular_file(directory / "index.html", ec) && fs::is_regular_file(directory / "diagnosis.json", ec);
+}
+
+std::string json_text(const nlohmann::json& document, const char* key) {
+  const auto found = document.find(key);
+  return found != document.end() && found->is_string() ? found->get<std::string>() : std::string();
+}
+
+double json_number(const nlohmann::json& document, const char* key) {
+  const auto found = document.find(key);
+  return found != document.end() && found->is_number() ? found->get<double>() : NAN;
+}
+
+DiagnosisLink read_diagnosis_link(const fs::path& page, const fs::path& root, const fs::path& report_directory) {
+  DiagnosisLink link;
+  std::error_code ec;
+  const fs::path name = fs::relative(page, root, ec);
+  link.case_name = ec || name.empty() || name == "." ? page.filename().string() : name.generic_string();
+  const fs::path href = fs::relative(page / "index.html", report_directory, ec);
+  if (!ec && !href.empty() && !href.is_absolute()) link.href = url_path(href);
+
+  std::ifstream in(page / "diagnosis.json", std::ios::binary);
+  const nlohmann::json document = nlohmann::json::parse(in, nullptr, false);
+  if (document.is_discarded() || !document.is_object()) {
+    link.error = "diagnosis.json is not a JSON object";
+    return link;
+  }
+  if (const std::string case_name = json_text(document, "case"); !case_name.empty()) link.case_name = case_name;
+  link.verdict = json_text(document, "verdict");
+  link.reason = json_text(document, "reason");
+  link.rating_before = json_number(document, "rating_before");
+  link.rating_after = json_number(document, "rating_after");
+  link.noise_floor = json_number(document, "noise_floor");
+  link.noise_floor_tolerance = json_number(document, "noise_floor_tolerance");
+  if (const auto fix = document.find("fix"); fix != document.end() && fix->is_object()) {
+    if (const auto effects = fix->find("effects"); effects != fix->end() && effects->is_array())
+      for (const nlohmann::json& effect : *effects)
+        if (effect.is_object())
+          link.effects += (link.effects.empty() ? "" : ", ") + json_text(effect, "type") + " on " + json_text(effect, "on");
+  }
+  return link;
+}
+
+// Every diagnosis page under `root` (see write_html_report), by case name.
+std::vector<DiagnosisLink> find_diagnoses(const fs::path& root, const fs::path& report_directory) {
+  std::vector<DiagnosisLink> links;
+  std::error_code ec;
+  if (root.empty() || !fs::is_directory(root, ec)) return links;
+  std::vector<fs::path> pages;
+  if (is_diagnosis_page(root)) {
+    pages.push_back(root);
+  } else {
+    fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec);
+    for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      std::error_code entry_ec;
+      if (!it->is_directory(entry_ec)) continue;
+      const std::string name = it->path().filename().string();
+      if (name.empty() || name.front() == '.') { // staging directories, hidden ones
+        it.disable_recursion_pending();
+        continue;
+      }
+      if (is_diagnosis_page(it->path())) {
+        pages.push_back(it->path());
+        it.disable_recursion_pending();
+      } else if (it.depth() >= 5) {
+        it.disable_recursion_pending();
+      }
+    }
+  }
+  for (const fs::path& page : pages) links.push_back(read_diagnosis_link(page, root, report_directory));
+  std::stable_sort(links.begin(), links.end(), [](const DiagnosisLink& a, const DiagnosisLink& b) {
+    return std::tie(a.case_name, a.href) < std::tie(b.case_name, b.href);
+  });
+  return links;
+}
+
+std::string diagnoses_section(const std::vector<DiagnosisLink>& diagnoses) {
+  if (diagnoses.empty()) return {};
+  std::string html = "<h2>Diagnoses</h2>\n<p>Pages of <code>cvs diagnose</code>: where a case fails against its "
+                     "measured curves, which effect of the library is missing, and the fix.</p>\n<table>\n";
+  html += header_row({"Case", "Verdict", "Rating before \u2192 after", "Noise floor", "Effects found", "Reason"});
+  for (const DiagnosisLink& d : diagnoses) {
+    const std::string name = or_dash(d.case_name);
+    html += "<tr><td>" + (d.href.empty() ? html_escape(name) : link(d.href, name)) + "</td>";
+    if (!d.error.empty()) {
+      html += "<td colspan=\"5\" class=\"notice\">" + html_escape(d.error) + "</td></tr>\n";
+      continue;
+    }
+    const std::string verdict_class =
+        d.verdict == "explained" ? "status-passed" : d.verdict == "unexplained" ? "notice" : "";
+    html += "<td><span class=\"" + verdict_class + "\">" + html_escape(or_dash(d.verdict)) + "</span></td>" +
+            td_num(rating(d.rating_before) + " \u2192 " + rating(d.rating_after)) +
+            td_num(rating(d.noise_floor) + " \u00b1 " + rating(d.noise_floor_tolerance)) +
+            td(d.effects.empty() ? "none" : d.effects) + td(or_dash(d.reason)) + "</tr>\n";
+  }
+  html += "</table>\n";
+  return html;
+}
+
+// ---------------------------------------------------------------------------------------------
 // index.html
 
-std::string index_page(const std::vector<CasePlan>& plans) {
+std::string index_page(const std::vector<CasePlan>& plans, const std::vector<DiagnosisLink>& diagnoses) {
   std::size_t failed = 0, compared = 0, not_compared = 0, plot_failures = 0;
   std::map<std::string, std::size_t> grades;
   std::set<std::string> versions;
@@ -363,6 +491,7 @@ std::string index_page(const std::vector<CasePlan>& plans) {
     }
   }
   html += "</table>\n";
+  html += diagnoses_section(diagnoses);
 
   // Scalars, worst first.
   std::vector<std::pair<const CasePlan*, const ScalarComparison*>> scalars;
@@ -577,7 +706,8 @@ bool removable(const std::string& entry) {
 } // namespace
 
 void write_html_report(const std::vector<CaseValidation>& cases, const fs::path& report_directory,
-                       const std::map<std::string, std::vector<HistoryPoint>>& history) {
+                       const std::map<std::string, std::vector<HistoryPoint>>& history,
+                       const fs::path& diagnosis_root) {
   fs::create_directories(report_directory);
   TemporaryDirectory staging(report_directory, ".cvs-report-staging-");
   fs::create_directories(staging.path() / "cases");
@@ -596,7 +726,7 @@ void write_html_report(const std::vector<CaseValidation>& cases, const fs::path&
     write_text(staging.path() / plan.page, case_page(plan));
     files.push_back(plan.page);
   }
-  write_text(staging.path() / "index.html", index_page(plans));
+  write_text(staging.path() / "index.html", index_page(plans, find_diagnoses(diagnosis_root, report_directory)));
   files.push_back("index.html");
 
   const std::vector<std::string> previous = read_manifest(report_directory / manifest_name);

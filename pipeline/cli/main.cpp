@@ -1,4 +1,5 @@
 // The `cvs` command line: run one case, or validate (run) every case of a folder.
+#include "pipeline/case_error.hpp"
 #include "pipeline/cfc_filter.hpp"
 #include "pipeline/correlation_history.hpp"
 #include "reports/html_report.hpp"
@@ -9,6 +10,8 @@
 #include "pipeline/reference_data.hpp"
 #include "pipeline/results_file.hpp"
 #include "pipeline/run_case.hpp"
+#include "pipeline/synthesize.hpp"
+#include "pipeline/cli/diagnose_command.hpp"
 #include "pipeline/version.hpp"
 
 #include <algorithm>
@@ -47,6 +50,17 @@ constexpr const char* usage = R"(usage:
                                         3 ms clip of a resultant acceleration (g or m/s^2)
   cvs reference [--out DIR]             write the verification cases' exact reference curves
                                         (default measured/verification)
+  cvs synthesize CASE.json --truth TRUTH.json --out DIR
+                                        synthetic measured data: run the case with the truth's
+                                        effects, apply its lab sensor model, write the ISO-MME
+                                        test folder DIR (exit 2 on bad input)
+  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N]
+                                        where the case fails against its measured curves (the
+                                        case's comparisons, or every channel of the ISO-MME folder
+                                        DIR), which effect of the library is missing (each fitted,
+                                        ranked by the rating it reaches, claimed only at the noise
+                                        floor), the fix; writes DIR (default out/diagnosis/<case>)
+                                        /diagnosis.json and index.html
   cvs version                           print the code version
 )";
 
@@ -203,6 +217,38 @@ int run_command(const std::vector<std::string>& arguments) {
   return 0;
 }
 
+int synthesize_command(const std::vector<std::string>& arguments) {
+  std::filesystem::path case_file, truth_file, out;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    if (arguments[i] == "--truth" && i + 1 < arguments.size()) truth_file = arguments[++i];
+    else if (arguments[i] == "--out" && i + 1 < arguments.size()) out = arguments[++i];
+    else if (case_file.empty() && arguments[i].rfind("--", 0) != 0) case_file = arguments[i];
+    else {
+      std::cerr << "cvs synthesize: unknown argument " << arguments[i] << "\n" << usage;
+      return 2;
+    }
+  }
+  if (case_file.empty() || truth_file.empty() || out.empty()) {
+    std::cerr << "cvs synthesize: needs CASE.json, --truth TRUTH.json and --out DIR\n" << usage;
+    return 2;
+  }
+  try {
+    const cvs::SynthesisResult result = cvs::synthesize(case_file, truth_file, out);
+    for (const auto& warning : result.warnings) std::cerr << "warning: " << warning << "\n";
+    std::cout << "wrote " << result.directory.string() << " (" << result.channels.size()
+              << (result.channels.size() == 1 ? " channel:" : " channels:");
+    for (const auto& channel : result.channels) std::cout << " " << channel;
+    std::cout << ")\n";
+    return 0;
+  } catch (const cvs::CaseError& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 1;
+  }
+}
+
 int validate_command(const std::vector<std::string>& arguments) {
   std::filesystem::path cases = "cases", out = "out", history_file = "reports/correlation_history.tsv";
   unsigned workers = std::max(1u, std::thread::hardware_concurrency());
@@ -328,6 +374,8 @@ int main(int argc, char** argv) {
   arguments.erase(arguments.begin());
   if (command == "run") return run_command(arguments);
   if (command == "history") return history_command(arguments);
+  if (command == "synthesize") return synthesize_command(arguments);
+  if (command == "diagnose") return cvs::diagnose_command(arguments);
   try {
     if (command == "show") return show_command(arguments);
     if (command == "validate") return validate_command(arguments);

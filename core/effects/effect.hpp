@@ -1,0 +1,71 @@
+// The effect library: optional physical mechanisms a case may enable ("effects" in its JSON) and
+// `cvs diagnose` fits when the baseline model misses the measurements. Each effect is one file
+// in this folder that returns its descriptor; effect_library.cpp registers them.
+//
+// An effect attaches to one model element (a contact, a joint, a segment, an accelerometer) and
+// works through the Model's hooks (core/model.hpp: joint torque terms, contact force terms,
+// sensor terms), so the engine's pipeline stages know nothing of any particular effect.
+#pragma once
+
+#include "core/model.hpp"
+#include "core/rotation.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cvs {
+
+enum class EffectTarget { contact, joint, segment, accelerometer };
+
+// Conversion constants of the descriptors' defaults and bounds (CVS units to SI).
+inline constexpr double inch_in_meters = 0.0254;            // m
+inline constexpr double pound_in_newtons = 4.4482216152605; // N
+
+struct EffectParameter {
+  std::string name;      // the JSON key
+  std::string dimension; // units.hpp dimension name: force, torque, angle, angular_speed, ...
+  std::string meaning;
+  double default_value = 0.0; // SI
+  double lower = 0.0, upper = 0.0; // SI bounds (the diagnosis fits within them)
+  bool fitted = true;    // false: the diagnosis keeps the default
+  bool logarithmic = false; // fitted on a logarithmic scale (bounds span decades)
+};
+
+struct EffectDescriptor {
+  std::string type;      // e.g. "contact_wall_friction"
+  std::string meaning;   // one paragraph: what it represents physically
+  std::string source;    // where its formula and the evidence for it come from
+  EffectTarget target = EffectTarget::contact;
+  std::vector<EffectParameter> parameters;
+  // Why the effect cannot attach to `element` (an index of the target's kind), "" if it can.
+  std::string (*check)(const Model& model, int element) = nullptr;
+  // Enables it on `element` with `parameters` (SI, in the order of `parameters`).
+  void (*enable)(Model& model, int element, const EffectParameters& parameters) = nullptr;
+};
+
+// An effect as a case enables it.
+struct EnabledEffect {
+  std::string type;
+  std::string on;                 // name of the element
+  EffectParameters parameters{};  // SI, in the descriptor's order
+};
+
+// Every registered effect, in a stable order.
+const std::vector<EffectDescriptor>& effect_library();
+// The descriptor of `type`, or nullptr.
+const EffectDescriptor* find_effect(std::string_view type);
+// "contact", "joint", "segment" or "accelerometer".
+std::string target_name(EffectTarget target);
+// Names of the model's elements of a target kind, in index order (accelerometers: output names).
+std::vector<std::string> element_names(const Model& model, EffectTarget target);
+// Index of the element named `on`, or -1.
+int find_element(const Model& model, EffectTarget target, const std::string& on);
+// Enables `effect` in `model`; throws std::invalid_argument naming the problem (unknown type or
+// element, an element it cannot attach to, a parameter outside its bounds).
+void enable_effect(Model& model, const EnabledEffect& effect);
+
+// The parabolic low-speed ramp the CVS friction laws use: sign(v) x (2 - x), x = min(1, |v|/V).
+double parabolic_ramp(double speed, double full_speed);
+
+} // namespace cvs

@@ -1,0 +1,18 @@
+// The descriptors of the registered effects, one function per effect file. To add an effect,
+// write core/effects/<type>.cpp returning its descriptor, declare it here and list it in
+// effect_library.cpp.
+#pragma once
+
+#include "core/effects/effect.hpp"
+
+namespace cvs {
+
+EffectDescriptor contact_wall_friction_effect();
+EffectDescriptor structural_mode_effect();
+EffectDescriptor sensor_misalignment_effect();
+EffectDescriptor asymmetric_joint_effect();
+EffectDescriptor viscoelastic_joint_effect();
+EffectDescriptor joint_hysteresis_effect();
+EffectDescriptor pivot_friction_effect();
+
+} // namespace cvs

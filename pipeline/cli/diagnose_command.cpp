@@ -1,0 +1,67 @@
+#include "pipeline/cli/diagnose_command.hpp"
+
+#include "pipeline/case_error.hpp"
+#include "pipeline/diagnose.hpp"
+#include "reports/diagnosis_page.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+
+namespace cvs {
+
+int diagnose_command(const std::vector<std::string>& arguments) {
+  std::string case_file, out;
+  DiagnosisOptions options;
+  try {
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+      const std::string& argument = arguments[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= arguments.size()) throw std::invalid_argument(argument + " needs a value");
+        return arguments[++i];
+      };
+      if (argument == "--measured") options.measured = value();
+      else if (argument == "--depth") options.depth = std::stoi(value());
+      else if (argument == "--out") out = value();
+      else if (argument == "-j") options.threads = std::stoi(value());
+      else if (!argument.empty() && argument[0] == '-') throw std::invalid_argument("unknown option " + argument);
+      else if (case_file.empty()) case_file = argument;
+      else throw std::invalid_argument("one case only");
+    }
+    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N]");
+    if (options.depth < 1 || options.depth > 3) throw std::invalid_argument("--depth takes 1, 2 or 3");
+    if (options.threads < 1) throw std::invalid_argument("-j takes a positive number");
+  } catch (const std::exception& error) {
+    std::cerr << "cvs diagnose: " << error.what() << "\n";
+    return 2;
+  }
+  try {
+    const Diagnosis diagnosis = diagnose(case_file, options);
+    const std::filesystem::path directory = out.empty() ? std::filesystem::path("out") / "diagnosis" / diagnosis.case_name : std::filesystem::path(out);
+    write_diagnosis_page(diagnosis, directory);
+    std::printf("%s: rating %.3f, noise floor %.3f +- %.3f\n", diagnosis.case_name.c_str(), diagnosis.rating_before,
+                diagnosis.noise_floor, diagnosis.noise_floor_tolerance);
+    for (const auto& search : diagnosis.searches) {
+      std::printf("depth %d: %s: %s\n", search.depth, search.verdict.c_str(), search.reason.c_str());
+      int shown = 0;
+      for (const auto& candidate : search.candidates) {
+        if (!candidate.error.empty() || shown++ >= 5) continue;
+        std::printf("  %-22s on %-14s rating %.3f -> %.3f  F %.3g", candidate.effect.c_str(), candidate.on.c_str(),
+                    candidate.rating_before, candidate.rating_after, candidate.f_statistic);
+        for (const auto& parameter : candidate.parameters)
+          if (parameter.fitted)
+            std::printf("  %s = %.4g +- %.2g %s", parameter.name.c_str(), parameter.value, parameter.uncertainty, parameter.unit.c_str());
+        std::printf("\n");
+      }
+    }
+    if (!diagnosis.found.empty()) std::printf("fix: %s\n", diagnosis.fix.dump().c_str());
+    std::printf("wrote %s (%.1f s)\n", (directory / "index.html").string().c_str(), diagnosis.wall_seconds);
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "cvs diagnose: " << error.what() << "\n";
+    return 2;
+  }
+}
+
+} // namespace cvs

@@ -1,0 +1,147 @@
+// The loop the user asked for, on data with hidden effects (measured/synthetic/): compare, see
+// where the model fails, learn which effect is missing, add it, watch the error fall. For every
+// committed dataset the planted effect (read here from its truth recipe, which the diagnosis never
+// opens) must rank first, its fitted parameters within 10 % of the truth, and the model with it
+// must reach the noise floor; on the noise-only control nothing may be claimed.
+#include "pipeline/correlation_history.hpp"
+#include "pipeline/diagnose.hpp"
+#include "pipeline/run_case.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace cvs {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path source_directory = CVS_SOURCE_DIR;
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream stream(file);
+  return nlohmann::json::parse(stream);
+}
+
+nlohmann::json truth_of(const std::string& dataset) {
+  return read_json(source_directory / "measured/synthetic/truths" / (dataset + ".json"));
+}
+
+struct HiddenEffectCase {
+  std::string dataset;
+  int depth;
+};
+
+std::string name_of(const testing::TestParamInfo<HiddenEffectCase>& info) { return info.param.dataset; }
+
+class HiddenEffects : public testing::TestWithParam<HiddenEffectCase> {};
+
+TEST_P(HiddenEffects, PlantedEffectsRankFirstInOrderWithinTenPercentAndReachTheNoiseFloor) {
+  const HiddenEffectCase& test = GetParam();
+  const nlohmann::json truth = truth_of(test.dataset);
+  DiagnosisOptions options;
+  options.depth = test.depth;
+  const Diagnosis diagnosis = diagnose(source_directory / "cases/hidden_effects" / (test.dataset + ".json"), options);
+  const nlohmann::json& planted = truth["effects"];
+  ASSERT_GE(diagnosis.searches.size(), planted.size());
+  // Each search's best candidate is the next planted effect, the larger first.
+  for (std::size_t k = 0; k < planted.size(); ++k) {
+    const CandidateDiagnosis& best = diagnosis.searches[k].candidates.front();
+    EXPECT_EQ(best.effect, planted[k]["type"].get<std::string>()) << "search " << k + 1;
+    EXPECT_EQ(best.on, planted[k]["on"].get<std::string>()) << "search " << k + 1;
+    EXPECT_TRUE(best.claimed) << diagnosis.searches[k].reason;
+  }
+  // The fix holds the planted effects with every planted parameter within 10 %.
+  EXPECT_EQ(diagnosis.verdict, "explained") << diagnosis.reason;
+  const nlohmann::json& fix = diagnosis.fix["effects"];
+  ASSERT_EQ(fix.size(), planted.size()) << diagnosis.fix.dump();
+  for (const auto& effect : planted) {
+    const auto found = std::find_if(fix.begin(), fix.end(), [&](const nlohmann::json& entry) {
+      return entry["type"] == effect["type"] && entry["on"] == effect["on"];
+    });
+    ASSERT_NE(found, fix.end()) << effect.dump();
+    for (const auto& [key, value] : effect.items()) {
+      if (key == "type" || key == "on") continue;
+      const double expected = value.get<double>();
+      EXPECT_NEAR((*found)[key].get<double>(), expected, 0.10 * std::abs(expected)) << effect["type"] << " " << key;
+    }
+  }
+  // With them the rating reaches the noise floor, and the residual the noise's.
+  EXPECT_GE(diagnosis.rating_after, diagnosis.noise_floor - diagnosis.noise_floor_tolerance);
+  EXPECT_GT(diagnosis.rating_after, diagnosis.rating_before);
+  EXPECT_LE(diagnosis.objective_after, 2.0 * diagnosis.noise_objective);
+}
+
+INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
+                         testing::Values(HiddenEffectCase{"torso_rubber_spine_wall_friction", 1},
+                                         HiddenEffectCase{"head_neck_pendulum_mode", 1},
+                                         HiddenEffectCase{"pin_spine_chest_pitch", 1},
+                                         HiddenEffectCase{"neck_torsion_fixture_1_viscoelastic", 1},
+                                         HiddenEffectCase{"neck_torsion_fixture_2_viscoelastic", 1},
+                                         HiddenEffectCase{"neck_torsion_fixture_3_viscoelastic", 1},
+                                         HiddenEffectCase{"torso_rubber_spine_friction_and_mode", 2}),
+                         name_of);
+
+TEST(HiddenEffectsControl, NoiseOnlyDataClaimsNoEffect) {
+  ASSERT_TRUE(truth_of("torso_rubber_spine_noise_only")["effects"].empty());
+  DiagnosisOptions options;
+  options.depth = 2;
+  const Diagnosis diagnosis = diagnose(source_directory / "cases/hidden_effects/torso_rubber_spine_noise_only.json", options);
+  EXPECT_EQ(diagnosis.verdict, "unexplained");
+  EXPECT_TRUE(diagnosis.found.empty());
+  EXPECT_TRUE(diagnosis.fix["effects"].empty());
+  for (const auto& search : diagnosis.searches)
+    for (const auto& candidate : search.candidates) EXPECT_FALSE(candidate.claimed) << candidate.effect << " on " << candidate.on;
+  // The residual is the noise's: the model is at the floor.
+  EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
+}
+
+// Pasting the fix into the case and validating again records the rise in the history.
+TEST(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
+  const fs::path directory = fs::temp_directory_path() / ("cvs_hidden_loop_" + std::to_string(::getpid()));
+  fs::remove_all(directory);
+  fs::create_directories(directory);
+  const fs::path original = source_directory / "cases/hidden_effects/torso_rubber_spine_wall_friction.json";
+  nlohmann::json text = read_json(original);
+  // The copy finds the shared model and the measured data by absolute paths.
+  for (auto& include : text["include"]) include = (original.parent_path() / include.get<std::string>()).lexically_normal().string();
+  for (auto& comparison : text["comparisons"])
+    comparison["measured"] = (original.parent_path() / comparison["measured"].get<std::string>()).lexically_normal().string();
+  const fs::path case_file = directory / "hidden.json";
+  const fs::path history_file = directory / "history.tsv";
+  auto validate = [&](const std::string& created) {
+    std::ofstream(case_file) << text.dump(2);
+    const CaseValidation validation = validate_case(case_file, directory / "hidden.h5");
+    EXPECT_TRUE(validation.succeeded) << validation.error;
+    append_history(history_file, history_rows(validation, created));
+  };
+  validate("2026-01-01T00:00:00Z");
+  std::ofstream(case_file) << text.dump(2);
+  const Diagnosis diagnosis = diagnose(case_file, {});
+  ASSERT_EQ(diagnosis.verdict, "explained") << diagnosis.reason;
+  text["effects"] = diagnosis.fix["effects"];
+  validate("2026-01-02T00:00:00Z");
+
+  const std::vector<HistoryRow> rows = read_history(history_file);
+  ASSERT_EQ(rows.size(), 2 * text["comparisons"].size());
+  const std::size_t half = rows.size() / 2;
+  double before = 0.0, after = 0.0;
+  for (std::size_t k = 0; k < half; ++k) {
+    EXPECT_EQ(rows[k].comparison, rows[half + k].comparison);
+    EXPECT_EQ(rows[k].effects, "");
+    EXPECT_EQ(rows[half + k].effects, "contact_wall_friction@honeycomb");
+    EXPECT_GE(rows[half + k].overall, rows[k].overall - 1e-3) << rows[k].comparison;
+    before += rows[k].overall;
+    after += rows[half + k].overall;
+  }
+  EXPECT_GT(after / half, before / half + 0.1);
+  fs::remove_all(directory);
+}
+
+} // namespace
+} // namespace cvs
