@@ -32,6 +32,10 @@ double filter_class_number(const std::string& filter_class) {
 std::optional<DiagnosisChannel> pair(const MeasuredChannel& measured, const Channel& simulated, const Results& results,
                                      const std::string& source, double cfc_override, double from, double to,
                                      double weight) {
+  const auto simulated_unit = find_measured_unit(simulated.unit), measured_unit = find_measured_unit(measured.unit);
+  if (simulated_unit && measured_unit && simulated_unit->dimension != measured_unit->dimension)
+    throw std::runtime_error(source + ": unit " + measured.unit + " does not measure what " + simulated.name + " (" +
+                             simulated.unit + ") does");
   DiagnosisChannel channel;
   channel.name = simulated.name;
   channel.unit = simulated.unit;
@@ -48,6 +52,9 @@ std::optional<DiagnosisChannel> pair(const MeasuredChannel& measured, const Chan
       channel.measured.values.push_back(curve.values[k] * factor);
     }
   if (channel.measured.time.size() < 16) return std::nullopt;
+  // A comparison's class that the lab did not apply filters the measured curve too (as validate does).
+  const double recorded = filter_class_number(measured.filter_class);
+  if (cfc_override > 0.0 && std::abs(recorded - cfc_override) > 1e-9) channel.measured = cfc_filter(channel.measured, cfc_override);
   channel.scale = 0.0;
   for (double value : channel.measured.values) channel.scale = std::max(channel.scale, std::abs(value));
   if (!(channel.scale > 0.0)) channel.scale = 1.0;

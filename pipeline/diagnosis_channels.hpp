@@ -1,7 +1,8 @@
 // The curves a diagnosis compares: each measured curve paired with the simulated channel of the
 // same name (or the case's "comparisons"), in the simulated channel's unit, on the measured
 // samples within the shared window, with the filter class the lab applied. The simulated curve
-// is filtered with that class; the measured one is not filtered again (ISO-MME records the class).
+// is filtered with that class; the measured one is not filtered again (ISO-MME records the class),
+// unless a comparison asks for a class the lab did not apply. Units of different dimensions are an error.
 #pragma once
 
 #include "core/results.hpp"

@@ -183,8 +183,9 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   fit.effects = problem.at(problem.best_z);
   fit.objective = problem.best;
 
-  // Standard errors: central-difference Jacobian in SI at the optimum, s^2 (J^T J)^-1 inflated
-  // by the samples per independent sample.
+  // Standard errors: central-difference Jacobian in SI at the optimum, s^2 (J^T J)^-1 with
+  // s^2 = S / (n_eff - p): the residuals are already normalised by sqrt(n), so the samples'
+  // correlation enters once, through n_eff (a further factor n / n_eff would count it twice).
   fit.parameters.resize(effects.size());
   for (std::size_t e = 0; e < effects.size(); ++e) {
     const EffectDescriptor* descriptor = find_effect(effects[e].type);
@@ -219,8 +220,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t k = 0; k < m; ++k) jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = columns[i][k];
       const double independent = std::max(effective_sample_count(channels), static_cast<double>(n) + 1.0);
-      const double variance = fit.objective / std::max(1.0, independent - static_cast<double>(n)) *
-                              (static_cast<double>(m) / independent);
+      const double variance = fit.objective / std::max(1.0, independent - static_cast<double>(n));
       const Eigen::MatrixXd information = jacobian.transpose() * jacobian;
       const Eigen::MatrixXd covariance = information.completeOrthogonalDecomposition().pseudoInverse() * variance;
       for (std::size_t i = 0; i < n; ++i) {

@@ -1,17 +1,12 @@
 #include "reports/diagnosis_page.hpp"
 
 #include "reports/atomic_file.hpp"
+#include "reports/gnuplot_plot.hpp"
+#include "reports/html_page.hpp"
 #include "reports/text_escape.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <limits>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -19,46 +14,34 @@
 #include <utility>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
-
 namespace cvs {
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using gnuplot::append_block;
+using gnuplot::decimated;
+using gnuplot::finite_points;
+using gnuplot::Point; // x (ms or Hz), value
+using gnuplot::string_literal;
+using namespace html_page; // what the validation report and the diagnosis pages share
+
 constexpr const char* manifest_name = ".cvs-diagnosis-manifest";
-constexpr const char* dash = "\u2014";
 constexpr double inner_fraction = 0.05;  // ISO/TS 18571 inner corridor: ±5 % of max|measured|
-constexpr std::size_t max_plot_points = 2000;
 constexpr std::size_t max_window_rectangles = 30;
 
-constexpr const char* style_sheet = R"(
+const std::string style_sheet = std::string(R"(
 body { font-family: sans-serif; font-size: 14px; margin: 1.5em 2em; color: #1a1a1a; background: #ffffff; max-width: 1200px; }
 h1 { font-size: 1.6em; margin-bottom: 0.3em; }
 h2 { font-size: 1.3em; margin-top: 1.8em; border-bottom: 1px solid #c8c8c8; }
 h3 { font-size: 1.1em; margin-top: 1.5em; }
 h4 { font-size: 1.0em; margin-top: 1.2em; }
-table { border-collapse: collapse; margin: 0.5em 0 1em 0; }
-th, td { border: 1px solid #c8c8c8; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
-th { background: #f0f0f0; }
-td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
-table.keys th { text-align: left; font-weight: normal; background: #f7f7f7; }
-code, .mono { font-family: monospace; word-break: break-all; }
-.verdict { border: 2px solid; border-radius: 4px; padding: 0.7em 1em; margin: 0.8em 0 1.2em 0; font-size: 1.05em; }
+)") + html_page::table_style +
+                              R"(.verdict { border: 2px solid; border-radius: 4px; padding: 0.7em 1em; margin: 0.8em 0 1.2em 0; font-size: 1.05em; }
 .verdict-explained { background: #e3f4e0; border-color: #3f8f45; }
 .verdict-unexplained { background: #fdf0d2; border-color: #c68a00; }
 .verdict .word { font-weight: bold; text-transform: uppercase; letter-spacing: 0.04em; }
-.grade { font-weight: bold; }
-.grade-excellent { background: #c9ebc4; color: #14521a; }
-.grade-good { background: #e0f1c0; color: #3b5a0a; }
-.grade-fair { background: #fbe6b0; color: #7a4d00; }
-.grade-poor { background: #f6c3bd; color: #8a1408; }
 tr.claimed td { background: #eaf6e7; }
 tr.greyed td { color: #8a8a8a; background: #f6f6f6; }
 .yes { color: #1f6e25; font-weight: bold; }
@@ -78,20 +61,9 @@ pre.fix { background: #f5f7fa; border: 1px solid #c8d2e0; padding: 0.8em 1em; ov
 // ---------------------------------------------------------------------------------------------
 // Formatting. Every function returns plain text; html_escape is applied where it is emitted.
 
-std::string format(const char* pattern, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, value);
-  return buffer;
-}
-
 std::string number(double value) { return std::isfinite(value) ? format("%.4g", value) : dash; }
-std::string rating(double value) { return std::isfinite(value) ? format("%.3f", value) : dash; }
-std::string unsigned_percent(double fraction) {
-  return std::isfinite(fraction) ? format("%.1f %%", 100.0 * fraction) : dash;
-}
 std::string ms(double seconds) { return std::isfinite(seconds) ? format("%.2f", 1e3 * seconds) : dash; }
 std::string signed_ms(double seconds) { return std::isfinite(seconds) ? format("%+.2f", 1e3 * seconds) : dash; }
-std::string or_dash(const std::string& text) { return text.empty() ? dash : text; }
 std::string with_unit(const std::string& value, const std::string& unit) {
   return unit.empty() || value == dash ? value : value + " " + unit;
 }
@@ -102,104 +74,10 @@ std::string f_statistic(double value) {
 }
 std::string rating_change(double before, double after) { return rating(before) + " \u2192 " + rating(after); }
 
-std::string grade_class(const std::string& grade) {
-  if (grade == "excellent" || grade == "good" || grade == "fair" || grade == "poor") return "grade grade-" + grade;
-  return "grade";
-}
-
-// ---------------------------------------------------------------------------------------------
-// HTML building blocks.
-
-std::string td(const std::string& text) { return "<td>" + html_escape(text) + "</td>"; }
-std::string td_num(const std::string& text) { return "<td class=\"num\">" + html_escape(text) + "</td>"; }
-std::string td_grade(const std::string& grade) {
-  return "<td class=\"" + grade_class(grade) + "\">" + html_escape(or_dash(grade)) + "</td>";
-}
-std::string header_row(std::initializer_list<const char*> names) {
-  std::string row = "<tr>";
-  for (const char* name : names) row += std::string("<th>") + name + "</th>";
-  return row + "</tr>\n";
-}
-std::string key_row(const std::string& key, const std::string& value_html) {
-  return "<tr><th>" + html_escape(key) + "</th><td>" + value_html + "</td></tr>\n";
-}
-std::string mono(const std::string& text) { return "<span class=\"mono\">" + html_escape(or_dash(text)) + "</span>"; }
-
-std::string page_start(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
-         "</title>\n<style>" + style_sheet + "</style>\n</head>\n<body>\n";
-}
-const char* page_end() { return "</body>\n</html>\n"; }
-
-// ---------------------------------------------------------------------------------------------
-// File names: [A-Za-z0-9._-], unique without regard to case (as the validation report's).
-
-std::string slug_of(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                       c == '_' || c == '.';
-    out += plain ? c : '_';
-  }
-  if (out.size() > 80) out.resize(80);
-  if (out.empty()) out = "unnamed";
-  if (out.front() == '.') out.front() = '_';
-  return out;
-}
-
-class UniqueNames {
-public:
-  std::string take(std::string_view text) {
-    const std::string base = slug_of(text);
-    std::string name = base;
-    for (int k = 2; !used_.insert(lower(name)).second; ++k) name = base + "-" + std::to_string(k);
-    return name;
-  }
-
-private:
-  static std::string lower(std::string text) {
-    for (char& c : text)
-      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return text;
-  }
-  std::set<std::string> used_;
-};
+std::string page_start(const std::string& title) { return html_page::page_start(title, style_sheet); }
 
 // ---------------------------------------------------------------------------------------------
 // Curves.
-
-using Point = std::pair<double, double>; // x (ms or Hz), value
-
-std::vector<Point> finite_points(const Signal& signal, double x_scale) {
-  std::vector<Point> points;
-  const std::size_t count = std::min(signal.time.size(), signal.values.size());
-  points.reserve(count);
-  for (std::size_t k = 0; k < count; ++k)
-    if (std::isfinite(signal.time[k]) && std::isfinite(signal.values[k]))
-      points.emplace_back(signal.time[k] * x_scale, signal.values[k]);
-  std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.first < b.first; });
-  return points;
-}
-
-// At most about `limit` points: beyond it, the minimum and the maximum of each of limit/2 runs of
-// consecutive samples, in order, so that every peak survives.
-std::vector<Point> decimated(const std::vector<Point>& points, std::size_t limit = max_plot_points) {
-  if (points.size() <= limit) return points;
-  const std::size_t runs = limit / 2;
-  const auto by_value = [](const Point& a, const Point& b) { return a.second < b.second; };
-  std::vector<Point> out;
-  out.reserve(limit);
-  for (std::size_t run = 0; run < runs; ++run) {
-    const auto begin = points.begin() + static_cast<std::ptrdiff_t>(points.size() * run / runs);
-    const auto end = points.begin() + static_cast<std::ptrdiff_t>(points.size() * (run + 1) / runs);
-    if (begin == end) continue;
-    const auto [low, high] = std::minmax_element(begin, end, by_value);
-    const auto first = std::min(low, high), second = std::max(low, high);
-    out.push_back(*first);
-    if (second != first) out.push_back(*second);
-  }
-  return out;
-}
 
 // simulated − measured at the measured times: sample by sample when both share their times (as a
 // diagnosis's curves do), else with the simulated curve linearly interpolated inside its range.
@@ -245,121 +123,11 @@ double peak_magnitude(const Signal& signal) {
 bool has_samples(const Signal& signal) { return !finite_points(signal, 1.0).empty(); }
 
 // ---------------------------------------------------------------------------------------------
-// gnuplot (the same conventions as reports/gnuplot_plot.cpp: no shell, stdin from /dev/null,
-// output captured, every text from the data sanitised and set noenhanced, the SVG written to a
-// hidden sibling and renamed once gnuplot succeeded).
+// gnuplot (reports/gnuplot_plot.hpp).
 
-std::string number_text(double value) {
-  if (!std::isfinite(value)) return "NaN";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string gnuplot_string(std::string_view text) {
-  std::string out = "'";
-  for (const char c : sanitize_utf8(text)) {
-    if (c == '\'') out += "''";
-    else if (c == '\n' || c == '\r' || c == '\t') out += ' ';
-    else out += c;
-  }
-  return out + "'";
-}
-
-std::string gnuplot_path(const fs::path& path) {
-  const std::string text = fs::absolute(path).string();
-  for (const char c : text)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
-      throw std::invalid_argument("diagnosis plot: the path " + sanitize_utf8(text) + " holds a control character");
-  return gnuplot_string(text);
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("write_diagnosis_page: cannot write " + file.string());
-}
-
-std::string tail_of(const fs::path& log, std::size_t limit = 600) {
-  std::ifstream in(log, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  if (text.size() > limit) text = "..." + text.substr(text.size() - limit);
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return sanitize_utf8(text);
-}
-
-int run_gnuplot(const fs::path& script, const fs::path& log) {
-  posix_spawn_file_actions_t actions;
-  if (int rc = posix_spawn_file_actions_init(&actions); rc != 0)
-    throw std::runtime_error(std::string("diagnosis plot: posix_spawn_file_actions_init: ") + std::strerror(rc));
-  const std::string log_text = log.string();
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_text.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::string program = "gnuplot";
-  std::string script_text = script.string();
-  char* argv[] = {program.data(), script_text.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw std::runtime_error("diagnosis plot: cannot run gnuplot (" + std::string(std::strerror(rc)) + ")");
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("diagnosis plot: waitpid: ") + std::strerror(errno));
-  }
-  return status;
-}
-
-void append_block(std::string& data, const std::vector<Point>& points) {
-  for (const auto& [x, v] : points) data += number_text(x) + " " + number_text(v) + "\n";
-  data += "\n\n"; // two blank lines end a data set (gnuplot `index`)
-}
-
-// Writes `data` and the script into a temporary directory, runs gnuplot, renames its SVG over
-// svg_file. The script body refers to the data file as `data`.
+// Draws the script body over `data` into svg_file, 900 x height pixels.
 void render(const fs::path& svg_file, const std::string& data, const std::string& script_body, int height) {
-  const fs::path destination = fs::absolute(svg_file);
-  (void)gnuplot_path(destination);
-  TemporaryDirectory work(fs::temp_directory_path(), "cvs-diagnosis-plot-");
-  const fs::path data_file = fs::absolute(work.path() / "data.dat");
-  const fs::path script_file = fs::absolute(work.path() / "plot.gp");
-  const fs::path log_file = work.path() / "gnuplot.log";
-  const fs::path temporary_svg = temporary_sibling(destination);
-
-  write_text(data_file, data);
-  std::string script = "set terminal svg enhanced standalone size 900," + std::to_string(height) +
-                       " font 'sans,11' background '#ffffff'\n"
-                       "set encoding utf8\n"
-                       "set datafile missing 'NaN'\n"
-                       "set output " + gnuplot_path(temporary_svg) + "\n"
-                       "data = " + gnuplot_path(data_file) + "\n" + script_body + "unset output\n";
-  write_text(script_file, script);
-
-  const int status = run_gnuplot(script_file, log_file);
-  std::error_code ec;
-  const bool exited_cleanly = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!exited_cleanly || !fs::exists(temporary_svg, ec) || fs::file_size(temporary_svg, ec) == 0) {
-    fs::remove(temporary_svg, ec);
-    work.keep();
-    std::string how;
-    if (WIFEXITED(status)) how = "exit status " + std::to_string(WEXITSTATUS(status));
-    else if (WIFSIGNALED(status)) how = "signal " + std::to_string(WTERMSIG(status));
-    else how = "wait status " + std::to_string(status);
-    if (exited_cleanly) how += " but wrote no SVG";
-    const std::string output = tail_of(log_file);
-    throw std::runtime_error("gnuplot failed (" + how + "); script " + script_file.string() +
-                             (output.empty() ? std::string() : ": " + output));
-  }
-  fs::rename(temporary_svg, destination, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary_svg, ignored);
-    throw std::runtime_error("diagnosis plot: cannot rename the SVG to " + destination.string() + ": " + ec.message());
-  }
+  gnuplot::render_svg(svg_file, data, script_body, {height, "cvs-diagnosis-plot-", "diagnosis plot"});
 }
 
 std::string plot_command(const std::vector<std::string>& clauses) {
@@ -371,7 +139,7 @@ std::string plot_command(const std::vector<std::string>& clauses) {
 std::string heading_of(const ChannelDiagnosis& channel) {
   std::string heading = channel.name.empty() ? "(unnamed channel)" : channel.name;
   if (!channel.unit.empty()) heading += " [" + channel.unit + "]";
-  if (channel.cfc > 0) heading += ", CFC " + number_text(channel.cfc);
+  if (channel.cfc > 0) heading += ", CFC " + gnuplot::number(channel.cfc);
   return heading;
 }
 
@@ -400,14 +168,14 @@ void plot_overlay(const ChannelDiagnosis& channel, const CandidateCurve& candida
   if (candidate.curve) subtitle += "; with the best candidate " + fixed3(candidate_rating);
   subtitle += "; noise floor " + fixed3(channel.noise_floor.rating);
   std::ostringstream s;
-  s << "set title " << gnuplot_string(heading_of(channel)) << ".\"\\n\"." << gnuplot_string(subtitle) << " noenhanced\n"
+  s << "set title " << string_literal(heading_of(channel)) << ".\"\\n\"." << string_literal(subtitle) << " noenhanced\n"
     << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
     << "set grid lc rgb '#d0d0d0'\nset format y '%g'\nset format x '%g'\n"
     << "set xlabel 'time (ms)'\nset autoscale xfix\n"
-    << "set ylabel " << gnuplot_string(channel.unit.empty() ? channel.name : channel.name + " (" + channel.unit + ")")
+    << "set ylabel " << string_literal(channel.unit.empty() ? channel.name : channel.name + " (" + channel.unit + ")")
     << " noenhanced\n"
     << "set key outside bottom center horizontal maxcols 2 noenhanced samplen 3\n"
-    << "inner = " << number_text(inner_fraction * peak_magnitude(channel.measured)) << "\n";
+    << "inner = " << gnuplot::number(inner_fraction * peak_magnitude(channel.measured)) << "\n";
   std::vector<std::string> clauses;
   if (!measured.empty()) {
     clauses.push_back("data index 0 using 1:($2-inner):($2+inner) with filledcurves fc rgb '#c6d8ef' fs solid 1.0 "
@@ -418,7 +186,7 @@ void plot_overlay(const ChannelDiagnosis& channel, const CandidateCurve& candida
     clauses.push_back("data index 1 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated (baseline)'");
   if (!fitted.empty())
     clauses.push_back("data index 2 using 1:2 with lines lw 2 dt 2 lc rgb '#1f5fa8' title " +
-                      gnuplot_string(candidate.label));
+                      string_literal(candidate.label));
   s << plot_command(clauses);
   render(svg_file, data, s.str(), 520);
 }
@@ -436,21 +204,21 @@ void plot_residual(const ChannelDiagnosis& channel, const Signal& residual, cons
   const std::string unit = channel.unit.empty() ? std::string() : " (" + channel.unit + ")";
 
   std::ostringstream s;
-  s << "set title " << gnuplot_string("residual simulated \u2212 measured: " + heading_of(channel)) << " noenhanced\n"
+  s << "set title " << string_literal("residual simulated \u2212 measured: " + heading_of(channel)) << " noenhanced\n"
     << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
     << "set grid lc rgb '#d0d0d0'\nset format y '%g'\nset format x '%g'\n"
     << "set xlabel 'time (ms)'\nset autoscale xfix\n"
-    << "set ylabel " << gnuplot_string("simulated \u2212 measured" + unit) << " noenhanced\n"
+    << "set ylabel " << string_literal("simulated \u2212 measured" + unit) << " noenhanced\n"
     << "set key outside bottom center horizontal maxcols 2 noenhanced samplen 3\n"
-    << "inner = " << number_text(inner) << "\n";
+    << "inner = " << gnuplot::number(inner) << "\n";
   int object = 1;
   for (std::size_t w = 0; w < std::min(channel.windows.size(), max_window_rectangles); ++w) {
     const ErrorWindow& window = channel.windows[w];
     if (!std::isfinite(window.start) || !std::isfinite(window.end)) continue;
     double start = 1e3 * window.start, end = 1e3 * window.end;
     if (!(end > start)) start -= 0.05, end += 0.05; // a one-sample window stays visible
-    s << "set object " << object++ << " rect from first " << number_text(start) << ", graph 0 to first "
-      << number_text(end) << ", graph 1 fc rgb '#f9d9d4' fs solid 1.0 noborder behind\n";
+    s << "set object " << object++ << " rect from first " << gnuplot::number(start) << ", graph 0 to first "
+      << gnuplot::number(end) << ", graph 1 fc rgb '#f9d9d4' fs solid 1.0 noborder behind\n";
   }
   if (inner > 0.0)
     s << "set object " << object++
@@ -460,7 +228,7 @@ void plot_residual(const ChannelDiagnosis& channel, const Signal& residual, cons
     clauses.push_back("data index 0 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual (baseline)'");
   if (!fitted.empty())
     clauses.push_back("data index 1 using 1:2 with lines lw 1.5 dt 2 lc rgb '#1f5fa8' title " +
-                      gnuplot_string("residual (" + candidate_label + ")"));
+                      string_literal("residual (" + candidate_label + ")"));
   clauses.push_back("inner with lines dt 3 lc rgb '#1f5fa8' title 'inner corridor \u00b15 % of max|measured| "
                     "(shaded; windows outside it in red)'");
   clauses.push_back("-inner with lines dt 3 lc rgb '#1f5fa8' notitle");
@@ -514,22 +282,22 @@ void plot_spectrum(const ChannelDiagnosis& channel, const Signal& residual, cons
   append_block(data, peaks);
 
   std::ostringstream s;
-  s << "set title " << gnuplot_string("amplitude spectrum of the residual: " + heading_of(channel)) << " noenhanced\n"
+  s << "set title " << string_literal("amplitude spectrum of the residual: " + heading_of(channel)) << " noenhanced\n"
     << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
     << "set grid lc rgb '#d0d0d0'\nset format y '%g'\nset format x '%g'\n"
-    << "set xrange [0:" << number_text(top) << "]\nset yrange [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
+    << "set xrange [0:" << gnuplot::number(top) << "]\nset yrange [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
     << "set xlabel 'frequency (Hz)'\n"
-    << "set ylabel " << gnuplot_string(channel.unit.empty() ? "amplitude" : "amplitude (" + channel.unit + ")")
+    << "set ylabel " << string_literal(channel.unit.empty() ? "amplitude" : "amplitude (" + channel.unit + ")")
     << " noenhanced\n"
     << "set key outside bottom center horizontal maxcols 3 noenhanced samplen 3\n";
   for (std::size_t k = 0; k < peaks.size(); ++k)
-    s << "set label " << k + 1 << " " << gnuplot_string(format("%.0f Hz", peaks[k].first)) << " at first "
-      << number_text(peaks[k].first) << ", first " << number_text(peaks[k].second)
+    s << "set label " << k + 1 << " " << string_literal(format("%.0f Hz", peaks[k].first)) << " at first "
+      << gnuplot::number(peaks[k].first) << ", first " << gnuplot::number(peaks[k].second)
       << " offset 0.6, 0.6 front noenhanced\n";
   std::vector<std::string> clauses{"data index 0 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual (baseline)'"};
   if (!fitted.empty())
     clauses.push_back("data index 1 using 1:2 with lines lw 1.5 dt 2 lc rgb '#1f5fa8' title " +
-                      gnuplot_string("residual (" + candidate_label + ")"));
+                      string_literal("residual (" + candidate_label + ")"));
   if (!peaks.empty())
     clauses.push_back("data index 2 using 1:2 with points pt 7 ps 1.0 lc rgb '#000000' title 'peaks'");
   s << plot_command(clauses);
@@ -539,29 +307,12 @@ void plot_spectrum(const ChannelDiagnosis& channel, const Signal& residual, cons
 // ---------------------------------------------------------------------------------------------
 // What the page shows and where each plot goes (paths relative to the page's directory).
 
-struct Plot {
-  std::string file;  // e.g. "plots/overlay-x.svg"; empty when there is no plot
-  std::string error; // why the plot is missing
-};
-
 struct ChannelPlan {
   const ChannelDiagnosis* channel = nullptr;
   const Signal* candidate = nullptr; // the best candidate's curve of the first search
   double candidate_rating = NAN;     // that candidate's rating of this channel
   Plot overlay, residual, spectrum;
 };
-
-template <typename Draw>
-Plot draw(const fs::path& staging, const std::string& file, Draw&& function) {
-  Plot plot;
-  try {
-    function(staging / file);
-    plot.file = file;
-  } catch (const std::exception& error) {
-    plot.error = error.what();
-  }
-  return plot;
-}
 
 const CandidateDiagnosis* best_candidate(const Diagnosis& diagnosis) {
   if (diagnosis.searches.empty() || diagnosis.searches.front().candidates.empty()) return nullptr;
@@ -891,14 +642,6 @@ std::string index_page(const Diagnosis& d, const std::vector<ChannelPlan>& plans
 // ---------------------------------------------------------------------------------------------
 // Publishing.
 
-std::vector<std::string> read_manifest(const fs::path& file) {
-  std::vector<std::string> entries;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.front() != '#') entries.push_back(line);
-  return entries;
-}
-
 // A manifest entry this writer may remove: plots/<name> with a plain name.
 bool removable(const std::string& entry) {
   const fs::path path(entry);
@@ -924,25 +667,15 @@ void write_diagnosis_page(const Diagnosis& diagnosis, const fs::path& directory)
   for (const ChannelPlan& plan : plans)
     for (const Plot* plot : {&plan.overlay, &plan.residual, &plan.spectrum})
       if (!plot->file.empty()) files.push_back(plot->file);
-  write_text(staging.path() / "diagnosis.json", dump_json(to_json(diagnosis)) + "\n");
+  html_page::write_text(staging.path() / "diagnosis.json", dump_json(to_json(diagnosis)) + "\n", "write_diagnosis_page");
   files.push_back("diagnosis.json");
-  write_text(staging.path() / "index.html", index_page(diagnosis, plans));
+  html_page::write_text(staging.path() / "index.html", index_page(diagnosis, plans), "write_diagnosis_page");
   files.push_back("index.html");
 
-  const std::vector<std::string> previous = read_manifest(directory / manifest_name);
-  fs::create_directories(directory / "plots");
-  for (const std::string& file : files) fs::rename(staging.path() / file, directory / file);
-  std::string manifest = "# files of the last CVS diagnosis page (write_diagnosis_page); do not edit\n";
-  for (const std::string& file : files) manifest += file + "\n";
-  write_file_atomically(directory / manifest_name, manifest);
+  html_page::publish(staging.path(), directory, files, manifest_name,
+                     "# files of the last CVS diagnosis page (write_diagnosis_page); do not edit", removable);
 
-  // Plots of the previous page that this one no longer has.
-  const std::set<std::string> current(files.begin(), files.end());
-  for (const std::string& entry : previous) {
-    if (current.count(entry) || !removable(entry)) continue;
-    std::error_code ec;
-    if (fs::is_regular_file(fs::symlink_status(directory / entry, ec))) fs::remove(directory / entry, ec);
-  }
+  // The plots directory, when the previous page had plots and this one has none.
   std::error_code ec;
   if (fs::is_directory(directory / "plots", ec) && fs::is_empty(directory / "plots", ec)) fs::remove(directory / "plots", ec);
 }

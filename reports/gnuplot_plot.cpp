@@ -4,8 +4,10 @@
 #include "reports/text_escape.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -25,21 +27,16 @@ namespace cvs {
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace gnuplot {
 
-using Point = std::pair<double, double>; // time (ms), value
-
-// Shortest round-trip text of `value`, independent of the locale.
-std::string number_text(double value) {
+std::string number(double value) {
   if (!std::isfinite(value)) return "NaN";
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
 }
 
-// A gnuplot single-quoted string: no escapes are processed inside one except '' for a quote.
-// Line breaks would end the command, so they become spaces.
-std::string gnuplot_string(std::string_view text) {
+std::string string_literal(std::string_view text) {
   std::string out = "'";
   for (const char c : sanitize_utf8(text)) {
     if (c == '\'') out += "''";
@@ -49,31 +46,63 @@ std::string gnuplot_string(std::string_view text) {
   return out + "'";
 }
 
-// Two lines as a gnuplot string expression: 'first'."\n".'second'.
-std::string gnuplot_lines(std::string_view first, std::string_view second) {
-  return gnuplot_string(first) + ".\"\\n\"." + gnuplot_string(second);
-}
-
-// A path for a gnuplot string: absolute, and without control characters (which gnuplot could not
-// take in a string and which would have to be mangled).
-std::string gnuplot_path(const fs::path& path) {
-  const std::string text = fs::absolute(path).string();
-  for (const char c : text)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
-      throw std::invalid_argument("gnuplot plot: the path " + sanitize_utf8(text) + " holds a control character");
-  return gnuplot_string(text);
-}
-
-// The samples with a finite time and value, in ms, ordered by time.
-std::vector<Point> finite_points(const Signal& signal) {
+std::vector<Point> finite_points(const Signal& signal, double x_scale) {
   std::vector<Point> points;
   const std::size_t count = std::min(signal.time.size(), signal.values.size());
   points.reserve(count);
   for (std::size_t k = 0; k < count; ++k)
     if (std::isfinite(signal.time[k]) && std::isfinite(signal.values[k]))
-      points.emplace_back(signal.time[k] * 1e3, signal.values[k]);
+      points.emplace_back(signal.time[k] * x_scale, signal.values[k]);
   std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.first < b.first; });
   return points;
+}
+
+std::vector<Point> decimated(const std::vector<Point>& points, std::size_t limit) {
+  if (points.size() <= limit) return points;
+  const std::size_t runs = limit / 2;
+  const auto by_value = [](const Point& a, const Point& b) { return a.second < b.second; };
+  std::vector<Point> out;
+  out.reserve(limit);
+  for (std::size_t run = 0; run < runs; ++run) {
+    const auto begin = points.begin() + static_cast<std::ptrdiff_t>(points.size() * run / runs);
+    const auto end = points.begin() + static_cast<std::ptrdiff_t>(points.size() * (run + 1) / runs);
+    if (begin == end) continue;
+    const auto [low, high] = std::minmax_element(begin, end, by_value);
+    const auto first = std::min(low, high), second = std::max(low, high);
+    out.push_back(*first);
+    if (second != first) out.push_back(*second);
+  }
+  return out;
+}
+
+void append_block(std::string& data, const std::vector<Point>& points) {
+  for (const auto& [x, v] : points) data += number(x) + " " + number(v) + "\n";
+  data += "\n\n"; // two blank lines end a data set (gnuplot `index`)
+}
+
+} // namespace gnuplot
+
+namespace {
+
+using gnuplot::append_block;
+using gnuplot::decimated;
+using gnuplot::number;
+using gnuplot::Point;
+using gnuplot::string_literal;
+
+// Two lines as a gnuplot string expression: 'first'."\n".'second'.
+std::string gnuplot_lines(std::string_view first, std::string_view second) {
+  return string_literal(first) + ".\"\\n\"." + string_literal(second);
+}
+
+// A path for a gnuplot string: absolute, and without control characters (which gnuplot could not
+// take in a string and which would have to be mangled).
+std::string gnuplot_path(const fs::path& path, const std::string& context) {
+  const std::string text = fs::absolute(path).string();
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+      throw std::invalid_argument(context + ": the path " + sanitize_utf8(text) + " holds a control character");
+  return string_literal(text);
 }
 
 // simulated − measured at each measured time inside the simulated time range.
@@ -95,26 +124,6 @@ std::vector<Point> residual_of(const std::vector<Point>& measured, const std::ve
   return residual;
 }
 
-// At most about `limit` points: beyond it, the minimum and the maximum of each of limit/2 runs of
-// consecutive samples, in time order, so that every peak survives (900 pixels need no more).
-std::vector<Point> decimated(const std::vector<Point>& points, std::size_t limit = 2000) {
-  if (points.size() <= limit) return points;
-  const std::size_t runs = limit / 2;
-  const auto by_value = [](const Point& a, const Point& b) { return a.second < b.second; };
-  std::vector<Point> out;
-  out.reserve(limit);
-  for (std::size_t run = 0; run < runs; ++run) {
-    const auto begin = points.begin() + static_cast<std::ptrdiff_t>(points.size() * run / runs);
-    const auto end = points.begin() + static_cast<std::ptrdiff_t>(points.size() * (run + 1) / runs);
-    if (begin == end) continue;
-    const auto [low, high] = std::minmax_element(begin, end, by_value);
-    const auto first = std::min(low, high), second = std::max(low, high);
-    out.push_back(*first);
-    if (second != first) out.push_back(*second);
-  }
-  return out;
-}
-
 std::string fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "n/a";
   char buffer[64];
@@ -122,11 +131,11 @@ std::string fixed(double value, int decimals) {
   return buffer;
 }
 
-void write_text(const fs::path& file, const std::string& text) {
+void write_text(const fs::path& file, const std::string& text, const std::string& context) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
-  if (!out) throw std::runtime_error("gnuplot plot: cannot write " + file.string());
+  if (!out) throw std::runtime_error(context + ": cannot write " + file.string());
 }
 
 std::string tail_of(const fs::path& log, std::size_t limit = 600) {
@@ -140,10 +149,10 @@ std::string tail_of(const fs::path& log, std::size_t limit = 600) {
 }
 
 // Runs `gnuplot <script>` without a shell; returns the wait status.
-int run_gnuplot(const fs::path& script, const fs::path& log) {
+int run_gnuplot(const fs::path& script, const fs::path& log, const std::string& context) {
   posix_spawn_file_actions_t actions;
   if (int rc = posix_spawn_file_actions_init(&actions); rc != 0)
-    throw std::runtime_error(std::string("gnuplot plot: posix_spawn_file_actions_init: ") + std::strerror(rc));
+    throw std::runtime_error(context + ": posix_spawn_file_actions_init: " + std::strerror(rc));
   const std::string log_text = log.string();
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_text.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -155,44 +164,44 @@ int run_gnuplot(const fs::path& script, const fs::path& log) {
   const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0)
-    throw std::runtime_error("gnuplot plot: cannot run gnuplot (" + std::string(std::strerror(rc)) + "); script " +
+    throw std::runtime_error(context + ": cannot run gnuplot (" + std::string(std::strerror(rc)) + "); script " +
                              script.string());
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR)
-      throw std::runtime_error(std::string("gnuplot plot: waitpid: ") + std::strerror(errno) + "; script " +
+      throw std::runtime_error(context + ": waitpid: " + std::strerror(errno) + "; script " +
                                script.string());
   }
   return status;
 }
 
-// The common frame of both plots: terminal, encoding, output to a hidden sibling of svg_file.
-std::string preamble(const fs::path& temporary_svg) {
-  return "set terminal svg enhanced standalone size 900,600 font 'sans,11' background '#ffffff'\n"
-         "set encoding utf8\n"
-         "set datafile missing 'NaN'\n"
-         "set output " + gnuplot_path(temporary_svg) + "\n";
-}
+} // namespace
 
-// Writes data and script into a temporary directory, runs gnuplot, renames its SVG over svg_file.
-void render(const fs::path& svg_file, const std::string& data, const std::string& script_body,
-            const std::string& prefix) {
+namespace gnuplot {
+
+void render_svg(const fs::path& svg_file, const std::string& data, const std::string& script_body,
+                const SvgOptions& options) {
+  const std::string& context = options.context;
   const fs::path destination = fs::absolute(svg_file);
-  (void)gnuplot_path(destination); // rejects control characters before anything is written
-  TemporaryDirectory work(fs::temp_directory_path(), prefix);
+  (void)gnuplot_path(destination, context); // rejects control characters before anything is written
+  TemporaryDirectory work(fs::temp_directory_path(), options.work_prefix);
   const fs::path data_file = fs::absolute(work.path() / "data.dat");
   const fs::path script_file = fs::absolute(work.path() / "plot.gp");
   const fs::path log_file = work.path() / "gnuplot.log";
   const fs::path temporary_svg = temporary_sibling(destination);
 
-  write_text(data_file, data);
-  std::string script = preamble(temporary_svg);
-  script += "data = " + gnuplot_path(data_file) + "\n";
+  write_text(data_file, data, context);
+  std::string script = "set terminal svg enhanced standalone size 900," + std::to_string(options.height) +
+                       " font 'sans,11' background '#ffffff'\n"
+                       "set encoding utf8\n"
+                       "set datafile missing 'NaN'\n"
+                       "set output " + gnuplot_path(temporary_svg, context) + "\n";
+  script += "data = " + gnuplot_path(data_file, context) + "\n";
   script += script_body;
   script += "unset output\n";
-  write_text(script_file, script);
+  write_text(script_file, script, context);
 
-  const int status = run_gnuplot(script_file, log_file);
+  const int status = run_gnuplot(script_file, log_file, context);
   std::error_code ec;
   const bool exited_cleanly = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!exited_cleanly || !fs::exists(temporary_svg, ec) || fs::file_size(temporary_svg, ec) == 0) {
@@ -211,20 +220,15 @@ void render(const fs::path& svg_file, const std::string& data, const std::string
   if (ec) {
     std::error_code ignored;
     fs::remove(temporary_svg, ignored);
-    throw std::runtime_error("gnuplot plot: cannot rename the SVG to " + destination.string() + ": " + ec.message());
+    throw std::runtime_error(context + ": cannot rename the SVG to " + destination.string() + ": " + ec.message());
   }
 }
 
-void append_block(std::string& data, const std::vector<Point>& points) {
-  for (const auto& [t, v] : points) data += number_text(t) + " " + number_text(v) + "\n";
-  data += "\n\n"; // two blank lines end a data set (gnuplot `index`)
-}
-
-} // namespace
+} // namespace gnuplot
 
 void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_file) {
-  const std::vector<Point> measured = finite_points(comparison.measured);
-  const std::vector<Point> simulated = finite_points(comparison.simulated);
+  const std::vector<Point> measured = gnuplot::finite_points(comparison.measured, 1e3);
+  const std::vector<Point> simulated = gnuplot::finite_points(comparison.simulated, 1e3);
   if (measured.empty() && simulated.empty())
     throw std::invalid_argument("plot_overlay_svg: " + sanitize_utf8(comparison.channel) +
                                 ": neither curve has a finite sample");
@@ -247,7 +251,7 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
 
   std::string heading = comparison.channel.empty() ? "(unnamed channel)" : comparison.channel;
   if (!comparison.unit.empty()) heading += " [" + comparison.unit + "]";
-  if (comparison.cfc > 0) heading += ", CFC " + number_text(comparison.cfc);
+  if (comparison.cfc > 0) heading += ", CFC " + number(comparison.cfc);
   std::string rating;
   if (comparison.error.empty()) {
     const Iso18571Rating& r = comparison.score.iso18571;
@@ -265,14 +269,14 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
   std::ostringstream s;
   s << "set multiplot\n"
     << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
-    << "set xrange [" << number_text(x_min) << ":" << number_text(x_max) << "]\n"
+    << "set xrange [" << number(x_min) << ":" << number(x_max) << "]\n"
     << "set grid lc rgb '#d0d0d0'\n"
     << "set format y '%g'\n"
-    << "set label 1 " << gnuplot_string(heading) << " at screen 0.5, screen 0.965 center noenhanced\n"
-    << "set label 2 " << gnuplot_string(rating) << " at screen 0.5, screen 0.932 center noenhanced\n"
+    << "set label 1 " << string_literal(heading) << " at screen 0.5, screen 0.965 center noenhanced\n"
+    << "set label 2 " << string_literal(rating) << " at screen 0.5, screen 0.932 center noenhanced\n"
     << "set key at screen 0.54, screen 0.91 center top horizontal maxcols 2 noenhanced samplen 3\n"
-    << "set ylabel " << gnuplot_string(value_label) << " noenhanced\n"
-    << "inner = " << number_text(0.05 * peak) << "\nouter = " << number_text(0.5 * peak) << "\n";
+    << "set ylabel " << string_literal(value_label) << " noenhanced\n"
+    << "inner = " << number(0.05 * peak) << "\nouter = " << number(0.5 * peak) << "\n";
   const bool with_residual = !residual.empty();
   if (with_residual) {
     s << "set tmargin at screen 0.82\nset bmargin at screen 0.40\n"
@@ -298,12 +302,12 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
     s << "unset label 1\nunset label 2\nunset key\n"
       << "set tmargin at screen 0.35\nset bmargin at screen 0.09\n"
       << "set format x '%g'\nset xlabel 'time (ms)'\n"
-      << "set ylabel " << gnuplot_string("simulated \u2212 measured" + unit) << " noenhanced\n"
+      << "set ylabel " << string_literal("simulated \u2212 measured" + unit) << " noenhanced\n"
       << "plot data index 2 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual', \\\n"
       << "     0 with lines dt 2 lc rgb '#000000' notitle\n";
   }
   s << "unset multiplot\n";
-  render(svg_file, data, s.str(), "cvs-overlay-");
+  gnuplot::render_svg(svg_file, data, s.str(), {600, "cvs-overlay-", "gnuplot plot"});
 }
 
 void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string& title, const fs::path& svg_file) {
@@ -330,7 +334,7 @@ void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string&
     const HistoryPoint& point = history[k];
     if (std::isfinite(point.overall)) ++finite;
     data += std::to_string(k) + " " + column(point.code_version) + " " + column(date_of(point.created_utc)) + " " +
-            number_text(point.overall) + "\n";
+            number(point.overall) + "\n";
   }
   if (finite == 0)
     throw std::invalid_argument("plot_trend_svg: " + sanitize_utf8(title) + ": no point has a finite rating");
@@ -344,8 +348,8 @@ void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string&
   std::ostringstream s;
   s << "set title " << gnuplot_lines(title, "ISO/TS 18571 overall rating by code version") << " noenhanced\n"
     << "set lmargin at screen 0.09\nset rmargin at screen 0.97\nset tmargin at screen 0.88\nset bmargin at screen 0.24\n"
-    << "set xrange [-0.5:" << number_text(static_cast<double>(n) - 0.5) << "]\n"
-    << "set yrange [" << number_text(y_min) << ":1.05]\n"
+    << "set xrange [-0.5:" << number(static_cast<double>(n) - 0.5) << "]\n"
+    << "set yrange [" << number(y_min) << ":1.05]\n"
     << "set ylabel 'overall rating R'\n"
     << "set xlabel 'code version (date)'\n"
     << "set xtics rotate by -30 left noenhanced\n"
@@ -362,7 +366,7 @@ void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string&
     << "plot data using 1:4:xtic(int($1) % " << label_every
     << " == 0 ? stringcolumn(2).\"\\n\".stringcolumn(3) : '') with linespoints lw 2 pt 7 ps 0.8 "
        "lc rgb '#1f5fa8' title 'overall R'\n";
-  render(svg_file, data, s.str(), "cvs-trend-");
+  gnuplot::render_svg(svg_file, data, s.str(), {600, "cvs-trend-", "gnuplot plot"});
 }
 
 } // namespace cvs

@@ -14,8 +14,11 @@
 #include "pipeline/case_validation.hpp"
 #include "reports/history_point.hpp"
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace cvs {
@@ -39,5 +42,49 @@ void plot_overlay_svg(const CurveComparison& comparison, const std::filesystem::
 // finite rating.
 void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string& title,
                     const std::filesystem::path& svg_file);
+
+// The building blocks of the two plots above, for the other plots of the reports (the diagnosis
+// page's): the same conventions, the same runner.
+namespace gnuplot {
+
+using Point = std::pair<double, double>; // x (e.g. time in ms), value
+
+// The shortest round-trip text of `value`, independent of the locale; "NaN" (the data files'
+// missing value) when it is not finite.
+std::string number(double value);
+
+// `text` sanitised (sanitize_utf8) as a gnuplot single-quoted string, in which nothing is escaped
+// but '' for a quote; line breaks and tabs become spaces.
+std::string string_literal(std::string_view text);
+
+// The samples of `signal` with a finite time and value, as (time·x_scale, value), ordered by x.
+std::vector<Point> finite_points(const Signal& signal, double x_scale);
+
+// At most about `limit` points: beyond it, the minimum and the maximum of each of limit/2 runs of
+// consecutive points, in order, so that every peak survives (900 pixels need no more).
+std::vector<Point> decimated(const std::vector<Point>& points, std::size_t limit = 2000);
+
+// Appends `points` to `data` as one data set ("x value" lines ended by two blank lines), so that
+// the n-th block appended is `data index n` in a script.
+void append_block(std::string& data, const std::vector<Point>& points);
+
+struct SvgOptions {
+  int height = 600;                     // pixels; the width is always 900
+  std::string work_prefix = "cvs-plot-"; // name prefix of the temporary directory of data and script
+  std::string context = "gnuplot plot"; // names the caller at the start of error messages
+};
+
+// Draws `script_body` into `svg_file` as the file comment above describes: writes `data` and the
+// script (terminal svg 900 x options.height, the output set to a hidden temporary sibling of
+// svg_file, then `data = '<the data file>'`, the body and `unset output`) into a fresh temporary
+// directory, runs gnuplot and renames the SVG over svg_file once gnuplot succeeded. The body
+// refers to the data file as `data`. Throws std::invalid_argument when a path holds a control
+// character, std::runtime_error when gnuplot cannot be started, fails or writes no SVG (the
+// message gives the exit status, the script path and the tail of gnuplot's output; the script and
+// data are kept) or the SVG cannot be renamed.
+void render_svg(const std::filesystem::path& svg_file, const std::string& data, const std::string& script_body,
+                const SvgOptions& options = {});
+
+} // namespace gnuplot
 
 } // namespace cvs

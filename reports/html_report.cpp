@@ -2,17 +2,16 @@
 
 #include "reports/atomic_file.hpp"
 #include "reports/gnuplot_plot.hpp"
+#include "reports/html_page.hpp"
 #include "reports/text_escape.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
@@ -23,26 +22,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* manifest_name = ".cvs-report-manifest";
-constexpr const char* dash = "\u2014";
+using namespace html_page; // what the validation report and the diagnosis pages share
 
-constexpr const char* style_sheet = R"(
+constexpr const char* manifest_name = ".cvs-report-manifest";
+
+const std::string style_sheet = std::string(R"(
 body { font-family: sans-serif; font-size: 14px; margin: 1.5em 2em; color: #1a1a1a; background: #ffffff; }
 h1 { font-size: 1.6em; margin-bottom: 0.2em; }
 h2 { font-size: 1.25em; margin-top: 1.6em; border-bottom: 1px solid #c8c8c8; }
 h3 { font-size: 1.05em; margin-top: 1.4em; }
-table { border-collapse: collapse; margin: 0.5em 0 1em 0; }
-th, td { border: 1px solid #c8c8c8; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
-th { background: #f0f0f0; }
-td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
-table.keys th { text-align: left; font-weight: normal; background: #f7f7f7; }
-code, .mono { font-family: monospace; word-break: break-all; }
-.grade { font-weight: bold; }
-.grade-excellent { background: #c9ebc4; color: #14521a; }
-.grade-good { background: #e0f1c0; color: #3b5a0a; }
-.grade-fair { background: #fbe6b0; color: #7a4d00; }
-.grade-poor { background: #f6c3bd; color: #8a1408; }
-.failed { background: #fde3e0; }
+)") + html_page::table_style +
+                              R"(.failed { background: #fde3e0; }
 .status-failed { color: #b0170a; font-weight: bold; }
 .status-passed { color: #1f6e25; font-weight: bold; }
 .notice { color: #7a4d00; }
@@ -54,26 +44,15 @@ ul.messages li { font-family: monospace; white-space: pre-wrap; }
 // ---------------------------------------------------------------------------------------------
 // Formatting. Every function returns plain text; html_escape is applied where it is emitted.
 
-std::string format(const char* pattern, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, value);
-  return buffer;
-}
-
 std::string number(double value) { return std::isfinite(value) ? format("%.5g", value) : dash; }
-std::string rating(double value) { return std::isfinite(value) ? format("%.3f", value) : dash; }
 std::string percent(double fraction) {
   return std::isfinite(fraction) ? format("%+.1f %%", 100.0 * fraction) : dash;
-}
-std::string unsigned_percent(double fraction) {
-  return std::isfinite(fraction) ? format("%.1f %%", 100.0 * fraction) : dash;
 }
 std::string milliseconds(double seconds) { return std::isfinite(seconds) ? format("%.2f ms", 1e3 * seconds) : dash; }
 std::string signed_milliseconds(double seconds) {
   return std::isfinite(seconds) ? format("%+.2f ms", 1e3 * seconds) : dash;
 }
 std::string wall_time(double seconds) { return std::isfinite(seconds) ? format("%.3f s", seconds) : dash; }
-std::string or_dash(const std::string& text) { return text.empty() ? dash : text; }
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -84,79 +63,16 @@ std::string utc_now() {
   return buffer;
 }
 
-std::string grade_class(const std::string& grade) {
-  if (grade == "excellent" || grade == "good" || grade == "fair" || grade == "poor") return "grade grade-" + grade;
-  return "grade";
-}
-
 // ---------------------------------------------------------------------------------------------
 // HTML building blocks.
 
-std::string td(const std::string& text) { return "<td>" + html_escape(text) + "</td>"; }
-std::string td_num(const std::string& text) { return "<td class=\"num\">" + html_escape(text) + "</td>"; }
-std::string td_grade(const std::string& grade) {
-  return "<td class=\"" + grade_class(grade) + "\">" + html_escape(or_dash(grade)) + "</td>";
-}
 std::string link(const std::string& href, const std::string& text) {
   return "<a href=\"" + html_escape(href) + "\">" + html_escape(text) + "</a>";
 }
-std::string header_row(std::initializer_list<const char*> names) {
-  std::string row = "<tr>";
-  for (const char* name : names) row += std::string("<th>") + name + "</th>";
-  return row + "</tr>\n";
-}
-std::string key_row(const std::string& key, const std::string& value_html) {
-  return "<tr><th>" + html_escape(key) + "</th><td>" + value_html + "</td></tr>\n";
-}
-
-std::string page_start(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
-         "</title>\n<style>" + style_sheet + "</style>\n</head>\n<body>\n";
-}
-const char* page_end() { return "</body>\n</html>\n"; }
-
-// ---------------------------------------------------------------------------------------------
-// File names.
-
-std::string slug_of(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                       c == '_' || c == '.';
-    out += plain ? c : '_';
-  }
-  if (out.size() > 80) out.resize(80);
-  if (out.empty()) out = "unnamed";
-  if (out.front() == '.') out.front() = '_'; // neither hidden nor "." or ".."
-  return out;
-}
-
-// Unique names, compared without case so that case-insensitive file systems do not merge them.
-class UniqueNames {
-public:
-  std::string take(std::string_view text) {
-    const std::string base = slug_of(text);
-    std::string name = base;
-    for (int k = 2; !used_.insert(lower(name)).second; ++k) name = base + "-" + std::to_string(k);
-    return name;
-  }
-
-private:
-  static std::string lower(std::string text) {
-    for (char& c : text)
-      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return text;
-  }
-  std::set<std::string> used_;
-};
+std::string page_start(const std::string& title) { return html_page::page_start(title, style_sheet); }
 
 // ---------------------------------------------------------------------------------------------
 // What the pages show and where each file goes (paths relative to the report directory).
-
-struct Plot {
-  std::string file;  // e.g. "plots/case/overlay-x.svg"; empty when there is no plot
-  std::string error; // why the plot is missing
-};
 
 struct CurvePlan {
   const CurveComparison* curve = nullptr;
@@ -184,19 +100,6 @@ bool has_finite_sample(const Signal& signal) {
   for (std::size_t k = 0; k < count; ++k)
     if (std::isfinite(signal.time[k]) && std::isfinite(signal.values[k])) return true;
   return false;
-}
-
-// Runs a plot function; a failure becomes the plot's error instead of ending the report.
-template <typename Draw>
-Plot draw(const fs::path& staging, const std::string& file, Draw&& function) {
-  Plot plot;
-  try {
-    function(staging / file);
-    plot.file = file;
-  } catch (const std::exception& error) {
-    plot.error = error.what();
-  }
-  return plot;
 }
 
 std::vector<CasePlan> plan_and_plot(const std::vector<CaseValidation>& cases,
@@ -650,7 +553,6 @@ std::string case_page(const CasePlan& plan) {
   const SolverStatistics& solver = v.solver;
   std::string effects;
   for (const std::string& effect : v.effects) effects += (effects.empty() ? "" : ", ") + effect;
-  const auto mono = [](const std::string& text) { return "<span class=\"mono\">" + html_escape(or_dash(text)) + "</span>"; };
   html += "<h2>Provenance</h2>\n<table class=\"keys\">\n";
   html += key_row("Case file", mono(v.case_file.string()));
   html += key_row("Case SHA-256", mono(v.case_sha256));
@@ -673,21 +575,6 @@ std::string case_page(const CasePlan& plan) {
 
 // ---------------------------------------------------------------------------------------------
 // Publishing.
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("write_html_report: cannot write " + file.string());
-}
-
-std::vector<std::string> read_manifest(const fs::path& file) {
-  std::vector<std::string> entries;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.front() != '#') entries.push_back(line);
-  return entries;
-}
 
 // A manifest entry this generator may remove: relative, under cases/ or plots/, no "." or "..".
 bool removable(const std::string& entry) {
@@ -723,29 +610,17 @@ void write_html_report(const std::vector<CaseValidation>& cases, const fs::path&
       if (!trend.plot.file.empty()) files.push_back(trend.plot.file);
   }
   for (const CasePlan& plan : plans) {
-    write_text(staging.path() / plan.page, case_page(plan));
+    html_page::write_text(staging.path() / plan.page, case_page(plan), "write_html_report");
     files.push_back(plan.page);
   }
-  write_text(staging.path() / "index.html", index_page(plans, find_diagnoses(diagnosis_root, report_directory)));
+  html_page::write_text(staging.path() / "index.html", index_page(plans, find_diagnoses(diagnosis_root, report_directory)),
+                        "write_html_report");
   files.push_back("index.html");
 
-  const std::vector<std::string> previous = read_manifest(report_directory / manifest_name);
-  for (const std::string& file : files) {
-    const fs::path destination = report_directory / file;
-    fs::create_directories(destination.parent_path());
-    fs::rename(staging.path() / file, destination);
-  }
-  std::string manifest = "# files of the last CVS validation report (write_html_report); do not edit\n";
-  for (const std::string& file : files) manifest += file + "\n";
-  write_file_atomically(report_directory / manifest_name, manifest);
+  html_page::publish(staging.path(), report_directory, files, manifest_name,
+                     "# files of the last CVS validation report (write_html_report); do not edit", removable);
 
-  // Stale files of the previous report, then plot directories left empty.
-  const std::set<std::string> current(files.begin(), files.end());
-  for (const std::string& entry : previous) {
-    if (current.count(entry) || !removable(entry)) continue;
-    std::error_code ec;
-    if (fs::is_regular_file(fs::symlink_status(report_directory / entry, ec))) fs::remove(report_directory / entry, ec);
-  }
+  // Plot directories left empty.
   std::error_code ec;
   if (fs::is_directory(report_directory / "plots", ec)) {
     std::vector<fs::path> directories;

@@ -60,7 +60,8 @@ constexpr const char* usage = R"(usage:
                                         DIR), which effect of the library is missing (each fitted,
                                         ranked by the rating it reaches, claimed only at the noise
                                         floor), the fix; writes DIR (default out/diagnosis/<case>)
-                                        /diagnosis.json and index.html
+                                        /diagnosis.json and index.html, linked from the report of
+                                        a later cvs validate --out out
   cvs version                           print the code version
 )";
 
@@ -325,7 +326,8 @@ int validate_command(const std::vector<std::string>& arguments) {
   for (const auto& row : history)
     trends[cvs::history_key(row.case_name, row.comparison)].push_back({row.code_version, row.created_utc, row.overall});
   const std::filesystem::path report = out / "report";
-  cvs::write_html_report(validations, report, trends);
+  // Diagnosis pages under <out>/diagnosis (cvs diagnose writes there by default) are linked.
+  cvs::write_html_report(validations, report, trends, out / "diagnosis");
   std::printf("%zu cases: %zu succeeded, %zu failed; report %s\n", validations.size(), validations.size() - failed, failed,
               (report / "index.html").string().c_str());
 

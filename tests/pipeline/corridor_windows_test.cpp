@@ -1,29 +1,18 @@
 #include "pipeline/corridor_windows.hpp"
 
+#include "tests/pipeline/signal_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <numbers>
 #include <stdexcept>
 
 namespace cvs {
 namespace {
 
-constexpr double interval = 1e-4; // 10 kHz
-
-// f(t) sampled at 10 kHz over [0, duration].
-Signal sampled(double duration, const std::function<double(double)>& f) {
-  Signal signal;
-  const auto n = static_cast<std::size_t>(std::lround(duration / interval)) + 1;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * interval;
-    signal.time.push_back(t);
-    signal.values.push_back(f(t));
-  }
-  return signal;
-}
+using namespace signal_test;
 
 // A 100 ms half-sine pulse of height 1 starting at 10 ms, over 0.2 s.
 double half_sine(double t) { return (t > 0.01 && t < 0.11) ? std::sin(std::numbers::pi * (t - 0.01) / 0.1) : 0.0; }
@@ -103,14 +92,9 @@ TEST(CorridorWindows, WindowsCloserThanTheMergeGapMerge) {
 
 TEST(CorridorWindows, RejectsCurvesNotOnTheSameUniformGrid) {
   const Signal measured = sampled(0.2, half_sine);
-  Signal shorter = measured;
-  shorter.time.pop_back();
-  shorter.values.pop_back();
-  EXPECT_THROW(corridor_exceedances(measured, shorter), std::invalid_argument);
+  EXPECT_THROW(corridor_exceedances(measured, without_last_sample(measured)), std::invalid_argument);
   EXPECT_THROW(corridor_exceedances(Signal{}, Signal{}), std::invalid_argument);
-  Signal shifted = measured;
-  for (double& t : shifted.time) t += 0.5 * interval;
-  EXPECT_THROW(corridor_exceedances(measured, shifted), std::invalid_argument);
+  EXPECT_THROW(corridor_exceedances(measured, with_time_offset(measured, 0.5 * interval)), std::invalid_argument);
   Signal uneven = measured;
   uneven.time[5] += 0.3 * interval;
   EXPECT_THROW(corridor_exceedances(uneven, uneven), std::invalid_argument);

@@ -1,10 +1,11 @@
 #include "pipeline/curve_events.hpp"
 
+#include "tests/pipeline/signal_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -14,18 +15,7 @@
 namespace cvs {
 namespace {
 
-constexpr double interval = 1e-4; // 10 kHz
-
-Signal sampled(double duration, const std::function<double(double)>& f) {
-  Signal signal;
-  const auto n = static_cast<std::size_t>(std::lround(duration / interval)) + 1;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * interval;
-    signal.time.push_back(t);
-    signal.values.push_back(f(t));
-  }
-  return signal;
-}
+using namespace signal_test;
 
 // Straight lines through (time, value) corners, sampled at 10 kHz; a sample at a corner takes
 // the corner's value exactly.

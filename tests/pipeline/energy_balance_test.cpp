@@ -1,28 +1,18 @@
 #include "pipeline/energy_balance.hpp"
 
+#include "tests/pipeline/signal_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <numbers>
 #include <stdexcept>
 
 namespace cvs {
 namespace {
 
-constexpr double interval = 1e-4; // 10 kHz
-
-Signal sampled(double duration, const std::function<double(double)>& f) {
-  Signal signal;
-  const auto n = static_cast<std::size_t>(std::lround(duration / interval)) + 1;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * interval;
-    signal.time.push_back(t);
-    signal.values.push_back(f(t));
-  }
-  return signal;
-}
+using namespace signal_test;
 
 // A load–unload cycle: d = d_max·sin(πt/T) over [0, T], T = 40 ms, d_max = 0.05 m; maximum at T/2.
 constexpr double cycle = 0.04, d_max = 0.05, stiffness = 2.0e4; // N/m
@@ -61,14 +51,9 @@ TEST(EnergyBalance, APlasticCrushReturnsNothing) {
 
 TEST(EnergyBalance, RejectsCurvesNotOnTheSameSamples) {
   const Signal deflection = sampled(cycle, deflection_at);
-  Signal shorter = deflection;
-  shorter.time.pop_back();
-  shorter.values.pop_back();
-  EXPECT_THROW(impact_energy(shorter, deflection), std::invalid_argument);
+  EXPECT_THROW(impact_energy(without_last_sample(deflection), deflection), std::invalid_argument);
   EXPECT_THROW(impact_energy(Signal{}, Signal{}), std::invalid_argument);
-  Signal shifted = deflection;
-  for (double& t : shifted.time) t += 0.5 * interval;
-  EXPECT_THROW(impact_energy(shifted, deflection), std::invalid_argument);
+  EXPECT_THROW(impact_energy(with_time_offset(deflection, 0.5 * interval), deflection), std::invalid_argument);
   Signal malformed = deflection;
   malformed.values.pop_back();
   EXPECT_THROW(impact_energy(malformed, deflection), std::invalid_argument);

@@ -1,21 +1,21 @@
 #include "pipeline/noise_floor.hpp"
 
 #include "pipeline/cfc_filter.hpp"
+#include "tests/pipeline/signal_test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
 namespace cvs {
 namespace {
 
-constexpr double interval = 1e-4; // 10 kHz
+using namespace signal_test;
+
 constexpr std::size_t default_samples = 2001; // 0.2 s, unless a test asks for more
 
 // A half-sine pulse of 100 (say m/s²) and `duration` s from 20 ms, over `samples` samples (0.2 s by default).
@@ -28,28 +28,12 @@ std::vector<double> half_sine_pulse(double duration, std::size_t samples = defau
   return values;
 }
 
-// Unit white Gaussian noise, Box–Muller on std::mt19937_64 (the test's own stream, not the code's).
-std::vector<double> white_noise(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 engine(seed);
-  const auto uniform = [&] { return (static_cast<double>(engine() >> 11) + 1.0) * 0x1.0p-53; };
-  std::vector<double> noise(n);
-  for (double& value : noise) value = std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * std::numbers::pi * uniform());
-  return noise;
-}
-
 double standard_deviation(const std::vector<double>& values) {
   double mean = 0.0, squares = 0.0;
   for (const double value : values) mean += value;
   mean /= static_cast<double>(values.size());
   for (const double value : values) squares += (value - mean) * (value - mean);
   return std::sqrt(squares / static_cast<double>(values.size()));
-}
-
-Signal on_time_base(const std::vector<double>& values) {
-  Signal signal;
-  for (std::size_t k = 0; k < values.size(); ++k) signal.time.push_back(static_cast<double>(k) * interval);
-  signal.values = values;
-  return signal;
 }
 
 // A lab's measurement: the pulse plus white noise of σw, filtered at data_cfc; returns the data and

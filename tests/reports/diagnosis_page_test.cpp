@@ -9,14 +9,12 @@
 #include <cstdlib>
 #include <numbers>
 #include <optional>
-#include <regex>
 #include <set>
 
 namespace cvs {
 namespace {
 
-using report_test::read_all;
-using report_test::ScratchDirectory;
+using namespace report_test;
 namespace fs = std::filesystem;
 
 const std::string escaped_channel = "head.accel<x>"; // a '<' that the page must escape
@@ -116,21 +114,6 @@ Diagnosis sample_diagnosis() {
   d.rating_after = 0.955;
   d.wall_seconds = 12.5;
   return d;
-}
-
-std::vector<std::string> attribute_values(const std::string& html, const std::string& attribute) {
-  std::vector<std::string> values;
-  const std::regex pattern("\\b" + attribute + "\\s*=\\s*\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), pattern); it != std::sregex_iterator(); ++it)
-    values.push_back((*it)[1].str());
-  return values;
-}
-
-std::vector<fs::path> files_with_extension(const fs::path& directory, const std::string& extension) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(directory))
-    if (entry.is_regular_file() && entry.path().extension() == extension) files.push_back(entry.path());
-  return files;
 }
 
 class DiagnosisPage : public ::testing::Test {
@@ -254,11 +237,7 @@ TEST_F(DiagnosisPage, RewritingRemovesStalePlotsAndLeavesNoStaging) {
   const std::string html = read_all(page_ / "index.html");
   EXPECT_EQ(html.find("<h3>chest.force</h3>"), std::string::npos);
   EXPECT_NE(html.find("<h3>head.accel&lt;x&gt;</h3>"), std::string::npos);
-  for (const auto& entry : fs::directory_iterator(page_)) {
-    const std::string name = entry.path().filename().string();
-    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
-    EXPECT_EQ(name.find("staging"), std::string::npos) << name;
-  }
+  expect_no_leftovers(page_);
 }
 
 TEST_F(DiagnosisPage, LongCurvesAreDecimated) {

@@ -14,8 +14,7 @@
 namespace cvs {
 namespace {
 
-using report_test::read_all;
-using report_test::ScratchDirectory;
+using namespace report_test;
 namespace fs = std::filesystem;
 
 Signal half_sine(double start, double amplitude, double end = 0.12) {

@@ -8,14 +8,12 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <set>
 
 namespace cvs {
 namespace {
 
-using report_test::read_all;
-using report_test::ScratchDirectory;
+using namespace report_test;
 namespace fs = std::filesystem;
 
 CaseValidation passed_case(const std::string& name) {
@@ -56,14 +54,6 @@ Diagnosis small_diagnosis(const std::string& case_name, const std::string& verdi
     d.fix = {{"effects", nlohmann::json::array()}};
   }
   return d;
-}
-
-std::vector<std::string> hrefs(const std::string& html) {
-  std::vector<std::string> values;
-  const std::regex pattern("\\bhref\\s*=\\s*\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), pattern); it != std::sregex_iterator(); ++it)
-    values.push_back((*it)[1].str());
-  return values;
 }
 
 std::string percent_decoded(const std::string& text) {
@@ -124,7 +114,7 @@ TEST_F(HtmlReportDiagnoses, IndexListsEveryDiagnosisWithVerdict) {
 
 TEST_F(HtmlReportDiagnoses, LinksAreRelativeAndResolve) {
   std::vector<std::string> links;
-  for (const std::string& href : hrefs(index_))
+  for (const std::string& href : attribute_values(index_, "href"))
     if (href.find("diagnosis/") != std::string::npos) links.push_back(href);
   ASSERT_EQ(links.size(), 3u) << "two pages and the unreadable one";
   std::set<std::string> expected{"../diagnosis/torso_pendulum/index.html", "../diagnosis/sled/run%207%23b/index.html",

@@ -14,8 +14,7 @@
 namespace cvs {
 namespace {
 
-using report_test::read_all;
-using report_test::ScratchDirectory;
+using namespace report_test;
 namespace fs = std::filesystem;
 
 const std::string failed_error = "line 3: expected '<' & '>' around \"name\"";
@@ -108,21 +107,6 @@ std::map<std::string, std::vector<HistoryPoint>> pendulum_history() {
            {{"v0.2", "2024-05-01T10:00:00Z", 0.71}, {"v0.3", "2024-05-02T10:00:00Z", 0.83},
             {"v0.4-7-gdeadbee", "2024-05-03T10:00:00Z", 0.9}}},
           {history_key("pendulum/run 4", "head.acceleration.x"), {{"v0.4-7-gdeadbee", "2024-05-03T10:00:00Z", 0.5}}}};
-}
-
-std::vector<fs::path> files_with_extension(const fs::path& directory, const std::string& extension) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(directory))
-    if (entry.is_regular_file() && entry.path().extension() == extension) files.push_back(entry.path());
-  return files;
-}
-
-std::vector<std::string> attribute_values(const std::string& html, const std::string& attribute) {
-  std::vector<std::string> values;
-  const std::regex pattern("\\b" + attribute + "\\s*=\\s*\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), pattern); it != std::sregex_iterator(); ++it)
-    values.push_back((*it)[1].str());
-  return values;
 }
 
 // Every "http://" or "https://" in `text` is the value of an xmlns attribute.
@@ -271,11 +255,7 @@ TEST_F(HtmlReport, RewritingReplacesTheReportAndKeepsOtherFiles) {
   EXPECT_FALSE(fs::exists(report_ / "cases" / "pendulum_run_4.html")) << "stale page removed";
   EXPECT_FALSE(fs::exists(report_ / "plots" / "pendulum_run_4")) << "stale plots removed";
   EXPECT_NE(read_all(report_ / "index.html").find("1 cases, 0 failed"), std::string::npos);
-  for (const auto& entry : fs::directory_iterator(report_)) {
-    const std::string name = entry.path().filename().string();
-    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
-    EXPECT_EQ(name.find("staging"), std::string::npos) << name;
-  }
+  expect_no_leftovers(report_);
 }
 
 TEST(HtmlReportEdges, NoCasesAndDuplicateNames) {

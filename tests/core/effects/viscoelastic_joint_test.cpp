@@ -21,9 +21,10 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-EffectParameters doubling(double rate) {
+EffectParameters doubling(double rate, double static_ratio = 1.0) {
   EffectParameters parameters{};
   parameters[0] = rate;
+  parameters[1] = static_ratio;
   return parameters;
 }
 
@@ -122,6 +123,24 @@ struct Swing {
   double amplitude = 0.0;
   double last_amplitude = 0.0; // over the last period
 };
+
+// A rotor released from `amplitude` at rest, its flexure angle recorded every 0.1 ms for 6 s by Adams at 1e-10.
+Model recorded_rotor(double stiffness, double inertia, double amplitude) {
+  Model model = rotor(stiffness, inertia, amplitude, 0.0);
+  OutputRequest angle;
+  angle.name = "pivot";
+  angle.kind = OutputRequest::Kind::joint_angle;
+  angle.joint = 0;
+  angle.components = {"flexure"};
+  model.outputs = {angle};
+  model.solver.method = IntegrationMethod::adams;
+  model.solver.relative_tolerance = 1e-10;
+  model.solver.absolute_tolerance = 1e-12;
+  model.solver.output_interval = 1e-4;
+  model.solver.end_time = 6.0;
+  return model;
+}
+
 Swing swing_of(const Model& model, double period) {
   const Results results = simulate(model);
   const auto& angle = results.find_channel("pivot.flexure")->values;
@@ -142,18 +161,7 @@ TEST(ViscoelasticJoint, FreeOscillationLosesTheLoadingWorkAndRunsFasterAsHarmoni
   // is (2 / 3 pi) k A^2 w / D, so w / w0 = 1 + eps / (3 pi).
   const double k = 100.0, inertia = 1.0, amplitude = 0.2;
   const double w0 = std::sqrt(k / inertia), eps = 0.01, doubling_rate = amplitude * w0 / eps;
-  Model model = rotor(k, inertia, amplitude, 0.0);
-  OutputRequest angle;
-  angle.name = "pivot";
-  angle.kind = OutputRequest::Kind::joint_angle;
-  angle.joint = 0;
-  angle.components = {"flexure"};
-  model.outputs = {angle};
-  model.solver.method = IntegrationMethod::adams;
-  model.solver.relative_tolerance = 1e-10;
-  model.solver.absolute_tolerance = 1e-12;
-  model.solver.output_interval = 1e-4;
-  model.solver.end_time = 6.0; // about 9.5 periods
+  Model model = recorded_rotor(k, inertia, amplitude); // 6 s: about 9.5 periods
   Model stiffened = model;
   enable_effect(stiffened, {"viscoelastic_joint", "pivot", doubling(doubling_rate)});
 
@@ -176,6 +184,19 @@ TEST(ViscoelasticJoint, FreeOscillationLosesTheLoadingWorkAndRunsFasterAsHarmoni
   RecordProperty("energy_ratio", ::testing::PrintToString(energy_ratio));
   EXPECT_LT(fast.last_amplitude, amplitude);
   EXPECT_NEAR(std::log(energy_ratio), std::log(expected_ratio), 0.1 * std::abs(std::log(expected_ratio)));
+}
+
+TEST(ViscoelasticJoint, StaticRatioSetsTheSlowFrequencyToItsSquareRoot) {
+  // Slow and small: eps = A w0 / D = 3e-4, so w = w0 sqrt(static_ratio) to 1e-4.
+  const double k = 100.0, inertia = 1.0, amplitude = 0.01, static_ratio = 0.64;
+  const double w0 = std::sqrt(k / inertia);
+  Model model = recorded_rotor(k, inertia, amplitude);
+  model.solver.absolute_tolerance = 1e-13;
+  enable_effect(model, {"viscoelastic_joint", "pivot", doubling(20000.0 * degree, static_ratio)});
+  const Swing slow = swing_of(model, 2.0 * pi / w0);
+  ASSERT_GE(slow.crossings.size(), 6u);
+  const double frequency = (slow.crossings.size() - 1) / (slow.crossings.back() - slow.crossings.front());
+  EXPECT_NEAR(frequency, w0 * std::sqrt(static_ratio) / (2.0 * pi), 1e-4 * w0);
 }
 
 } // namespace
