@@ -29,8 +29,8 @@ if(HDF5_IS_PARALLEL)
   message(FATAL_ERROR "Found a parallel HDF5 (${HDF5_C_INCLUDE_DIRS}); the serial one is required")
 endif()
 
-# SUNDIALS: the packaged CMake config when it provides the alias targets, else find_library.
-set(sundials_components cvode nvecserial sunmatrixdense sunlinsoldense)
+# SUNDIALS (CVODE for the dynamics, KINSOL for quasi-static equilibria): the packaged CMake config when it provides the alias targets, else find_library.
+set(sundials_components cvode kinsol nvecserial sunmatrixdense sunlinsoldense)
 find_package(SUNDIALS 6 QUIET CONFIG COMPONENTS ${sundials_components})
 add_library(cvs_sundials INTERFACE)
 set(sundials_config_usable ${SUNDIALS_FOUND})

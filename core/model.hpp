@@ -188,6 +188,73 @@ struct Contact {
   std::vector<ContactForceTerm> force_terms;
 };
 
+// ---- Air bags (report Section 4.3; ATB card D.4, a pre-inflated bag) ----------------------
+
+// What an effect on a bag's fabric sees: the rise of the gauge pressure above the initial one
+// and the effect's own state (e.g. a creep volume); what it returns: an extra free volume of the
+// bag, m^3 (the bag's semi-axes grow with it, as ATB scales them during inflation).
+using AirbagVolumeFunction = double (*)(const EffectParameters&, double pressure_rise, double state);
+// Advances the effect's state over `interval` s at `pressure_rise` Pa (nullptr: no state).
+using AirbagStateFunction = double (*)(const EffectParameters&, double pressure_rise, double state, double interval);
+struct AirbagVolumeTerm {
+  AirbagVolumeFunction volume = nullptr;
+  AirbagStateFunction advance = nullptr;
+  EffectParameters parameters{};
+};
+
+// A body pressing into a bag: a plane of the model (its half-space behind the normal) or a
+// segment's ellipsoid (a hemispherical penetrator is a sphere).
+struct AirbagContact {
+  enum class Target { plane, ellipsoid };
+  std::string name;
+  Target target = Target::plane;
+  int plane = 0;     // Target::plane
+  int segment = 0;   // Target::ellipsoid
+  int ellipsoid = 0;
+};
+
+// Which lens volume each principal plane takes. `atb`: BGG as written, the exact two-sphere lens
+// when the body's radius exceeds the bag's, ATB's equal-relative-height caps otherwise (for the
+// report's hemispheres along the minor semi-axis 1.9 to 2.7 times the exact intersection volume at
+// 0.5 to 3 in).
+// `two_spheres`: the exact two-sphere lens in both cases (ATB's first branch throughout; within
+// 1 % of the exact sphere-ellipsoid intersection for the report's hemispheres).
+enum class LensFormula { atb, two_spheres };
+
+// A closed, pre-inflated ellipsoidal bag whose gas follows a polytropic law p V^n = constant
+// (isothermal n = 1 as the report's comparisons assume; adiabatic n = 1.4), V the bag's volume
+// less what the bodies press in. The pressure acts on each body over its contact area along
+// the penetration direction (ATB AIRBAG/BGG).
+struct Airbag {
+  std::string name;
+  Vec3 semi_axes = Vec3::Zero();       // m, inflated, at the initial gauge pressure
+  Vec3 center = Vec3::Zero();          // m, reference axes, at the start
+  Mat3 orientation = Mat3::Identity(); // rows: bag axes in reference axes
+  double mass = 0.0;                   // kg (its weight is carried by the bodies it rests on)
+  double ambient_pressure = 101325.0;  // Pa, absolute
+  double initial_gauge_pressure = 0.0; // Pa, at the start (bodies in place)
+  double polytropic_exponent = 1.0;
+  // Quasi-static analysis: the bag translates along this unit line only (reference axes), the
+  // loading axis of a test symmetric about it (Section 4.3), so the lateral forces vanish.
+  Vec3 travel_direction = Vec3::UnitZ();
+  LensFormula lens = LensFormula::atb; // penetration volume and area (core/airbag_penetration)
+  std::vector<AirbagContact> contacts;
+  std::vector<AirbagVolumeTerm> volume_terms; // enabled fabric effects
+};
+
+// A segment moved along a straight line by a table of displacement against time (the
+// penetrator's stroke of the static bag tests), from its initial position; linear in between.
+struct PrescribedMotion {
+  int segment = 0;
+  Vec3 direction = Vec3::UnitZ();   // unit, reference axes
+  std::vector<double> time;         // s, increasing
+  std::vector<double> displacement; // m
+};
+
+// How a model is solved: in time (CVODE), or as a sequence of equilibria at the output times
+// of the prescribed motions (KINSOL), e.g. the static air-bag tests.
+enum class Analysis { dynamic, quasi_static };
+
 // Prescribed translational motion of the reference frame (report cards C): none, a half-sine
 // deceleration from a speed over a duration, or a table of deceleration in g.
 struct VehicleMotion {
@@ -216,6 +283,7 @@ struct JointInitialState {
 enum class IntegrationMethod { adams, bdf };
 
 struct SolverSettings {
+  Analysis analysis = Analysis::dynamic;
   // BDF by default: the dummy's Coulomb ramps (2 F_c / full speed, e.g. 468 in-lb-s/rad at the
   // spine against a 0.02 lb-in-s^2 segment) make it stiff; on the 0.2 s dummy fall BDF takes
   // 219 steps where Adams takes 40,247. Smooth cases (pendulums, verification) choose Adams.
@@ -244,13 +312,18 @@ struct OutputRequest {
     energy,                       // kinetic, potential, spring, dissipated, total
     contact,                      // force (normal), friction, x, y, z (on the segment), deflection
     relative_orientation,         // yaw, pitch, roll of the segment against a frame in another
-    potentiometers                // phi, theta, theta_plus_phi, radius (report Figure 2-23)
+    potentiometers,               // phi, theta, theta_plus_phi, radius (report Figure 2-23)
+    airbag,                       // pressure, absolute_pressure, volume, volume_change, relative_volume_change, penetration_volume
+    airbag_contact,               // force, x, y, z (on the body, reference axes), area, depth, volume
+    prescribed_motion             // displacement along the motion's direction
   };
   std::string name;
   Kind kind = Kind::segment_position;
   int segment = -1;
   int joint = -1;
-  int contact = -1;
+  int contact = -1;                         // contact, or the airbag's contact (airbag_contact)
+  int airbag = -1;
+  int motion = -1;                          // prescribed_motion
   Vec3 point = Vec3::Zero();                // m, from the CG, segment axes
   bool in_segment_axes = false;
   Mat3 sensor_axes = Mat3::Identity();      // accelerometer: rows are sensor axes in segment axes
@@ -281,6 +354,8 @@ struct Model {
   SolverSettings solver;
   std::vector<Plane> planes;
   std::vector<Contact> contacts;
+  std::vector<Airbag> airbags;
+  std::vector<PrescribedMotion> prescribed_motions;
   std::vector<OutputRequest> outputs;
   // Index of the joint whose child is each segment (every segment has exactly one).
   std::vector<int> joint_of_segment;

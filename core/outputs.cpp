@@ -3,6 +3,7 @@
 #include "core/rotation.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 
@@ -42,6 +43,11 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total"};
   static const std::vector<std::string> contact{"force", "friction", "x", "y", "z", "deflection"};
   static const std::vector<std::string> potentiometers{"phi", "theta", "theta_plus_phi", "radius"};
+  static const std::vector<std::string> airbag{"pressure",          "absolute_pressure", "volume",
+                                               "volume_change",     "relative_volume_change", "penetration_volume",
+                                               "travel"};
+  static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume"};
+  static const std::vector<std::string> prescribed_motion{"displacement"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position:
@@ -59,6 +65,9 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
     case Kind::contact: return contact;
     case Kind::relative_orientation: return orientation;
     case Kind::potentiometers: return potentiometers;
+    case Kind::airbag: return airbag;
+    case Kind::airbag_contact: return airbag_contact;
+    case Kind::prescribed_motion: return prescribed_motion;
   }
   return none;
 }
@@ -92,6 +101,21 @@ std::string describe(const OutputRequest& request, const std::string& component)
       if (component == "theta") return "theta_plus_phi less phi";
       if (component == "theta_plus_phi") return "angle of the segment's z axis about the base frame's y axis from its z axis";
       return "distance from the base point to the point";
+    case Kind::airbag:
+      if (component == "pressure") return "gauge pressure of the bag's gas";
+      if (component == "absolute_pressure") return "absolute pressure of the bag's gas";
+      if (component == "volume") return "gas volume: the bag ellipsoid's less the bodies pressed into it";
+      if (component == "volume_change") return "gas volume less its value at the start";
+      if (component == "relative_volume_change") return "gas volume change over the gas volume at the start";
+      if (component == "penetration_volume") return "volume of the bodies inside the bag ellipsoid";
+      return "translation of the bag along its travel line from the start";
+    case Kind::airbag_contact:
+      if (component == "force") return "pressure force on the body: gauge pressure times contact area";
+      if (component == "area") return "contact area of the body on the bag";
+      if (component == "depth") return "penetration of the body into the bag";
+      if (component == "volume") return "volume of the body inside the bag ellipsoid";
+      return "pressure force on the body, reference axes, " + component;
+    case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
   }
   return component;
 }
@@ -136,7 +160,15 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results)
       if (request.segment >= 0) channel.source = "segment " + model.segments[request.segment].name;
       if (request.joint >= 0) channel.source = "joint " + model.joints[request.joint].name;
       if (request.kind == OutputRequest::Kind::energy) channel.source = "system";
-      if (request.contact >= 0) channel.source = "contact " + model.contacts[request.contact].name;
+      if (request.contact >= 0 && request.kind == OutputRequest::Kind::contact)
+        channel.source = "contact " + model.contacts[request.contact].name;
+      if (request.airbag >= 0) {
+        const Airbag& bag = model.airbags[request.airbag];
+        channel.source = "air bag " + bag.name;
+        if (request.contact >= 0) channel.source += ", contact " + bag.contacts[request.contact].name;
+      }
+      if (request.motion >= 0)
+        channel.source = "segment " + model.segments[model.prescribed_motions[request.motion].segment].name;
       sources_.push_back({r, static_cast<int>(found - names.begin()), static_cast<int>(results.channels.size())});
       results.channels.push_back(std::move(channel));
     }
@@ -247,6 +279,11 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
         value = values[c];
         break;
       }
+      // Air bags and prescribed motions are solved by the quasi-static analysis only (the loader
+      // refuses them in a dynamic one).
+      case Kind::airbag:
+      case Kind::airbag_contact:
+      case Kind::prescribed_motion: value = std::numeric_limits<double>::quiet_NaN(); break;
       case Kind::energy: {
         if (!energies_ready) {
           energies = compute_energies(model, state);

@@ -30,6 +30,15 @@ public:
   void record(const Model& model, const State& state, double time);
   // After the last sample: applies the accelerometers' sensor terms (effects) to their records.
   void finish(const Model& model);
+  // Appends one sample of analyses without a State (quasi-static): value_of(request, component)
+  // gives each requested component's SI value, the component an index into output_components.
+  template <class ValueOf>
+  void record_values(const Model& model, double time, const ValueOf& value_of) {
+    results_.time.push_back(time);
+    for (const Source& source : sources_)
+      results_.channels[source.channel].values.push_back(value_of(source.request, source.component) *
+                                                         model.outputs[source.request].scale);
+  }
 
 private:
   struct Source {

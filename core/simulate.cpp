@@ -4,6 +4,7 @@
 #include "core/joint_events.hpp"
 #include "core/kinematics.hpp"
 #include "core/outputs.hpp"
+#include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
 
 #include <cvode/cvode.h>
@@ -152,6 +153,7 @@ void report_unloading_fallbacks(const Model& model, const std::vector<UnloadingA
 } // namespace
 
 Results simulate(const Model& model) {
+  if (model.solver.analysis == Analysis::quasi_static) return simulate_quasi_static(model);
   const auto wall_start = std::chrono::steady_clock::now();
   const SolverSettings& settings = model.solver;
   State state = make_state(model);

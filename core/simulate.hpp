@@ -10,7 +10,8 @@
 
 namespace cvs {
 
-// Runs the model from its initial state to solver.end_time. Throws std::runtime_error when
+// Runs the model from its initial state to solver.end_time (a quasi-static analysis goes to
+// core/quasi_static). Throws std::runtime_error when
 // CVODE fails (with its flag name and the time reached).
 Results simulate(const Model& model);
 

@@ -33,7 +33,7 @@ const std::vector<std::string> case_keys{"name",     "description", "notes",    
                                          "exclude",  "gravity",     "segments",      "joints",  "planes",
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
                                          "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
-                                         "injury",   "effects"};
+                                         "injury",   "effects",     "airbags",       "prescribed_motions"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};
@@ -799,6 +799,15 @@ std::pair<int, int> read_segment_ellipsoid(const JsonObject& object, const char*
   return {segment, 0};
 }
 
+// The index of the plane a value names.
+int read_plane_name(const JsonValue& value, const Model& model) {
+  const std::string name = value.text();
+  for (int p = 0; p < static_cast<int>(model.planes.size()); ++p)
+    if (model.planes[p].name == name) return p;
+  value.fail("unknown plane " + in_quotes(name));
+  return -1;
+}
+
 Contact read_contact(const Entry& entry, const Model& model, const NamedFunctions& functions) {
   const JsonObject object = entry.object();
   const JsonValue type = object.at("type");
@@ -817,14 +826,7 @@ Contact read_contact(const Entry& entry, const Model& model, const NamedFunction
   Contact contact;
   contact.name = entry.name;
   contact.target = pair ? Contact::Target::ellipsoid : Contact::Target::plane;
-  if (!pair) {
-    const JsonValue plane = object.at("plane");
-    const std::string plane_name = plane.text();
-    contact.plane = -1;
-    for (int p = 0; p < static_cast<int>(model.planes.size()); ++p)
-      if (model.planes[p].name == plane_name) contact.plane = p;
-    if (contact.plane < 0) plane.fail("unknown plane " + in_quotes(plane_name));
-  }
+  if (!pair) contact.plane = read_plane_name(object.at("plane"), model);
   std::tie(contact.segment, contact.ellipsoid) = read_segment_ellipsoid(object, "segment", "ellipsoid", model);
   if (pair) {
     std::tie(contact.other_segment, contact.other_ellipsoid) =
@@ -847,6 +849,96 @@ Contact read_contact(const Entry& entry, const Model& model, const NamedFunction
   contact.contact_point_factor = non_negative_or(object, "contact_point_factor", Dimension::dimensionless, 0.0);
   if (contact.contact_point_factor > 1.0) object.at("contact_point_factor").fail("expected a number from 0 to 1");
   return contact;
+}
+
+// ---- Air bags and prescribed motions ----------------------------------------------------------
+
+// A bag's contact: a plane of the case, or a segment's ellipsoid.
+AirbagContact read_airbag_contact(const JsonValue& value, const Model& model) {
+  const JsonObject object = value.object();
+  object.allow_only({"name", "notes", "plane", "segment", "ellipsoid"});
+  if (auto notes = object.find("notes")) notes->check_notes();
+  AirbagContact contact;
+  contact.name = object.text("name");
+  if (contact.name.empty()) object.at("name").fail("expected a non-empty name");
+  if (auto plane = object.find("plane")) {
+    if (object.find("segment")) object.fail("give either \"plane\" or \"segment\" and \"ellipsoid\", not both");
+    contact.target = AirbagContact::Target::plane;
+    contact.plane = read_plane_name(*plane, model);
+  } else {
+    contact.target = AirbagContact::Target::ellipsoid;
+    std::tie(contact.segment, contact.ellipsoid) = read_segment_ellipsoid(object, "segment", "ellipsoid", model);
+  }
+  return contact;
+}
+
+// A pre-inflated bag (report Section 4.3): pressures in the case's force per length^2, its weight
+// in the case's force unit.
+Airbag read_airbag(const JsonValue& value, const Model& model) {
+  const JsonObject object = value.object();
+  object.allow_only({"name", "notes", "semi_axes", "center", "orientation_ypr", "weight", "ambient_pressure",
+                     "initial_gauge_pressure", "polytropic_exponent", "travel_direction", "lens", "contacts"});
+  if (auto notes = object.find("notes")) notes->check_notes();
+  Airbag bag;
+  bag.name = object.text("name");
+  if (bag.name.empty()) object.at("name").fail("expected a non-empty name");
+  bag.semi_axes = positive_vector(object, "semi_axes", Dimension::length);
+  bag.center = object.vector_or("center", Dimension::length, Vec3::Zero());
+  bag.orientation = object.ypr_or_identity("orientation_ypr");
+  if (auto weight = object.find("weight")) {
+    const double pounds = weight->number();
+    if (pounds < 0.0) weight->fail("expected a number >= 0");
+    bag.mass = weight->units().mass_of_weight(pounds);
+  }
+  bag.ambient_pressure = object.quantity("ambient_pressure", Dimension::pressure);
+  if (!(bag.ambient_pressure > 0.0)) object.at("ambient_pressure").fail("expected a positive absolute pressure");
+  bag.initial_gauge_pressure = object.quantity("initial_gauge_pressure", Dimension::pressure);
+  if (!(bag.initial_gauge_pressure > 0.0))
+    object.at("initial_gauge_pressure").fail("expected a positive gauge pressure (a pre-inflated bag)");
+  if (auto exponent = object.find("polytropic_exponent")) {
+    bag.polytropic_exponent = exponent->number();
+    if (!(bag.polytropic_exponent >= 1.0 && bag.polytropic_exponent <= 1.67))
+      exponent->fail("expected a polytropic exponent from 1 (isothermal) to 1.67");
+  }
+  if (auto direction = object.find("travel_direction")) {
+    const Vec3 vector = direction->vector(Dimension::dimensionless);
+    if (!(vector.norm() > 0.0)) direction->fail("expected a non-zero vector");
+    bag.travel_direction = vector.normalized();
+  }
+  if (auto lens = object.find("lens"))
+    bag.lens = lens->choice({"atb", "two_spheres"}) == "atb" ? LensFormula::atb : LensFormula::two_spheres;
+  std::set<std::string> names;
+  for (const auto& item : object.at("contacts").elements()) {
+    bag.contacts.push_back(read_airbag_contact(item, model));
+    if (!names.insert(bag.contacts.back().name).second) item.object().at("name").fail("duplicate contact name");
+  }
+  if (bag.contacts.empty()) object.at("contacts").fail("expected at least one contact (what holds the bag?)");
+  return bag;
+}
+
+// A segment's stroke: displacement against time along a direction.
+PrescribedMotion read_prescribed_motion(const JsonValue& value, const Model& model) {
+  const JsonObject object = value.object();
+  object.allow_only({"segment", "notes", "direction", "time", "displacement"});
+  if (auto notes = object.find("notes")) notes->check_notes();
+  PrescribedMotion motion;
+  const JsonValue segment = object.at("segment");
+  motion.segment = -1;
+  for (int s = 0; s < static_cast<int>(model.segments.size()); ++s)
+    if (model.segments[s].name == segment.text()) motion.segment = s;
+  if (motion.segment < 0) segment.fail("unknown segment " + in_quotes(segment.text()));
+  const JsonValue direction = object.at("direction");
+  const Vec3 vector = direction.vector(Dimension::dimensionless);
+  if (!(vector.norm() > 0.0)) direction.fail("expected a non-zero vector");
+  motion.direction = vector.normalized();
+  const JsonValue time = object.at("time"), displacement = object.at("displacement");
+  motion.time = time.numbers(Dimension::time);
+  motion.displacement = displacement.numbers(Dimension::length);
+  if (motion.time.size() < 2) time.fail("expected at least 2 times");
+  if (motion.displacement.size() != motion.time.size()) displacement.fail("expected as many values as \"time\" has");
+  for (std::size_t i = 1; i < motion.time.size(); ++i)
+    if (!(motion.time[i] > motion.time[i - 1])) time.elements()[i].fail("times must increase");
+  return motion;
 }
 
 // ---- Vehicle, solver, outputs -----------------------------------------------------------------
@@ -884,9 +976,12 @@ VehicleMotion read_vehicle(const JsonValue& value) {
 
 SolverSettings read_solver(const JsonValue& value) {
   const JsonObject object = value.object();
-  object.allow_only({"method", "relative_tolerance", "absolute_tolerance", "initial_step", "max_step", "end_time",
-                     "output_interval"});
+  object.allow_only({"analysis", "method", "relative_tolerance", "absolute_tolerance", "initial_step", "max_step",
+                     "end_time", "output_interval"});
   SolverSettings solver;
+  if (auto analysis = object.find("analysis"))
+    solver.analysis = analysis->choice({"dynamic", "quasi_static"}) == "quasi_static" ? Analysis::quasi_static
+                                                                                        : Analysis::dynamic;
   if (auto method = object.find("method"))
     solver.method = method->choice({"adams", "bdf"}) == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
   auto positive = [&object](const std::string& key, Dimension dimension, double fallback) {
@@ -934,7 +1029,11 @@ const std::vector<OutputKindInfo>& output_kinds() {
       {"relative_orientation", Kind::relative_orientation, {"segment", "relative_to", "frame_ypr"}, {"yaw", "pitch", "roll"}},
       // The engine's order: the line's angle, the segment's rotation less it, the rotation, the length.
       {"potentiometers", Kind::potentiometers, {"segment", "point", "relative_to", "base_point", "frame_ypr"},
-       {"phi", "theta", "theta_plus_phi", "radius"}}};
+       {"phi", "theta", "theta_plus_phi", "radius"}},
+      // Quasi-static analyses (core/quasi_static.cpp's order).
+      {"airbag", Kind::airbag, {"airbag"}, output_components(Kind::airbag)},
+      {"airbag_contact", Kind::airbag_contact, {"airbag", "contact"}, output_components(Kind::airbag_contact)},
+      {"prescribed_motion", Kind::prescribed_motion, {"segment"}, output_components(Kind::prescribed_motion)}};
   return kinds;
 }
 
@@ -1003,12 +1102,31 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
       if (components.empty()) joint.fail("a free joint has no joint angles; use segment_orientation");
     }
   }
+  if (has_key("airbag")) {
+    const JsonValue airbag = object.at("airbag");
+    for (int b = 0; b < static_cast<int>(model.airbags.size()); ++b)
+      if (model.airbags[b].name == airbag.text()) request.airbag = b;
+    if (request.airbag < 0) airbag.fail("unknown air bag " + in_quotes(airbag.text()));
+  }
   if (has_key("contact")) {
     const JsonValue contact = object.at("contact");
     const std::string contact_name = contact.text();
-    for (int c = 0; c < static_cast<int>(model.contacts.size()); ++c)
-      if (model.contacts[c].name == contact_name) request.contact = c;
-    if (request.contact < 0) contact.fail("unknown contact " + in_quotes(contact_name));
+    if (request.airbag >= 0) {
+      const auto& contacts = model.airbags[request.airbag].contacts;
+      for (int c = 0; c < static_cast<int>(contacts.size()); ++c)
+        if (contacts[c].name == contact_name) request.contact = c;
+      if (request.contact < 0)
+        contact.fail("air bag " + in_quotes(model.airbags[request.airbag].name) + " has no contact " + in_quotes(contact_name));
+    } else {
+      for (int c = 0; c < static_cast<int>(model.contacts.size()); ++c)
+        if (model.contacts[c].name == contact_name) request.contact = c;
+      if (request.contact < 0) contact.fail("unknown contact " + in_quotes(contact_name));
+    }
+  }
+  if (info.kind == OutputRequest::Kind::prescribed_motion) {
+    for (int m = 0; m < static_cast<int>(model.prescribed_motions.size()); ++m)
+      if (model.prescribed_motions[m].segment == request.segment) request.motion = m;
+    if (request.motion < 0) object.at("segment").fail("segment " + in_quotes(model.segments[request.segment].name) + " has no prescribed motion");
   }
   if (has_key("point")) {
     const auto point = info.kind == OutputRequest::Kind::accelerometer ? std::optional(object.at("point"))
@@ -1203,6 +1321,28 @@ LoadedCase load_case(const std::filesystem::path& file) {
   model.gravity = top.vector_or("gravity", Dimension::acceleration, Vec3(0.0, 0.0, standard_gravity));
   if (auto vehicle = top.find("vehicle")) model.vehicle = read_vehicle(*vehicle);
   if (auto solver = top.find("solver")) model.solver = read_solver(*solver);
+  if (auto airbags = top.find("airbags")) {
+    std::set<std::string> names;
+    for (const auto& item : airbags->elements()) {
+      model.airbags.push_back(read_airbag(item, model));
+      if (!names.insert(model.airbags.back().name).second) item.object().at("name").fail("duplicate air bag name");
+    }
+  }
+  if (auto motions = top.find("prescribed_motions")) {
+    std::set<int> moved;
+    for (const auto& item : motions->elements()) {
+      model.prescribed_motions.push_back(read_prescribed_motion(item, model));
+      if (!moved.insert(model.prescribed_motions.back().segment).second)
+        item.object().at("segment").fail("this segment already has a prescribed motion");
+    }
+  }
+  // The bag and the prescribed motions are solved quasi-statically only so far.
+  if (model.solver.analysis == Analysis::dynamic) {
+    if (auto airbags = top.find("airbags"); airbags && !model.airbags.empty())
+      airbags->fail("air bags are solved by the quasi-static analysis only so far: set \"solver\": {\"analysis\": \"quasi_static\"}");
+    if (auto motions = top.find("prescribed_motions"); motions && !model.prescribed_motions.empty())
+      motions->fail("prescribed motions drive the quasi-static analysis only so far: set \"solver\": {\"analysis\": \"quasi_static\"}");
+  }
   if (auto outputs = top.find("outputs")) {
     std::set<std::string> names;
     for (const auto& item : outputs->elements()) {
@@ -1222,7 +1362,8 @@ LoadedCase load_case(const std::filesystem::path& file) {
   if (auto comparisons = top.find("comparisons")) {
     for (const auto& item : comparisons->elements()) {
       const JsonObject object = item.object();
-      object.allow_only({"channel", "measured", "measured_channel", "cfc", "from", "to", "time_zero", "weight", "notes"});
+      object.allow_only({"channel", "measured", "measured_channel", "cfc", "from", "to", "time_zero", "weight", "against",
+                         "measured_against", "notes"});
       if (auto notes = object.find("notes")) notes->check_notes();
       CurveComparisonRequest request;
       request.channel = object.text("channel");
@@ -1238,6 +1379,8 @@ LoadedCase load_case(const std::filesystem::path& file) {
         if (request.to <= request.from) to->fail("the window ends before it starts");
       }
       request.time_zero = object.text_or("time_zero", "");
+      request.against = object.text_or("against", "");
+      request.measured_against = object.text_or("measured_against", request.against);
       if (auto weight = object.find("weight")) {
         request.weight = weight->number();
         if (!(request.weight > 0.0)) weight->fail("expected a positive weight");

@@ -22,6 +22,15 @@ struct CurveComparison {
   double weight = 1.0;
   Signal simulated;             // on the common 10 kHz base, for plots
   Signal measured;
+  // The abscissa of the plots when the case plots the curves against a channel instead of time
+  // (its "against", e.g. the penetrator's stroke); `against` empty: time. The rating and every
+  // metric are taken over time all the same.
+  std::string against;                  // simulated abscissa channel
+  std::string against_unit;             // of both abscissas
+  std::string against_source;           // where the measured abscissa comes from
+  bool measured_against_simulated = false; // the measured data have no abscissa: the simulated one stands in
+  Signal simulated_against;             // at the times of `simulated`, sample by sample, unfiltered
+  Signal measured_against;              // at the times of `measured`, sample by sample, unfiltered
   CurveScore score;
   std::string error;            // non-empty when the comparison could not be made
 };

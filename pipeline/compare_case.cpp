@@ -27,9 +27,15 @@ const MeasuredDataset& measured_dataset(const std::filesystem::path& path) {
   return cache.emplace(path, std::move(dataset)).first->second;
 }
 
-const MeasuredChannel& measured_channel(const MeasuredDataset& dataset, const std::string& name, const std::filesystem::path& path) {
+// The channel of `dataset` with this name or ISO-MME code; null when there is none.
+const MeasuredChannel* find_measured_channel(const MeasuredDataset& dataset, const std::string& name) {
   for (const auto& channel : dataset.channels)
-    if (channel.name == name || (!channel.iso_code.empty() && channel.iso_code == name)) return channel;
+    if (channel.name == name || (!channel.iso_code.empty() && channel.iso_code == name)) return &channel;
+  return nullptr;
+}
+
+const MeasuredChannel& measured_channel(const MeasuredDataset& dataset, const std::string& name, const std::filesystem::path& path) {
+  if (const MeasuredChannel* channel = find_measured_channel(dataset, name)) return *channel;
   throw std::runtime_error(path.string() + ": no channel " + name);
 }
 
@@ -55,6 +61,68 @@ bool already_filtered_at(const MeasuredChannel& channel, double cfc) {
   }
 }
 
+// The factor taking values in `unit` into `target`; throws when the two measure different quantities.
+double conversion_factor(const std::string& unit, const std::string& target) {
+  const auto unit_found = find_measured_unit(unit), target_found = find_measured_unit(target);
+  if (unit_found && target_found && unit_found->dimension != target_found->dimension)
+    throw std::runtime_error("units " + target + " and " + unit + " do not measure the same quantity");
+  return si_per(unit) / si_per(target);
+}
+
+// `signal` linearly interpolated at `times`; NaN at a time outside its time range (beyond a
+// rounding tolerance) and everywhere for an empty signal.
+Signal sampled_at(const Signal& signal, const std::vector<double>& times) {
+  constexpr double end_tolerance = 1e-9; // s
+  Signal sampled;
+  sampled.time = times;
+  sampled.values.reserve(times.size());
+  for (const double t : times) {
+    if (signal.time.empty() || t < signal.time.front() - end_tolerance || t > signal.time.back() + end_tolerance) {
+      sampled.values.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const auto after = std::upper_bound(signal.time.begin(), signal.time.end(), t);
+    if (after == signal.time.begin()) {
+      sampled.values.push_back(signal.values.front());
+      continue;
+    }
+    if (after == signal.time.end()) {
+      sampled.values.push_back(signal.values.back());
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(after - signal.time.begin());
+    const double t0 = signal.time[k - 1], t1 = signal.time[k];
+    const double v0 = signal.values[k - 1], v1 = signal.values[k];
+    sampled.values.push_back(v0 + (v1 - v0) * (t - t0) / (t1 - t0));
+  }
+  return sampled;
+}
+
+// The abscissa the comparison is plotted against: the simulated channel at the simulated curve's
+// times (its time zero applied), and the measured source's channel `measured_against`, in the
+// simulated abscissa's unit, at the measured curve's times; when the source has no such channel,
+// the simulated abscissa at the measured curve's times stands in. Neither is filtered.
+void fill_abscissa(const CurveComparisonRequest& request, const Channel& simulated_abscissa,
+                   const std::vector<double>& simulated_times, const MeasuredDataset& measured_data,
+                   CurveComparison& comparison) {
+  const Signal simulated{simulated_times, simulated_abscissa.values};
+  comparison.simulated_against = sampled_at(simulated, comparison.simulated.time);
+  const std::string measured_name = request.measured_against.empty() ? request.against : request.measured_against;
+  const MeasuredChannel* measured = find_measured_channel(measured_data, measured_name);
+  if (!measured) {
+    comparison.measured_against_simulated = true;
+    comparison.against_source = "simulated " + request.against + " (" + request.measured.string() + " has no channel " +
+                                measured_name + ")";
+    comparison.measured_against = sampled_at(simulated, comparison.measured.time);
+    return;
+  }
+  comparison.against_source = request.measured.string() + " : " + measured_name;
+  Signal abscissa = signal_of(*measured);
+  const double factor = conversion_factor(measured->unit, simulated_abscissa.unit);
+  for (double& value : abscissa.values) value *= factor;
+  comparison.measured_against = sampled_at(abscissa, comparison.measured.time);
+}
+
 Signal window_of(const Signal& signal, double from, double to) {
   Signal window;
   for (std::size_t k = 0; k < signal.time.size(); ++k)
@@ -71,14 +139,22 @@ CurveComparison compare_curve(const CurveComparisonRequest& request, const Resul
   comparison.measured_source = request.measured.string() + " : " + request.measured_channel;
   comparison.cfc = request.cfc;
   comparison.weight = request.weight;
+  comparison.against = request.against;
   try {
     const Channel* simulated_channel = results.find_channel(request.channel);
     if (!simulated_channel) throw std::runtime_error("the results have no channel " + request.channel);
     comparison.unit = simulated_channel->unit;
-    const MeasuredChannel& measured = measured_channel(measured_dataset(request.measured), request.measured_channel, request.measured);
-    const auto simulated_unit = find_measured_unit(simulated_channel->unit), measured_unit = find_measured_unit(measured.unit);
-    if (simulated_unit && measured_unit && simulated_unit->dimension != measured_unit->dimension)
-      throw std::runtime_error("units " + simulated_channel->unit + " and " + measured.unit + " do not measure the same quantity");
+    // The abscissa of the plots, when the case names one, must be simulated too.
+    const Channel* simulated_abscissa = nullptr;
+    if (!request.against.empty()) {
+      simulated_abscissa = results.find_channel(request.against);
+      if (!simulated_abscissa)
+        throw std::runtime_error("the results have no channel " + request.against + " to plot " + request.channel + " against");
+      comparison.against_unit = simulated_abscissa->unit;
+    }
+    const MeasuredDataset& measured_data = measured_dataset(request.measured);
+    const MeasuredChannel& measured = measured_channel(measured_data, request.measured_channel, request.measured);
+    const double factor = conversion_factor(measured.unit, simulated_channel->unit);
     Signal simulated{results.time, simulated_channel->values};
     if (!request.time_zero.empty()) {
       const double zero = scalar_named(results, request.time_zero);
@@ -86,10 +162,18 @@ CurveComparison compare_curve(const CurveComparisonRequest& request, const Resul
       for (double& t : simulated.time) t -= zero;
     }
     Signal test = signal_of(measured);
-    const double factor = si_per(measured.unit) / si_per(simulated_channel->unit);
     for (double& value : test.values) value *= factor;
-    // Both curves on the common base, filtered there with the same class, then windowed.
-    auto [test_base, simulated_base] = on_common_base(test, simulated);
+    // Both curves on the common base, filtered there with the same class, then windowed. The
+    // base is ISO/TS 18571's 10 kHz, unless the record is longer than 20 s (a static test sampled
+    // at 10 Hz over minutes, where 10 kHz would invent samples by the million): then the measured
+    // rate, or 200,000 samples over the record if that is coarser.
+    const double duration = test.time.size() > 1 ? test.time.back() - test.time.front() : 0.0;
+    const double measured_interval = test.time.size() > 1 ? duration / static_cast<double>(test.time.size() - 1) : 0.0;
+    constexpr double iso_interval = 1e-4, longest_base = 2e5;
+    const double base_interval = duration / iso_interval > longest_base
+                                     ? std::max({iso_interval, measured_interval, duration / longest_base})
+                                     : iso_interval;
+    auto [test_base, simulated_base] = on_common_base(test, simulated, base_interval);
     if (request.cfc > 0.0) {
       // A measured curve the lab already filtered at this class (ISO-MME records it) is not
       // filtered twice; the simulated one is filtered as the lab filtered the test.
@@ -98,7 +182,8 @@ CurveComparison compare_curve(const CurveComparisonRequest& request, const Resul
     }
     comparison.measured = window_of(test_base, request.from, request.to);
     comparison.simulated = window_of(simulated_base, request.from, request.to);
-    comparison.score = score_curves(comparison.measured, comparison.simulated);
+    if (simulated_abscissa) fill_abscissa(request, *simulated_abscissa, simulated.time, measured_data, comparison);
+    comparison.score = score_curves(comparison.measured, comparison.simulated, base_interval);
   } catch (const std::exception& error) {
     comparison.error = error.what();
   }

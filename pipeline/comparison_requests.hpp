@@ -16,6 +16,10 @@ struct CurveComparisonRequest {
   double from = 0.0, to = 0.0;         // s, the window (to = 0: the end)
   std::string time_zero;               // scalar whose value is the simulated curve's time zero
   double weight = 1.0;
+  // Plotted against this simulated channel instead of time (e.g. "penetrator.stroke" for the
+  // report's force-against-stroke figures); the rating is still taken over time. Empty: time.
+  std::string against;
+  std::string measured_against;        // the measured curve's abscissa channel; default: `against`
 };
 
 struct ScalarComparisonRequest {

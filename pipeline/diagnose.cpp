@@ -354,8 +354,16 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
     evidence.rating = iso18571_rating(channel.measured.values, evidence.simulated.values);
     evidence.windows = corridor_exceedances(channel.measured, evidence.simulated);
     evidence.events = match_events(channel.measured, evidence.simulated);
-    evidence.spectrum_peaks = residual_spectrum_peaks(residual_of(channel.measured, evidence.simulated));
-    evidence.noise_floor = noise_floor_rating(channel.measured, channel.cfc > 0.0 ? channel.cfc : 1000.0, 1u + static_cast<unsigned>(c));
+    // From 5 Hz up (below, the residual is the curve's own shape), or from a tenth of Nyquist for
+    // slowly sampled records (a static test at 10 Hz).
+    const Signal residual = residual_of(channel.measured, evidence.simulated);
+    const double interval = residual.time.size() > 1 ? (residual.time.back() - residual.time.front()) / (residual.time.size() - 1) : 0.0;
+    const double nyquist = interval > 0.0 ? 0.5 / interval : 0.0;
+    evidence.spectrum_peaks = residual_spectrum_peaks(residual, std::min(5.0, 0.1 * nyquist));
+    // Unfiltered data count as filtered at the highest class their sampling carries (CFC 1000 at
+    // 10 kHz; CFC 2 for a static test sampled at 10 Hz: cfc_filter needs CFC T < 0.24).
+    const double unfiltered_class = interval > 0.0 ? std::min(1000.0, 0.2 / interval) : 1000.0;
+    evidence.noise_floor = noise_floor_rating(channel.measured, channel.cfc > 0.0 ? channel.cfc : unfiltered_class, 1u + static_cast<unsigned>(c));
     floors.push_back(evidence.noise_floor.rating);
     spreads.push_back(evidence.noise_floor.spread);
     diagnosis.channels.push_back(std::move(evidence));

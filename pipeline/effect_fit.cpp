@@ -183,7 +183,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   fit.effects = problem.at(problem.best_z);
   fit.objective = problem.best;
 
-  // Standard errors: central-difference Jacobian in SI at the optimum, s^2 (J^T J)^-1 with
+  // Standard errors: central-difference Jacobian at the optimum, s^2 (J^T J)^-1 with
   // s^2 = S / (n_eff - p): the residuals are already normalised by sqrt(n), so the samples'
   // correlation enters once, through n_eff (a further factor n / n_eff would count it twice).
   fit.parameters.resize(effects.size());
@@ -206,10 +206,12 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
       down[i] = z_down;
       try {
         const std::vector<double> r_up = problem.residuals(up), r_down = problem.residuals(down);
-        const double span = coordinate.to_value(z_up) - coordinate.to_value(z_down);
+        // In the unit coordinates (parameters of very different magnitudes, e.g. m^3/Pa and s,
+        // would make the SI information matrix too ill-scaled for its pseudo-inverse); SI after.
         std::vector<double> column(r_up.size());
-        for (std::size_t k = 0; k < r_up.size(); ++k) column[k] = (r_up[k] - r_down[k]) / span;
+        for (std::size_t k = 0; k < r_up.size(); ++k) column[k] = (r_up[k] - r_down[k]) / (z_up - z_down);
         columns.push_back(std::move(column));
+        steps.push_back(std::abs(coordinate.to_value(z_up) - coordinate.to_value(z_down)) / (z_up - z_down));
       } catch (const std::exception&) {
         ok = false;
       }
@@ -227,7 +229,8 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
         const Coordinate& coordinate = problem.coordinates[i];
         FittedParameter& parameter = fit.parameters[coordinate.effect][coordinate.parameter];
         parameter.fitted = true;
-        parameter.uncertainty = std::sqrt(std::max(0.0, covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
+        parameter.uncertainty =
+            steps[i] * std::sqrt(std::max(0.0, covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
         parameter.at_bound = problem.best_z[i] < 1e-4 || problem.best_z[i] > 1.0 - 1e-4;
       }
     }

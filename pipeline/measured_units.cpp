@@ -63,6 +63,15 @@ const std::vector<UnitEntry>& unit_table() {
       {"Hz", Dimension::frequency, 1.0, {"Hz", "1/s"}},
       // mass
       {"kg", Dimension::mass, 1.0, {"kg"}},
+      // pressure, area, volume (air bags)
+      {"Pa", Dimension::pressure, 1.0, {"Pa"}},
+      {"kPa", Dimension::pressure, 1e3, {"kPa"}},
+      {"psi", Dimension::pressure, newtons_per_pound / (meters_per_inch * meters_per_inch), {"psi", "lbf/in^2", "lb/in^2"}},
+      {"m^2", Dimension::area, 1.0, {"m^2", "m2", "m*m"}},
+      {"in^2", Dimension::area, meters_per_inch * meters_per_inch, {"in^2", "in2", "in*in"}},
+      {"m^3", Dimension::volume, 1.0, {"m^3", "m3"}},
+      {"in^3", Dimension::volume, meters_per_inch * meters_per_inch * meters_per_inch, {"in^3", "in3"}},
+      {"L", Dimension::volume, 1e-3, {"L", "l"}},
       // dimensionless
       {"1", Dimension::dimensionless, 1.0, {"1", "-", "none"}},
       {"%", Dimension::dimensionless, 1e-2, {"%"}},

@@ -61,7 +61,14 @@ const std::vector<NamedFactor>& output_units(Dimension dimension) {
   static const std::vector<NamedFactor> angular_speed{{"rad/s", 1.0}, {"deg/s", degree}};
   static const std::vector<NamedFactor> angular_acceleration{{"rad/s^2", 1.0}, {"deg/s^2", degree}};
   static const std::vector<NamedFactor> dimensionless{{"1", 1.0}};
+  static const std::vector<NamedFactor> pressure{{"Pa", 1.0}, {"kPa", 1e3}, {"psi", newtons_per_pound / (meters_per_inch * meters_per_inch)}};
+  static const std::vector<NamedFactor> area{{"m^2", 1.0}, {"in^2", meters_per_inch * meters_per_inch}, {"cm^2", 1e-4}};
+  static const std::vector<NamedFactor> volume{
+      {"m^3", 1.0}, {"in^3", meters_per_inch * meters_per_inch * meters_per_inch}, {"L", 1e-3}};
   switch (dimension) {
+    case Dimension::pressure: return pressure;
+    case Dimension::area: return area;
+    case Dimension::volume: return volume;
     case Dimension::length: return length;
     case Dimension::linear_speed: return linear_speed;
     case Dimension::acceleration: return acceleration;
@@ -97,6 +104,10 @@ double UnitSystem::factor(Dimension dimension) const {
     case Dimension::linear_speed: return length / time;
     case Dimension::acceleration: return length / (time * time);
     case Dimension::frequency: return 1.0 / time;
+    case Dimension::pressure: return force / (length * length);
+    case Dimension::area: return length * length;
+    case Dimension::volume: return length * length * length;
+    case Dimension::volume_compliance: return std::pow(length, 5) / force;
   }
   return 1.0;
 }
@@ -155,6 +166,17 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
     case Kind::contact: return component == "deflection" ? Dimension::length : Dimension::force;
     case Kind::relative_orientation: return Dimension::angle;
     case Kind::potentiometers: return component == "radius" ? Dimension::length : Dimension::angle;
+    case Kind::airbag:
+      if (component == "pressure" || component == "absolute_pressure") return Dimension::pressure;
+      if (component == "relative_volume_change") return Dimension::dimensionless;
+      if (component == "travel") return Dimension::length;
+      return Dimension::volume;
+    case Kind::airbag_contact:
+      if (component == "area") return Dimension::area;
+      if (component == "depth") return Dimension::length;
+      if (component == "volume") return Dimension::volume;
+      return Dimension::force;
+    case Kind::prescribed_motion: return Dimension::length;
   }
   return Dimension::dimensionless;
 }

@@ -29,7 +29,11 @@ enum class Dimension {
   angular_acceleration, // angle / time^2
   linear_speed,         // length / time
   acceleration,         // length / time^2
-  frequency             // 1 / time (measured data only)
+  frequency,            // 1 / time (measured data only)
+  pressure,             // force / length^2
+  area,                 // length^2
+  volume,               // length^3
+  volume_compliance     // volume / pressure (an air bag fabric's stretch)
 };
 
 // The base units a case file declares, with the SI value of one unit of each.

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -54,6 +55,16 @@ std::vector<Point> finite_points(const Signal& signal, double x_scale) {
     if (std::isfinite(signal.time[k]) && std::isfinite(signal.values[k]))
       points.emplace_back(signal.time[k] * x_scale, signal.values[k]);
   std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.first < b.first; });
+  return points;
+}
+
+std::vector<Point> paired_points(const Signal& abscissa, const Signal& values) {
+  std::vector<Point> points;
+  const std::size_t count = std::min(abscissa.values.size(), values.values.size());
+  points.reserve(count);
+  for (std::size_t k = 0; k < count; ++k)
+    if (std::isfinite(abscissa.values[k]) && std::isfinite(values.values[k]))
+      points.emplace_back(abscissa.values[k], values.values[k]);
   return points;
 }
 
@@ -175,6 +186,136 @@ int run_gnuplot(const fs::path& script, const fs::path& log, const std::string& 
   return status;
 }
 
+// The overlay's first title line: channel, unit and CFC class.
+std::string overlay_heading(const CurveComparison& comparison) {
+  std::string heading = comparison.channel.empty() ? "(unnamed channel)" : comparison.channel;
+  if (!comparison.unit.empty()) heading += " [" + comparison.unit + "]";
+  if (comparison.cfc > 0) heading += ", CFC " + number(comparison.cfc);
+  return heading;
+}
+
+// The overlay's second title line: the ISO/TS 18571 rating and its components, or why there is none.
+std::string overlay_rating(const CurveComparison& comparison) {
+  if (comparison.error.empty()) {
+    const Iso18571Rating& r = comparison.score.iso18571;
+    return "ISO/TS 18571 R = " + fixed(r.overall, 3) + " (" + r.grade + "): corridor " + fixed(r.corridor, 3) +
+           ", phase " + fixed(r.phase, 3) + ", magnitude " + fixed(r.magnitude, 3) + ", slope " + fixed(r.slope, 3);
+  }
+  std::string error = comparison.error;
+  if (error.size() > 140) error = error.substr(0, 140) + "...";
+  return "not rated: " + error;
+}
+
+// " (unit)", or nothing without a unit.
+std::string in_parentheses(const std::string& unit) { return unit.empty() ? std::string() : " (" + unit + ")"; }
+
+// The smallest and largest x of the point sets, widened to a unit range when they coincide.
+std::pair<double, double> x_range_of(std::initializer_list<const std::vector<Point>*> sets) {
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  for (const auto* points : sets)
+    for (const auto& point : *points) {
+      x_min = std::min(x_min, point.first);
+      x_max = std::max(x_max, point.first);
+    }
+  if (!(x_max > x_min)) {
+    if (!std::isfinite(x_min)) x_min = x_max = 0.0;
+    x_min -= 0.5, x_max += 0.5;
+  }
+  return {x_min, x_max};
+}
+
+// The plot command of the given clauses, one per line.
+std::string plot_command(const std::vector<std::string>& clauses) {
+  std::string command = "plot ";
+  for (std::size_t k = 0; k < clauses.size(); ++k) command += (k ? ", \\\n     " : "") + clauses[k];
+  return command + "\n";
+}
+
+constexpr int time_overlay_height = 600;
+constexpr int abscissa_overlay_height = 800;
+
+// The overlay of a comparison plotted against another channel (CurveComparison::against). Top
+// panel: measured and simulated against their abscissas, in time order (a loading and unloading
+// loop stays a loop), without corridors (they are defined over time); middle panel: both curves
+// against time, as they are rated; bottom panel: the residual against time.
+void plot_overlay_against_svg(const CurveComparison& comparison, const fs::path& svg_file) {
+  const std::vector<Point> measured = gnuplot::paired_points(comparison.measured_against, comparison.measured);
+  const std::vector<Point> simulated = gnuplot::paired_points(comparison.simulated_against, comparison.simulated);
+  const std::vector<Point> measured_in_time = gnuplot::finite_points(comparison.measured, 1e3);
+  const std::vector<Point> simulated_in_time = gnuplot::finite_points(comparison.simulated, 1e3);
+  if (measured_in_time.empty() && simulated_in_time.empty())
+    throw std::invalid_argument("plot_overlay_svg: " + sanitize_utf8(comparison.channel) +
+                                ": neither curve has a finite sample");
+  const std::vector<Point> residual = residual_of(measured_in_time, simulated_in_time);
+
+  std::string data;
+  append_block(data, decimated(measured));          // index 0
+  append_block(data, decimated(simulated));         // index 1
+  append_block(data, decimated(measured_in_time));  // index 2
+  append_block(data, decimated(simulated_in_time)); // index 3
+  append_block(data, decimated(residual));          // index 4
+
+  const std::string unit = in_parentheses(comparison.unit);
+  const std::string value_label = (comparison.channel.empty() ? std::string("value") : comparison.channel) + unit;
+  const std::string abscissa_label = comparison.against + in_parentheses(comparison.against_unit);
+  const std::string caption = "plotted against " + comparison.against +
+                              "; rated over time (lower panels), so no ISO corridors (they are defined over time)";
+  const std::string measured_title =
+      comparison.measured_against_simulated ? "measured, against the simulated " + comparison.against : "measured";
+  const auto [abscissa_min, abscissa_max] = x_range_of({&measured, &simulated});
+  const auto [time_min, time_max] = x_range_of({&measured_in_time, &simulated_in_time});
+  const bool with_residual = !residual.empty();
+
+  std::ostringstream s;
+  s << "set multiplot\n"
+    << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
+    << "set grid lc rgb '#d0d0d0'\n"
+    << "set format y '%g'\n"
+    << "set label 1 " << string_literal(overlay_heading(comparison)) << " at screen 0.5, screen 0.975 center noenhanced\n"
+    << "set label 2 " << string_literal(overlay_rating(comparison)) << " at screen 0.5, screen 0.951 center noenhanced\n"
+    << "set label 3 " << string_literal(caption) << " at screen 0.5, screen 0.927 center noenhanced\n"
+    << "set key at screen 0.54, screen 0.912 center top horizontal maxcols 2 noenhanced samplen 3\n"
+    << "set ylabel " << string_literal(value_label) << " noenhanced\n";
+  // Top: against the abscissa.
+  s << "set tmargin at screen 0.86\nset bmargin at screen 0.53\n"
+    << "set xrange [" << number(abscissa_min) << ":" << number(abscissa_max) << "]\n"
+    << "set format x '%g'\nset xlabel " << string_literal(abscissa_label) << " noenhanced\n";
+  std::vector<std::string> clauses;
+  if (!measured.empty())
+    clauses.push_back("data index 0 using 1:2 with lines lw 2 lc rgb '#000000' title " + string_literal(measured_title));
+  if (!simulated.empty())
+    clauses.push_back("data index 1 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated'");
+  if (clauses.empty()) {
+    // No abscissa sample: the panel stays, empty and saying so (a fixed range, nothing to scale to).
+    s << "set yrange [-1:1]\nset label 5 'no abscissa sample to plot' at graph 0.5, graph 0.5 center front\n"
+      << "plot NaN notitle\nunset label 5\nset autoscale y\n";
+  } else {
+    s << plot_command(clauses);
+  }
+  // Middle: both curves against time, as rated.
+  s << "unset label 1\nunset label 2\nunset label 3\nunset key\n"
+    << "set xrange [" << number(time_min) << ":" << number(time_max) << "]\n"
+    << "set tmargin at screen 0.45\nset bmargin at screen " << (with_residual ? "0.28" : "0.08") << "\n";
+  if (with_residual) s << "set format x ''\nunset xlabel\n";
+  else s << "set format x '%g'\nset xlabel 'time (ms)'\n";
+  s << "set label 4 'over time' at graph 0.01, graph 0.88 left front\n";
+  clauses.clear();
+  if (!measured_in_time.empty()) clauses.push_back("data index 2 using 1:2 with lines lw 1.5 lc rgb '#000000' notitle");
+  if (!simulated_in_time.empty()) clauses.push_back("data index 3 using 1:2 with lines lw 1.5 lc rgb '#d62728' notitle");
+  s << plot_command(clauses);
+  // Bottom: the residual against time.
+  if (with_residual) {
+    s << "unset label 4\n"
+      << "set tmargin at screen 0.26\nset bmargin at screen 0.07\n"
+      << "set format x '%g'\nset xlabel 'time (ms)'\n"
+      << "set ylabel " << string_literal("simulated \u2212 measured" + unit) << " noenhanced\n"
+      << "plot data index 4 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual', \\\n"
+      << "     0 with lines dt 2 lc rgb '#000000' notitle\n";
+  }
+  s << "unset multiplot\n";
+  gnuplot::render_svg(svg_file, data, s.str(), {abscissa_overlay_height, "cvs-overlay-", "gnuplot plot"});
+}
+
 } // namespace
 
 namespace gnuplot {
@@ -226,7 +367,12 @@ void render_svg(const fs::path& svg_file, const std::string& data, const std::st
 
 } // namespace gnuplot
 
+int overlay_svg_height(const CurveComparison& comparison) {
+  return comparison.against.empty() ? time_overlay_height : abscissa_overlay_height;
+}
+
 void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_file) {
+  if (!comparison.against.empty()) return plot_overlay_against_svg(comparison, svg_file);
   const std::vector<Point> measured = gnuplot::finite_points(comparison.measured, 1e3);
   const std::vector<Point> simulated = gnuplot::finite_points(comparison.simulated, 1e3);
   if (measured.empty() && simulated.empty())
@@ -249,21 +395,9 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
   append_block(data, decimated(simulated)); // index 1
   append_block(data, decimated(residual));  // index 2
 
-  std::string heading = comparison.channel.empty() ? "(unnamed channel)" : comparison.channel;
-  if (!comparison.unit.empty()) heading += " [" + comparison.unit + "]";
-  if (comparison.cfc > 0) heading += ", CFC " + number(comparison.cfc);
-  std::string rating;
-  if (comparison.error.empty()) {
-    const Iso18571Rating& r = comparison.score.iso18571;
-    rating = "ISO/TS 18571 R = " + fixed(r.overall, 3) + " (" + r.grade + "): corridor " + fixed(r.corridor, 3) +
-             ", phase " + fixed(r.phase, 3) + ", magnitude " + fixed(r.magnitude, 3) + ", slope " +
-             fixed(r.slope, 3);
-  } else {
-    std::string error = comparison.error;
-    if (error.size() > 140) error = error.substr(0, 140) + "...";
-    rating = "not rated: " + error;
-  }
-  const std::string unit = comparison.unit.empty() ? std::string() : " (" + comparison.unit + ")";
+  const std::string heading = overlay_heading(comparison);
+  const std::string rating = overlay_rating(comparison);
+  const std::string unit = in_parentheses(comparison.unit);
   const std::string value_label = (comparison.channel.empty() ? std::string("value") : comparison.channel) + unit;
 
   std::ostringstream s;
@@ -307,7 +441,7 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
       << "     0 with lines dt 2 lc rgb '#000000' notitle\n";
   }
   s << "unset multiplot\n";
-  gnuplot::render_svg(svg_file, data, s.str(), {600, "cvs-overlay-", "gnuplot plot"});
+  gnuplot::render_svg(svg_file, data, s.str(), {time_overlay_height, "cvs-overlay-", "gnuplot plot"});
 }
 
 void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string& title, const fs::path& svg_file) {

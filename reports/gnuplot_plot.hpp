@@ -1,14 +1,16 @@
 // SVG plots for the validation report, drawn by gnuplot (run as an external program, no shell):
 // the overlay of a measured and a simulated curve with the ISO/TS 18571 corridors and the
-// residual, and the trend of a channel's rating over code versions.
+// residual (or against another channel, such as a stroke), and the trend of a channel's rating
+// over code versions.
 //
 // Each call writes its data file and script into a fresh temporary directory, runs
 // `gnuplot <script>` (found on PATH) with stdin from /dev/null and its output captured, and has
 // gnuplot write a hidden temporary sibling of the SVG that is renamed over `svg_file` once gnuplot
 // succeeded, so the SVG appears whole or not at all. The SVG is self-contained (terminal svg
-// enhanced standalone, 900x600, font "sans,11"): no script, no external reference. Every text
-// taken from the data (channel, unit, error, versions) is sanitised to UTF-8 without control
-// characters and set noenhanced, so gnuplot prints it literally and escapes it for XML.
+// enhanced standalone, 900x600 or, for an overlay against another channel, 900x800, font
+// "sans,11"): no script, no external reference. Every text taken from the data (channel, unit,
+// error, versions) is sanitised to UTF-8 without control characters and set noenhanced, so
+// gnuplot prints it literally and escapes it for XML.
 #pragma once
 
 #include "pipeline/case_validation.hpp"
@@ -33,7 +35,18 @@ namespace cvs {
 // character, std::runtime_error when gnuplot cannot be started or fails: the message gives its
 // exit status, the script path and the tail of its output, and the script and data are kept.
 // The parent directory of `svg_file` must exist.
+//
+// A comparison plotted against another channel (CurveComparison::against not empty) is drawn in
+// three panels instead, 900x800: on top measured and simulated against their abscissas (x label
+// "<against> (<against unit>)"), sample by sample in time order so that a loading and unloading
+// loop stays a loop, without corridors since they are defined over time (the caption says so, and
+// the measured curve's key says when its abscissa is the simulated one); in the middle both curves
+// against time in ms, as they are rated; at the bottom the residual against time as above.
 void plot_overlay_svg(const CurveComparison& comparison, const std::filesystem::path& svg_file);
+
+// The height in pixels of plot_overlay_svg's SVG of `comparison` (the width is always 900): 600, or
+// 800 for a comparison plotted against another channel.
+int overlay_svg_height(const CurveComparison& comparison);
 
 // The overall rating of each point in the given order (one x position per point, labelled with its
 // code version and creation date) over the grade bands excellent (> 0.94), good (> 0.80), fair
@@ -59,6 +72,11 @@ std::string string_literal(std::string_view text);
 
 // The samples of `signal` with a finite time and value, as (time·x_scale, value), ordered by x.
 std::vector<Point> finite_points(const Signal& signal, double x_scale);
+
+// The samples of `values` against `abscissa` (sampled at the same times, paired sample by sample)
+// where both are finite, as (abscissa, value) in time order: not sorted, so that a curve that goes
+// out and back along its abscissa (loading, then unloading) stays a loop.
+std::vector<Point> paired_points(const Signal& abscissa, const Signal& values);
 
 // At most about `limit` points: beyond it, the minimum and the maximum of each of limit/2 runs of
 // consecutive points, in order, so that every peak survives (900 pixels need no more).

@@ -93,6 +93,11 @@ struct CasePlan {
   std::vector<TrendPlan> trends;
 };
 
+// What a comparison compares: its channel, and "against <channel>" when it is plotted against one.
+std::string comparison_name(const CurveComparison& curve) {
+  return curve.against.empty() ? curve.channel : curve.channel + " against " + curve.against;
+}
+
 bool rated(const CurveComparison& curve) { return curve.error.empty() && std::isfinite(curve.score.iso18571.overall); }
 
 bool has_finite_sample(const Signal& signal) {
@@ -390,7 +395,7 @@ std::string index_page(const std::vector<CasePlan>& plans, const std::vector<Dia
                 "; no curve comparisons</td></tr>\n";
         break;
       default:
-        html += "<tr>" + case_cell + td(row.curve->channel) + metric_cells(*row.curve) + "</tr>\n";
+        html += "<tr>" + case_cell + td(comparison_name(*row.curve)) + metric_cells(*row.curve) + "</tr>\n";
     }
   }
   html += "</table>\n";
@@ -438,10 +443,10 @@ std::string index_page(const std::vector<CasePlan>& plans, const std::vector<Dia
 // ---------------------------------------------------------------------------------------------
 // cases/<case>.html
 
-std::string plot_html(const Plot& plot, const std::string& alt) {
+std::string plot_html(const Plot& plot, const std::string& alt, int height = 600) {
   if (!plot.file.empty())
     return "<p><img class=\"plot\" src=\"../" + html_escape(plot.file) + "\" alt=\"" + html_escape(alt) +
-           "\" width=\"900\" height=\"600\"></p>\n";
+           "\" width=\"900\" height=\"" + std::to_string(height) + "\"></p>\n";
   return "<p class=\"notice\">No plot: " + html_escape(plot.error) + "</p>\n";
 }
 
@@ -449,13 +454,26 @@ std::string curve_details(const CurvePlan& plan) {
   const CurveComparison& curve = *plan.curve;
   const CurveScore& score = curve.score;
   const Iso18571Rating& r = score.iso18571;
-  std::string html = "<h3>" + html_escape(or_dash(curve.channel)) + "</h3>\n";
+  std::string html = "<h3>" + html_escape(or_dash(comparison_name(curve))) + "</h3>\n";
   html += "<p>Measured: <span class=\"mono\">" + html_escape(or_dash(curve.measured_source)) + "</span>; unit " +
           html_escape(or_dash(curve.unit)) + "; " + (curve.cfc > 0 ? "CFC " + html_escape(number(curve.cfc)) : "unfiltered") +
           "; weight " + html_escape(number(curve.weight)) + ".</p>\n";
+  if (!curve.against.empty()) {
+    // The abscissa of the plot, and where the measured one comes from.
+    const std::string unit = curve.against_unit.empty() ? std::string() : " (" + curve.against_unit + ")";
+    html += "<p>Plotted against <span class=\"mono\">" + html_escape(curve.against) + "</span>" + html_escape(unit);
+    if (curve.measured_against_simulated)
+      html += ", the simulated abscissa unfiltered; <span class=\"notice\">the measured data have no abscissa, so the "
+              "measured curve is drawn against the simulated one</span> (<span class=\"mono\">" +
+              html_escape(curve.against_source) + "</span>)";
+    else if (!curve.against_source.empty())
+      html += ", the simulated abscissa unfiltered; the measured abscissa from <span class=\"mono\">" +
+              html_escape(curve.against_source) + "</span>";
+    html += ". The ISO/TS 18571 rating and the metrics are taken over time.</p>\n";
+  }
   if (!curve.error.empty())
     html += "<p class=\"notice\">Not compared: " + html_escape(curve.error) + "</p>\n";
-  html += plot_html(plan.overlay, "measured and simulated " + curve.channel);
+  html += plot_html(plan.overlay, "measured and simulated " + comparison_name(curve), overlay_svg_height(curve));
   if (!curve.error.empty()) return html;
 
   const double interval = score.samples > 1 ? (score.end - score.start) / static_cast<double>(score.samples - 1) : 0.0;
@@ -502,7 +520,8 @@ std::string case_page(const CasePlan& plan) {
     html += "<h2>Curve comparisons, worst first</h2>\n<table>\n";
     html += header_row({"Channel", "ISO 18571 overall", "Grade", "Corridor", "Phase", "Magnitude", "Slope", "Peak error",
                         "Time-of-peak error"});
-    for (const CurvePlan* curve : order) html += "<tr>" + td(curve->curve->channel) + metric_cells(*curve->curve) + "</tr>\n";
+    for (const CurvePlan* curve : order)
+      html += "<tr>" + td(comparison_name(*curve->curve)) + metric_cells(*curve->curve) + "</tr>\n";
     html += "</table>\n";
     for (const CurvePlan* curve : order) html += curve_details(*curve);
   }

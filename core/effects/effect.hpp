@@ -2,9 +2,9 @@
 // `cvs diagnose` fits when the baseline model misses the measurements. Each effect is one file
 // in this folder that returns its descriptor; effect_library.cpp registers them.
 //
-// An effect attaches to one model element (a contact, a joint, a segment, an accelerometer) and
-// works through the Model's hooks (core/model.hpp: joint torque terms, contact force terms,
-// sensor terms), so the engine's pipeline stages know nothing of any particular effect.
+// An effect attaches to one model element (a contact, a joint, a segment, an accelerometer, an
+// air bag) and works through the Model's hooks (core/model.hpp: joint torque terms, contact force
+// terms, sensor terms, air bag volume terms), so the engine's pipeline stages know nothing of any particular effect.
 #pragma once
 
 #include "core/model.hpp"
@@ -16,11 +16,13 @@
 
 namespace cvs {
 
-enum class EffectTarget { contact, joint, segment, accelerometer };
+enum class EffectTarget { contact, joint, segment, accelerometer, airbag };
 
 // Conversion constants of the descriptors' defaults and bounds (CVS units to SI).
 inline constexpr double inch_in_meters = 0.0254;            // m
 inline constexpr double pound_in_newtons = 4.4482216152605; // N
+inline constexpr double cubic_inch_per_psi = inch_in_meters * inch_in_meters * inch_in_meters /
+                                             (pound_in_newtons / (inch_in_meters * inch_in_meters)); // m^3/Pa
 
 struct EffectParameter {
   std::string name;      // the JSON key
@@ -55,7 +57,7 @@ struct EnabledEffect {
 const std::vector<EffectDescriptor>& effect_library();
 // The descriptor of `type`, or nullptr.
 const EffectDescriptor* find_effect(std::string_view type);
-// "contact", "joint", "segment" or "accelerometer".
+// "contact", "joint", "segment", "accelerometer" or "airbag".
 std::string target_name(EffectTarget target);
 // Names of the model's elements of a target kind, in index order (accelerometers: output names).
 std::vector<std::string> element_names(const Model& model, EffectTarget target);

@@ -10,7 +10,7 @@ const std::vector<EffectDescriptor>& effect_library() {
   static const std::vector<EffectDescriptor> library{
       contact_wall_friction_effect(), structural_mode_effect(),  sensor_misalignment_effect(),
       asymmetric_joint_effect(),      viscoelastic_joint_effect(), joint_hysteresis_effect(),
-      pivot_friction_effect(),
+      pivot_friction_effect(),        bag_fabric_stretch_effect(), bag_fabric_creep_effect(),
   };
   return library;
 }
@@ -27,6 +27,7 @@ std::string target_name(EffectTarget target) {
     case EffectTarget::joint: return "joint";
     case EffectTarget::segment: return "segment";
     case EffectTarget::accelerometer: return "accelerometer";
+    case EffectTarget::airbag: return "airbag";
   }
   return "";
 }
@@ -46,6 +47,9 @@ std::vector<std::string> element_names(const Model& model, EffectTarget target) 
     case EffectTarget::accelerometer:
       for (const auto& output : model.outputs)
         names.push_back(output.kind == OutputRequest::Kind::accelerometer ? output.name : std::string());
+      break;
+    case EffectTarget::airbag:
+      for (const auto& bag : model.airbags) names.push_back(bag.name);
       break;
   }
   return names;

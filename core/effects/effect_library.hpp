@@ -14,5 +14,7 @@ EffectDescriptor asymmetric_joint_effect();
 EffectDescriptor viscoelastic_joint_effect();
 EffectDescriptor joint_hysteresis_effect();
 EffectDescriptor pivot_friction_effect();
+EffectDescriptor bag_fabric_stretch_effect();
+EffectDescriptor bag_fabric_creep_effect();
 
 } // namespace cvs

@@ -61,7 +61,7 @@ const char* const effects_case = R"json({
 
 const std::string all_types =
     "contact_wall_friction, structural_mode, sensor_misalignment, asymmetric_joint, viscoelastic_joint, "
-    "joint_hysteresis, pivot_friction";
+    "joint_hysteresis, pivot_friction, bag_fabric_stretch, bag_fabric_creep";
 
 class EffectLoader : public ::testing::Test {
  protected:

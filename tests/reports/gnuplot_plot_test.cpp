@@ -44,6 +44,30 @@ bool is_svg(const std::string& text) {
          text.find("</svg>") != std::string::npos;
 }
 
+// The points of the line drawn for the curve titled `title` (its key sample left out), in SVG
+// pixels, in the order gnuplot drew them: every path of that curve's group in the curve's colour.
+std::vector<std::pair<double, double>> drawn_points(const std::string& svg, const std::string& title) {
+  const std::size_t group = svg.find("<title>" + title + "</title>");
+  if (group == std::string::npos) return {};
+  const std::size_t next_group = svg.find("<g id=\"gnuplot_plot", group);
+  const std::string body = svg.substr(group, next_group == std::string::npos ? std::string::npos : next_group - group);
+  const std::regex path("<path stroke='([^']*)'\\s+d='([^']*)'");
+  const std::regex coordinates("([ML])(-?[0-9.]+),(-?[0-9.]+)");
+  std::vector<std::pair<double, double>> points;
+  std::string colour;
+  bool key_sample = true;
+  for (auto p = std::sregex_iterator(body.begin(), body.end(), path); p != std::sregex_iterator(); ++p) {
+    if (colour.empty()) colour = (*p)[1];
+    if ((*p)[1] != colour) continue;
+    const std::string d = (*p)[2];
+    for (auto c = std::sregex_iterator(d.begin(), d.end(), coordinates); c != std::sregex_iterator(); ++c) {
+      if (key_sample && (*c)[1] == "M" && !points.empty()) key_sample = false, points.clear(); // the key's, first
+      points.emplace_back(std::stod((*c)[2]), std::stod((*c)[3]));
+    }
+  }
+  return points;
+}
+
 std::vector<std::string> directory_names(const fs::path& directory) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(directory)) names.push_back(entry.path().filename().string());
@@ -65,6 +89,81 @@ TEST(GnuplotPlot, OverlayIsASelfContainedSvgWithTheTitleEscaped) {
   EXPECT_NE(text.find("simulated \u2212 measured (N)"), std::string::npos) << "residual panel";
   EXPECT_EQ(text.find("<script"), std::string::npos);
   EXPECT_EQ(directory_names(directory), std::vector<std::string>{"overlay.svg"}) << "no temporary file is left";
+}
+
+TEST(GnuplotPlot, OverTimeTheOverlayKeepsItsCorridorsAndItsSize) {
+  ScratchDirectory scratch;
+  plot_overlay_svg(comparison("honeycomb.force"), scratch.path() / "x.svg");
+  const std::string text = read_all(scratch.path() / "x.svg");
+  EXPECT_NE(text.find("width=\"900\" height=\"600\""), std::string::npos);
+  EXPECT_NE(text.find("inner corridor"), std::string::npos);
+  EXPECT_NE(text.find("outer corridor"), std::string::npos);
+  EXPECT_NE(text.find("honeycomb.force (N)"), std::string::npos) << "the value axis";
+  EXPECT_EQ(text.find("plotted against"), std::string::npos);
+  EXPECT_EQ(overlay_svg_height(comparison("x")), 600);
+}
+
+TEST(GnuplotPlot, OverlayAgainstAChannelPlotsBothCurvesAgainstIt) {
+  ScratchDirectory scratch;
+  const CurveComparison loop = force_against_stroke();
+  plot_overlay_svg(loop, scratch.path() / "loop.svg");
+  const std::string text = read_all(scratch.path() / "loop.svg");
+  EXPECT_TRUE(is_svg(text));
+  EXPECT_NE(text.find("width=\"900\" height=\"800\""), std::string::npos);
+  EXPECT_EQ(overlay_svg_height(loop), 800);
+  EXPECT_NE(text.find("penetrator.stroke (in)"), std::string::npos) << "the abscissa's label";
+  EXPECT_NE(text.find("plotted against penetrator.stroke; rated over time"), std::string::npos);
+  EXPECT_NE(text.find("ISO/TS 18571 R = "), std::string::npos) << "the rating, over time, still shown";
+  EXPECT_NE(text.find("time (ms)"), std::string::npos) << "the panels over time";
+  EXPECT_NE(text.find("simulated \u2212 measured (lb)"), std::string::npos) << "the residual panel";
+  EXPECT_EQ(text.find("inner corridor"), std::string::npos) << "corridors are defined over time";
+
+  // Both curves drawn against the stroke as loops: out to the largest stroke and back, in time
+  // order (a curve sorted by its abscissa would only go one way).
+  for (const std::string title : {"measured", "simulated"}) {
+    const auto points = drawn_points(text, title);
+    ASSERT_GT(points.size(), 500u) << title;
+    std::size_t farthest = 0;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if (points[k].first > points[farthest].first) farthest = k;
+    EXPECT_GT(farthest, points.size() / 4) << title;
+    EXPECT_LT(farthest, 3 * points.size() / 4) << title;
+    const double width = points[farthest].first - points.front().first;
+    EXPECT_GT(width, 400.0) << title << ": the loop spans the panel";
+    EXPECT_NEAR(points.back().first, points.front().first, 0.02 * width) << title << ": and comes back";
+    EXPECT_GT(std::abs(points[points.size() / 4].second - points[3 * points.size() / 4].second), 5.0)
+        << title << ": loading and unloading differ at the same stroke";
+  }
+}
+
+TEST(GnuplotPlot, OverlayAgainstTheSimulatedAbscissaSaysSo) {
+  ScratchDirectory scratch;
+  CurveComparison loop = force_against_stroke();
+  loop.measured_against_simulated = true;
+  loop.measured_against = loop.simulated_against;
+  plot_overlay_svg(loop, scratch.path() / "loop.svg");
+  const std::string text = read_all(scratch.path() / "loop.svg");
+  EXPECT_NE(text.find("measured, against the simulated penetrator.stroke"), std::string::npos);
+  EXPECT_GT(drawn_points(text, "measured, against the simulated penetrator.stroke").size(), 500u);
+}
+
+TEST(GnuplotPlot, OverlayAgainstAChannelWithoutAbscissaSamplesStillDrawsTime) {
+  ScratchDirectory scratch;
+  CurveComparison loop = force_against_stroke();
+  for (Signal* abscissa : {&loop.measured_against, &loop.simulated_against})
+    for (double& value : abscissa->values) value = std::nan("");
+  plot_overlay_svg(loop, scratch.path() / "loop.svg");
+  const std::string text = read_all(scratch.path() / "loop.svg");
+  EXPECT_NE(text.find("no abscissa sample to plot"), std::string::npos);
+  EXPECT_NE(text.find("time (ms)"), std::string::npos);
+}
+
+TEST(GnuplotPlot, PairedPointsKeepTheTimeOrder) {
+  const Signal stroke{{0.0, 1.0, 2.0, 3.0, 4.0}, {0.0, 3.0, 6.0, 3.0, 0.0}};
+  const Signal force{{0.0, 1.0, 2.0, 3.0, 4.0}, {0.0, 150.0, 300.0, 100.0, std::nan("")}};
+  const std::vector<gnuplot::Point> points = gnuplot::paired_points(stroke, force);
+  const std::vector<gnuplot::Point> expected{{0.0, 0.0}, {3.0, 150.0}, {6.0, 300.0}, {3.0, 100.0}};
+  EXPECT_EQ(points, expected) << "loading, then unloading; the missing sample left out";
 }
 
 TEST(GnuplotPlot, OverlayOfAFailedComparisonSaysNotRated) {

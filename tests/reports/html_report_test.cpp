@@ -258,6 +258,46 @@ TEST_F(HtmlReport, RewritingReplacesTheReportAndKeepsOtherFiles) {
   expect_no_leftovers(report_);
 }
 
+TEST(HtmlReportAgainst, AComparisonPlottedAgainstAChannelSaysSo) {
+  ScratchDirectory scratch;
+  CaseValidation v = verification_case();
+  v.case_name = "airbag_static";
+  v.curves.push_back(force_against_stroke());
+  CurveComparison fallback = force_against_stroke();
+  fallback.channel = "bag.pressure";
+  fallback.measured_against_simulated = true;
+  fallback.against_source = "simulated penetrator.stroke (static_test.csv has no channel penetrator.stroke)";
+  v.curves.push_back(fallback);
+  v.curves.push_back(curve("bag.volume", "in^3", 0.001, 1.0)); // over time, as before
+  write_html_report({v}, scratch.path() / "report");
+
+  const std::string index = read_all(scratch.path() / "report" / "index.html");
+  EXPECT_NE(index.find("<td>penetrator.force against penetrator.stroke</td>"), std::string::npos);
+  EXPECT_NE(index.find("<td>bag.volume</td>"), std::string::npos) << "a comparison over time is named as before";
+  const std::string page = read_all(scratch.path() / "report" / "cases" / "airbag_static.html");
+  EXPECT_NE(page.find("<h3>penetrator.force against penetrator.stroke</h3>"), std::string::npos);
+  EXPECT_NE(page.find("Plotted against <span class=\"mono\">penetrator.stroke</span> (in)"), std::string::npos);
+  EXPECT_NE(page.find("the measured abscissa from <span class=\"mono\">static_test.csv : penetrator.stroke</span>"),
+            std::string::npos);
+  EXPECT_NE(page.find("the measured data have no abscissa"), std::string::npos) << "the fallback is said";
+  EXPECT_NE(page.find("has no channel penetrator.stroke"), std::string::npos);
+  EXPECT_NE(page.find("rating and the metrics are taken over time"), std::string::npos);
+  EXPECT_EQ(page.find("Plotted against <span class=\"mono\">bag.volume"), std::string::npos);
+
+  // Each overlay's image has its SVG's size, and every image resolves.
+  std::size_t tall = 0, plain = 0;
+  const std::regex image("<img class=\"plot\" src=\"\\.\\./([^\"]*)\"[^>]*height=\"([0-9]+)\"");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), image); it != std::sregex_iterator(); ++it) {
+    const fs::path svg = scratch.path() / "report" / (*it)[1].str();
+    ASSERT_TRUE(fs::is_regular_file(svg)) << svg;
+    const std::string height = (*it)[2];
+    EXPECT_NE(read_all(svg).find("height=\"" + height + "\""), std::string::npos) << svg;
+    (height == "800" ? tall : plain) += 1;
+  }
+  EXPECT_EQ(tall, 2u);
+  EXPECT_EQ(plain, 1u);
+}
+
 TEST(HtmlReportEdges, NoCasesAndDuplicateNames) {
   ScratchDirectory scratch;
   write_html_report({}, scratch.path() / "empty");

@@ -1,12 +1,17 @@
-// Shared helpers of the report tests: a scratch directory, whole-file reading, and what the pages
-// link to.
+// Shared helpers of the report tests: a scratch directory, whole-file reading, what the pages
+// link to, and a comparison plotted against another channel.
 #pragma once
+
+#include "pipeline/case_validation.hpp"
+#include "pipeline/curve_score.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -69,6 +74,33 @@ inline void expect_no_leftovers(const std::filesystem::path& directory) {
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
     EXPECT_EQ(name.find("staging"), std::string::npos) << name;
   }
+}
+
+// An air-bag static test's force against the penetrator's stroke: the stroke goes out to 6 in and
+// back over 1 s (loading, then unloading), the force is higher on loading, so that against the
+// stroke the curves are loops. Rated over time, with both abscissas filled as compare_case does.
+inline CurveComparison force_against_stroke() {
+  CurveComparison comparison;
+  comparison.channel = "penetrator.force";
+  comparison.measured_source = "static_test.csv : penetrator.force";
+  comparison.unit = "lb";
+  comparison.against = "penetrator.stroke";
+  comparison.against_unit = "in";
+  comparison.against_source = "static_test.csv : penetrator.stroke";
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = k * 1e-3;
+    const double stroke = 6.0 * std::sin(std::numbers::pi * t);
+    const double hysteresis = 30.0 * std::sin(2.0 * std::numbers::pi * t);
+    for (Signal* signal : {&comparison.measured, &comparison.simulated, &comparison.measured_against,
+                           &comparison.simulated_against})
+      signal->time.push_back(t);
+    comparison.measured.values.push_back(40.0 * stroke + hysteresis);
+    comparison.simulated.values.push_back(44.0 * stroke + 0.8 * hysteresis);
+    comparison.measured_against.values.push_back(stroke);
+    comparison.simulated_against.values.push_back(1.02 * stroke);
+  }
+  comparison.score = score_curves(comparison.measured, comparison.simulated);
+  return comparison;
 }
 
 } // namespace cvs::report_test

@@ -84,7 +84,10 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                                          HiddenEffectCase{"neck_torsion_fixture_1_viscoelastic", 1},
                                          HiddenEffectCase{"neck_torsion_fixture_2_viscoelastic", 1},
                                          HiddenEffectCase{"neck_torsion_fixture_3_viscoelastic", 1},
-                                         HiddenEffectCase{"torso_rubber_spine_friction_and_mode", 2}),
+                                         HiddenEffectCase{"torso_rubber_spine_friction_and_mode", 2},
+                                         HiddenEffectCase{"airbag_config1_031psi_stretch", 1},
+                                         HiddenEffectCase{"airbag_config2_031psi_stretch", 1},
+                                         HiddenEffectCase{"airbag_config2_057psi_creep", 1}),
                          name_of);
 
 TEST(HiddenEffectsControl, NoiseOnlyDataClaimsNoEffect) {
@@ -102,14 +105,25 @@ TEST(HiddenEffectsControl, NoiseOnlyDataClaimsNoEffect) {
 }
 
 // Pasting the fix into the case and validating again records the rise in the history.
-TEST(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
-  const fs::path directory = fs::temp_directory_path() / ("cvs_hidden_loop_" + std::to_string(::getpid()));
+struct LoopCase {
+  std::string dataset;
+  std::string effects; // the history's effects column once the fix is in
+};
+
+std::string loop_name(const testing::TestParamInfo<LoopCase>& info) { return info.param.dataset; }
+
+class HiddenEffectsLoop : public testing::TestWithParam<LoopCase> {};
+
+TEST_P(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
+  const LoopCase& loop = GetParam();
+  const fs::path directory = fs::temp_directory_path() / ("cvs_hidden_loop_" + loop.dataset + "_" + std::to_string(::getpid()));
   fs::remove_all(directory);
   fs::create_directories(directory);
-  const fs::path original = source_directory / "cases/hidden_effects/torso_rubber_spine_wall_friction.json";
+  const fs::path original = source_directory / "cases/hidden_effects" / (loop.dataset + ".json");
   nlohmann::json text = read_json(original);
   // The copy finds the shared model and the measured data by absolute paths.
-  for (auto& include : text["include"]) include = (original.parent_path() / include.get<std::string>()).lexically_normal().string();
+  if (text.contains("include"))
+    for (auto& include : text["include"]) include = (original.parent_path() / include.get<std::string>()).lexically_normal().string();
   for (auto& comparison : text["comparisons"])
     comparison["measured"] = (original.parent_path() / comparison["measured"].get<std::string>()).lexically_normal().string();
   const fs::path case_file = directory / "hidden.json";
@@ -134,7 +148,7 @@ TEST(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
   for (std::size_t k = 0; k < half; ++k) {
     EXPECT_EQ(rows[k].comparison, rows[half + k].comparison);
     EXPECT_EQ(rows[k].effects, "");
-    EXPECT_EQ(rows[half + k].effects, "contact_wall_friction@honeycomb");
+    EXPECT_EQ(rows[half + k].effects, loop.effects);
     EXPECT_GE(rows[half + k].overall, rows[k].overall - 1e-3) << rows[k].comparison;
     before += rows[k].overall;
     after += rows[half + k].overall;
@@ -142,6 +156,11 @@ TEST(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
   EXPECT_GT(after / half, before / half + 0.1);
   fs::remove_all(directory);
 }
+
+INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsLoop,
+                         testing::Values(LoopCase{"torso_rubber_spine_wall_friction", "contact_wall_friction@honeycomb"},
+                                         LoopCase{"airbag_config1_031psi_stretch", "bag_fabric_stretch@bag"}),
+                         loop_name);
 
 } // namespace
 } // namespace cvs

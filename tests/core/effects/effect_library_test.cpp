@@ -76,7 +76,7 @@ TEST(EffectLibrary, EveryDescriptorIsCompleteAndItsDefaultsLieWithinTheBounds) {
   // What the diagnosis and the loader rely on: a meaning and a source for the report, one to
   // six parameters (EffectParameters holds six) with distinct names, lower < upper, the default
   // inside, logarithmic parameters strictly positive, and both functions set.
-  ASSERT_EQ(effect_library().size(), 7u);
+  ASSERT_EQ(effect_library().size(), 9u);
   for (const EffectDescriptor& descriptor : effect_library()) {
     SCOPED_TRACE(descriptor.type);
     EXPECT_FALSE(descriptor.type.empty());
@@ -114,7 +114,7 @@ TEST(EffectLibrary, TypesAreUniqueAndEachFindsItsOwnDescriptor) {
   // One file per effect, named after the type (core/effects/<type>.cpp).
   EXPECT_EQ(types, (std::set<std::string>{"contact_wall_friction", "structural_mode", "sensor_misalignment",
                                           "asymmetric_joint", "viscoelastic_joint", "joint_hysteresis",
-                                          "pivot_friction"}));
+                                          "pivot_friction", "bag_fabric_stretch", "bag_fabric_creep"}));
   EXPECT_EQ(find_effect("no_such_effect"), nullptr);
   EXPECT_EQ(find_effect(""), nullptr);
   EXPECT_EQ(find_effect("Pivot_Friction"), nullptr); // case-sensitive, as JSON keys are
@@ -125,11 +125,14 @@ TEST(EffectLibrary, TargetsAndElementNames) {
   EXPECT_EQ(target_name(EffectTarget::joint), "joint");
   EXPECT_EQ(target_name(EffectTarget::segment), "segment");
   EXPECT_EQ(target_name(EffectTarget::accelerometer), "accelerometer");
+  EXPECT_EQ(target_name(EffectTarget::airbag), "airbag");
   EXPECT_EQ(find_effect("contact_wall_friction")->target, EffectTarget::contact);
   EXPECT_EQ(find_effect("structural_mode")->target, EffectTarget::segment);
   EXPECT_EQ(find_effect("sensor_misalignment")->target, EffectTarget::accelerometer);
   for (const char* type : {"asymmetric_joint", "viscoelastic_joint", "joint_hysteresis", "pivot_friction"})
     EXPECT_EQ(find_effect(type)->target, EffectTarget::joint) << type;
+  for (const char* type : {"bag_fabric_stretch", "bag_fabric_creep"})
+    EXPECT_EQ(find_effect(type)->target, EffectTarget::airbag) << type;
 
   const Model model = library_model();
   EXPECT_EQ(element_names(model, EffectTarget::joint), (std::vector<std::string>{"pivot", "neck", "elbow", "float"}));

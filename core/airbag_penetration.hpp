@@ -1,0 +1,67 @@
+// How far a plane or an ellipsoid (a hemisphere is a sphere) presses into an ellipsoidal air bag:
+// depth, the volume of the body inside the undeformed bag and the contact area, by CVS/ATB's
+// spherical-lens approximation (ATB V.3 subroutine BGG, the block "estimates of volume and area
+// based on radii of curvature and penetration"): in each of the bag's two principal planes at its
+// deepest point, two circles of the bag's and the body's radii of curvature overlap by the depth;
+// the lens volume is the mean of the two planes' and the area is pi times the product of the two
+// half-chords. The formulas are stated in core/airbag_penetration.cpp; their error against exact
+// volumes is measured in tests/core/airbag_penetration_test.cpp (exact for a spherical bag against
+// a plane and for equal radii; a large overestimate when the body is more curved than the bag,
+// which LensFormula::two_spheres avoids).
+// Allocation-free: fixed-size types only, for use inside the integrator's right-hand side.
+#pragma once
+
+#include "core/model.hpp"
+
+namespace cvs {
+
+// An ellipsoid placed in the reference frame: centre, rows-are-axes orientation, semi-axes (m).
+struct PlacedEllipsoid {
+  Vec3 center = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();
+  Vec3 semi_axes = Vec3::Zero();
+};
+
+struct BagPenetration {
+  double depth = 0.0;              // m, along `direction`; <= 0: not in contact (volume, area 0),
+                                   // then minus the gap between bag and body
+  double volume = 0.0;             // m^3, of the body inside the undeformed bag
+  double area = 0.0;               // m^2, contact area pi alpha_1 alpha_2
+  Vec3 direction = Vec3::UnitZ();  // unit, from the body's deepest point to the bag's: the
+                                   // pressure pushes the bag along -direction, the body along +direction
+  Vec3 bag_point = Vec3::Zero();   // the bag's surface point deepest in the body, reference axes
+  Vec3 body_point = Vec3::Zero();  // the body's surface point deepest in the bag
+  Vec3 radii_bag = Vec3::Zero();   // m, the bag's principal radii of curvature at bag_point, the
+                                   // smaller first ([2] unused); the lens uses max(radius, depth)
+  Vec3 radii_body = Vec3::Zero();  // m, the body's normal radii in the same planes (infinity for a plane)
+  bool in_contact() const { return depth > 0.0; }
+};
+
+// LensFormula (core/model.hpp) chooses the lens volume of each principal plane.
+
+// A half-space bounded by the plane through `point` with unit `normal` pointing out of the solid
+// (towards the bag).
+BagPenetration plane_bag_penetration(const PlacedEllipsoid& bag, const Vec3& point, const Vec3& normal,
+                                     LensFormula formula = LensFormula::atb);
+
+// An ellipsoidal body against the bag.
+BagPenetration ellipsoid_bag_penetration(const PlacedEllipsoid& bag, const PlacedEllipsoid& body,
+                                         LensFormula formula = LensFormula::atb);
+
+// The exact volume of an ellipsoid's cap cut off by a plane at `depth` below its surface along
+// the unit `normal` direction (outward at the cap), for verification: pi abc h^2 (3 - h) / 3 in
+// the ellipsoid's affine image of the unit sphere, h the depth there.
+double exact_ellipsoid_cap_volume(const PlacedEllipsoid& ellipsoid, const Vec3& normal, double depth);
+
+// The volume of an ellipsoid, 4/3 pi a b c (m^3): the report's 10, 10, 15 in bag holds 6283 in^3.
+double ellipsoid_volume(const Vec3& semi_axes);
+
+// One principal plane of the spherical lens: circles of the bag's radius (clamped to >= depth,
+// as ATB does) and the body's (+infinity for a plane) whose outlines overlap by `depth`.
+struct LensSection {
+  double volume = 0.0;      // m^3, the lens this plane's circles imply as spheres
+  double half_chord = 0.0;  // m, alpha
+};
+LensSection spherical_lens(double bag_radius, double body_radius, double depth, LensFormula formula = LensFormula::atb);
+
+} // namespace cvs
