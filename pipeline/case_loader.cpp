@@ -33,7 +33,8 @@ const std::vector<std::string> case_keys{"name",     "description", "notes",    
                                          "exclude",  "gravity",     "segments",      "joints",  "planes",
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
                                          "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
-                                         "injury",   "effects",     "airbags",       "prescribed_motions"};
+                                         "injury",   "effects",     "airbags",       "prescribed_motions",
+                                         "plots"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};
@@ -1386,6 +1387,14 @@ LoadedCase load_case(const std::filesystem::path& file) {
         if (!(request.weight > 0.0)) weight->fail("expected a positive weight");
       }
       loaded.comparisons.push_back(std::move(request));
+    }
+  }
+  if (auto plots = top.find("plots")) {
+    for (const auto& item : plots->elements()) {
+      const JsonObject object = item.object();
+      object.allow_only({"channel", "against", "notes"});
+      if (auto notes = object.find("notes")) notes->check_notes();
+      loaded.plots.push_back({object.text("channel"), object.text_or("against", "")});
     }
   }
   if (auto comparisons = top.find("scalar_comparisons")) {

@@ -25,6 +25,7 @@ struct LoadedCase {
   std::vector<std::string> warnings;
   std::vector<ScalarRequest> scalars;
   std::vector<CurveComparisonRequest> comparisons;
+  std::vector<PlotRequest> plots;           // simulated curves drawn without measurements
   std::vector<ScalarComparisonRequest> scalar_comparisons;
   std::vector<std::string> injury_channels; // resultant accelerations in g to evaluate
   UnitSystem units;                         // of the case file itself

@@ -1,6 +1,7 @@
 // What `cvs validate` learns about one case: the run, and every comparison of its results with
 // measured data (curves scored by ISO/TS 18571 and the field's other metrics, scalars by their
-// relative error), plus injury criteria. The report generator and the history read this.
+// relative error), plus injury criteria and the simulated curves it plots without measurements.
+// The report generator and the history read this.
 #pragma once
 
 #include "core/results.hpp"
@@ -46,6 +47,19 @@ struct ScalarComparison {
   std::string error;
 };
 
+// A simulated curve the case plots without measurements (its "plots", e.g. the static air-bag
+// tests' force against the penetrator's stroke, whose measured curves are lost): straight from
+// the results, unfiltered, against another channel or against time.
+struct CurvePlot {
+  std::string channel;          // simulated channel, e.g. "penetrator.force"
+  std::string unit;             // of the channel
+  std::string against;          // abscissa channel; empty: time
+  std::string against_unit;     // of the abscissa channel
+  Signal curve;                 // the channel against time
+  Signal abscissa;              // the abscissa channel at the times of `curve`; empty against time
+  std::string error;            // non-empty when the curve could not be taken, e.g. a missing channel
+};
+
 struct InjuryEvaluation {
   std::string channel;          // resultant acceleration in g
   InjurySummary summary;
@@ -66,6 +80,7 @@ struct CaseValidation {
   std::vector<CurveComparison> curves;
   std::vector<ScalarComparison> scalars;
   std::vector<InjuryEvaluation> injuries;
+  std::vector<CurvePlot> plots;        // in the case's order
 };
 
 } // namespace cvs

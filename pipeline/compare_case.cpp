@@ -216,7 +216,43 @@ ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Re
   return comparison;
 }
 
+// The simulated channel `name` over the results' time; throws naming it (and `role`) when the
+// results lack it or its samples do not match the times.
+Signal simulated_curve(const Results& results, const std::string& name, const std::string& role, std::string& unit) {
+  const Channel* channel = results.find_channel(name);
+  if (!channel) throw std::runtime_error("the results have no channel " + name + role);
+  if (channel->values.size() != results.time.size())
+    throw std::runtime_error("channel " + name + " has " + std::to_string(channel->values.size()) + " samples for " +
+                             std::to_string(results.time.size()) + " times");
+  unit = channel->unit;
+  return {results.time, channel->values};
+}
+
+CurvePlot curve_plot(const PlotRequest& request, const Results& results) {
+  CurvePlot plot;
+  plot.channel = request.channel;
+  plot.against = request.against;
+  try {
+    Signal curve = simulated_curve(results, request.channel, "", plot.unit);
+    if (!request.against.empty())
+      plot.abscissa = simulated_curve(results, request.against, " to plot " + request.channel + " against",
+                                      plot.against_unit);
+    plot.curve = std::move(curve);
+  } catch (const std::exception& error) {
+    plot.abscissa = {};
+    plot.error = error.what();
+  }
+  return plot;
+}
+
 } // namespace
+
+std::vector<CurvePlot> curve_plots(const std::vector<PlotRequest>& requests, const Results& results) {
+  std::vector<CurvePlot> plots;
+  plots.reserve(requests.size());
+  for (const auto& request : requests) plots.push_back(curve_plot(request, results));
+  return plots;
+}
 
 void compare_with_measurements(const LoadedCase& loaded, const Results& results, CaseValidation& validation) {
   for (const auto& request : loaded.comparisons) validation.curves.push_back(compare_curve(request, results));
@@ -233,6 +269,7 @@ void compare_with_measurements(const LoadedCase& loaded, const Results& results,
     for (double& value : curve.values) value *= factor;
     validation.injuries.push_back({name, injury_summary(curve)});
   }
+  validation.plots = curve_plots(loaded.plots, results);
 }
 
 } // namespace cvs

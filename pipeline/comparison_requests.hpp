@@ -22,6 +22,13 @@ struct CurveComparisonRequest {
   std::string measured_against;        // the measured curve's abscissa channel; default: `against`
 };
 
+// A simulated curve the report draws without measurements (the case's "plots"), e.g. the static
+// air-bag tests' force against stroke, whose measured curves are lost.
+struct PlotRequest {
+  std::string channel;                 // simulated channel
+  std::string against;                 // abscissa channel; empty: time
+};
+
 struct ScalarComparisonRequest {
   std::string scalar;                  // simulated (engine or case) scalar
   std::filesystem::path measured;      // a measured-scalars JSON file

@@ -209,6 +209,11 @@ std::string overlay_rating(const CurveComparison& comparison) {
 // " (unit)", or nothing without a unit.
 std::string in_parentheses(const std::string& unit) { return unit.empty() ? std::string() : " (" + unit + ")"; }
 
+// The x label of a simulated curve's plot: its abscissa channel and unit, or time in ms.
+std::string abscissa_label_of(const CurvePlot& plot) {
+  return plot.against.empty() ? std::string("time (ms)") : plot.against + in_parentheses(plot.against_unit);
+}
+
 // The smallest and largest x of the point sets, widened to a unit range when they coincide.
 std::pair<double, double> x_range_of(std::initializer_list<const std::vector<Point>*> sets) {
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
@@ -233,6 +238,7 @@ std::string plot_command(const std::vector<std::string>& clauses) {
 
 constexpr int time_overlay_height = 600;
 constexpr int abscissa_overlay_height = 800;
+constexpr int curve_plot_height = 600;
 
 // The overlay of a comparison plotted against another channel (CurveComparison::against). Top
 // panel: measured and simulated against their abscissas, in time order (a loading and unloading
@@ -442,6 +448,38 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
   }
   s << "unset multiplot\n";
   gnuplot::render_svg(svg_file, data, s.str(), {time_overlay_height, "cvs-overlay-", "gnuplot plot"});
+}
+
+std::string curve_plot_title(const CurvePlot& plot) {
+  const std::string channel = plot.channel.empty() ? std::string("(unnamed channel)") : plot.channel;
+  return channel + in_parentheses(plot.unit) + " against " + abscissa_label_of(plot) + ", simulated (no measured curve)";
+}
+
+void plot_curve_svg(const CurvePlot& plot, const fs::path& svg_file) {
+  // Against a channel: in time order, so that a loading and unloading loop stays a loop.
+  const std::vector<Point> points = plot.against.empty() ? gnuplot::finite_points(plot.curve, 1e3)
+                                                          : gnuplot::paired_points(plot.abscissa, plot.curve);
+  if (points.empty())
+    throw std::invalid_argument("plot_curve_svg: " + sanitize_utf8(plot.channel) + ": no finite sample" +
+                                (plot.error.empty() ? std::string() : " (" + sanitize_utf8(plot.error) + ")"));
+  std::string data;
+  append_block(data, decimated(points)); // index 0
+
+  const std::string value_label = (plot.channel.empty() ? std::string("value") : plot.channel) + in_parentheses(plot.unit);
+  const auto [x_min, x_max] = x_range_of({&points});
+
+  std::ostringstream s;
+  s << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
+    << "set tmargin at screen 0.88\nset bmargin at screen 0.10\n"
+    << "set xrange [" << number(x_min) << ":" << number(x_max) << "]\n"
+    << "set grid lc rgb '#d0d0d0'\n"
+    << "set format x '%g'\nset format y '%g'\n"
+    << "set label 1 " << string_literal(curve_plot_title(plot)) << " at screen 0.5, screen 0.965 center noenhanced\n"
+    << "set key at screen 0.54, screen 0.935 center top horizontal noenhanced samplen 3\n"
+    << "set xlabel " << string_literal(abscissa_label_of(plot)) << " noenhanced\n"
+    << "set ylabel " << string_literal(value_label) << " noenhanced\n"
+    << plot_command({"data index 0 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated'"});
+  gnuplot::render_svg(svg_file, data, s.str(), {curve_plot_height, "cvs-curve-", "gnuplot plot"});
 }
 
 void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string& title, const fs::path& svg_file) {

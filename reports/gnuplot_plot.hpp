@@ -1,7 +1,7 @@
 // SVG plots for the validation report, drawn by gnuplot (run as an external program, no shell):
 // the overlay of a measured and a simulated curve with the ISO/TS 18571 corridors and the
-// residual (or against another channel, such as a stroke), and the trend of a channel's rating
-// over code versions.
+// residual (or against another channel, such as a stroke), a simulated curve that has no
+// measurements, and the trend of a channel's rating over code versions.
 //
 // Each call writes its data file and script into a fresh temporary directory, runs
 // `gnuplot <script>` (found on PATH) with stdin from /dev/null and its output captured, and has
@@ -47,6 +47,17 @@ void plot_overlay_svg(const CurveComparison& comparison, const std::filesystem::
 // The height in pixels of plot_overlay_svg's SVG of `comparison` (the width is always 900): 600, or
 // 800 for a comparison plotted against another channel.
 int overlay_svg_height(const CurveComparison& comparison);
+
+// A simulated curve without measurements (CurvePlot, a case's "plots"), 900x600: one line, the
+// curve against its abscissa channel sample by sample in time order (a loading and unloading loop
+// stays a loop), or against time in ms when `against` is empty. Title "<channel> (<unit>) against
+// <against> (<against unit>), simulated (no measured curve)" (curve_plot_title). Samples that are
+// not finite are left out. Throws as plot_overlay_svg; std::invalid_argument when no sample is
+// finite (as for a plot whose error is set, which has none).
+void plot_curve_svg(const CurvePlot& plot, const std::filesystem::path& svg_file);
+
+// plot_curve_svg's title of `plot`; "time (ms)" stands for the abscissa against time.
+std::string curve_plot_title(const CurvePlot& plot);
 
 // The overall rating of each point in the given order (one x position per point, labelled with its
 // code version and creation date) over the grade bands excellent (> 0.94), good (> 0.80), fair

@@ -79,6 +79,11 @@ struct CurvePlan {
   Plot overlay;
 };
 
+struct SimulatedCurvePlan {
+  const CurvePlot* curve = nullptr;
+  Plot plot;
+};
+
 struct TrendPlan {
   std::string channel;
   const std::vector<HistoryPoint>* points = nullptr;
@@ -90,11 +95,17 @@ struct CasePlan {
   std::string slug;
   std::string page; // "cases/<slug>.html"
   std::vector<CurvePlan> curves;
+  std::vector<SimulatedCurvePlan> simulated_curves; // the case's plots without measurements
   std::vector<TrendPlan> trends;
 };
 
 // What a comparison compares: its channel, and "against <channel>" when it is plotted against one.
 std::string comparison_name(const CurveComparison& curve) {
+  return curve.against.empty() ? curve.channel : curve.channel + " against " + curve.against;
+}
+
+// What a simulated curve shows: its channel, and "against <channel>" when it is drawn against one.
+std::string curve_plot_name(const CurvePlot& curve) {
   return curve.against.empty() ? curve.channel : curve.channel + " against " + curve.against;
 }
 
@@ -144,6 +155,22 @@ std::vector<CasePlan> plan_and_plot(const std::vector<CaseValidation>& cases,
         plot_trend_svg(found->second, history_key(validation.case_name, curve.channel), svg);
       });
       plan.trends.push_back(std::move(trend));
+    }
+    // The simulated curves without measurements; one whose channel is missing shows its error.
+    UniqueNames curve_names;
+    for (const CurvePlot& curve : validation.plots) {
+      SimulatedCurvePlan curve_plan;
+      curve_plan.curve = &curve;
+      const std::string curve_slug = curve_names.take(curve.against.empty() ? curve.channel
+                                                                            : curve.channel + "-against-" + curve.against);
+      if (!curve.error.empty()) {
+        curve_plan.plot.error = curve.error;
+      } else {
+        fs::create_directories(staging / plot_directory);
+        curve_plan.plot = draw(staging, plot_directory + "/curve-" + curve_slug + ".svg",
+                               [&](const fs::path& svg) { plot_curve_svg(curve, svg); });
+      }
+      plan.simulated_curves.push_back(std::move(curve_plan));
     }
     plans.push_back(std::move(plan));
   }
@@ -326,6 +353,13 @@ std::string diagnoses_section(const std::vector<DiagnosisLink>& diagnoses) {
 // ---------------------------------------------------------------------------------------------
 // index.html
 
+// "; N simulated curves (no measurements)" for a case that plots some, else nothing.
+std::string simulated_curves_note(const CasePlan& plan) {
+  const std::size_t count = plan.simulated_curves.size();
+  if (count == 0) return {};
+  return "; " + std::to_string(count) + " simulated curve" + (count == 1 ? "" : "s") + " (no measurements)";
+}
+
 std::string index_page(const std::vector<CasePlan>& plans, const std::vector<DiagnosisLink>& diagnoses) {
   std::size_t failed = 0, compared = 0, not_compared = 0, plot_failures = 0;
   std::map<std::string, std::size_t> grades;
@@ -340,6 +374,8 @@ std::string index_page(const std::vector<CasePlan>& plans, const std::vector<Dia
     }
     for (const TrendPlan& trend : plan.trends)
       if (trend.plot.file.empty()) ++plot_failures;
+    for (const SimulatedCurvePlan& curve : plan.simulated_curves)
+      if (curve.plot.file.empty() && curve.curve->error.empty()) ++plot_failures;
   }
 
   std::string html = page_start("CVS validation report");
@@ -392,7 +428,7 @@ std::string index_page(const std::vector<CasePlan>& plans, const std::vector<Dia
         break;
       case 3:
         html += "<tr>" + case_cell + "<td colspan=\"9\">" + status_html(*row.plan->validation) +
-                "; no curve comparisons</td></tr>\n";
+                "; no curve comparisons" + simulated_curves_note(*row.plan) + "</td></tr>\n";
         break;
       default:
         html += "<tr>" + case_cell + td(comparison_name(*row.curve)) + metric_cells(*row.curve) + "</tr>\n";
@@ -427,12 +463,13 @@ std::string index_page(const std::vector<CasePlan>& plans, const std::vector<Dia
 
   // Every case.
   html += "<h2>Cases</h2>\n<table>\n" +
-          header_row({"Case", "Status", "Curves", "Scalars", "Injury channels", "Code version", "Wall time"});
+          header_row({"Case", "Status", "Curves", "Simulated curves (no measurements)", "Scalars", "Injury channels",
+                      "Code version", "Wall time"});
   for (const CasePlan& plan : plans) {
     const CaseValidation& v = *plan.validation;
     html += std::string(v.succeeded ? "<tr>" : "<tr class=\"failed\">") + "<td>" + link(plan.page, v.case_name) +
             "</td><td>" + status_html(v) + "</td>" + td_num(std::to_string(v.curves.size())) +
-            td_num(std::to_string(v.scalars.size())) + td_num(std::to_string(v.injuries.size())) +
+            td_num(std::to_string(v.plots.size())) + td_num(std::to_string(v.scalars.size())) + td_num(std::to_string(v.injuries.size())) +
             td(or_dash(v.code_version)) + td_num(wall_time(v.wall_seconds)) + "</tr>\n";
   }
   html += "</table>\n";
@@ -498,6 +535,23 @@ std::string curve_details(const CurvePlan& plan) {
   return html;
 }
 
+// The simulated curves without measurements: each one's plot, or why there is none.
+std::string simulated_curves_section(const CasePlan& plan) {
+  if (plan.simulated_curves.empty()) return {};
+  std::string html = "<h2>Simulated curves (no measurements)</h2>\n";
+  html += "<p>Drawn from the results, unfiltered; there is no measured curve to compare them with.</p>\n";
+  for (const SimulatedCurvePlan& simulated : plan.simulated_curves) {
+    const CurvePlot& curve = *simulated.curve;
+    html += "<h3>" + html_escape(or_dash(curve_plot_name(curve))) + "</h3>\n";
+    if (!curve.error.empty()) {
+      html += "<p class=\"notice\">Not plotted: " + html_escape(curve.error) + "</p>\n";
+      continue;
+    }
+    html += plot_html(simulated.plot, "simulated " + curve_plot_name(curve));
+  }
+  return html;
+}
+
 std::string case_page(const CasePlan& plan) {
   const CaseValidation& v = *plan.validation;
   std::string html = page_start(v.case_name + " \u2014 CVS validation");
@@ -525,6 +579,7 @@ std::string case_page(const CasePlan& plan) {
     html += "</table>\n";
     for (const CurvePlan* curve : order) html += curve_details(*curve);
   }
+  html += simulated_curves_section(plan);
 
   if (!v.scalars.empty()) {
     html += "<h2>Scalar comparisons</h2>\n<table>\n";
@@ -627,6 +682,8 @@ void write_html_report(const std::vector<CaseValidation>& cases, const fs::path&
       if (!curve.overlay.file.empty()) files.push_back(curve.overlay.file);
     for (const TrendPlan& trend : plan.trends)
       if (!trend.plot.file.empty()) files.push_back(trend.plot.file);
+    for (const SimulatedCurvePlan& curve : plan.simulated_curves)
+      if (!curve.plot.file.empty()) files.push_back(curve.plot.file);
   }
   for (const CasePlan& plan : plans) {
     html_page::write_text(staging.path() / plan.page, case_page(plan), "write_html_report");

@@ -4,16 +4,21 @@
 // Layout under report_directory:
 //   index.html               summary of every case and compared channel, worst first; scalars; cases;
 //                            links to the diagnosis pages under diagnosis_root (outside the report)
-//   cases/<case>.html        one page per case: status, curves with overlays and metrics, scalars,
-//                            injury criteria, rating history, warnings, provenance
+//   cases/<case>.html        one page per case: status, curves with overlays and metrics, simulated
+//                            curves without measurements, scalars, injury criteria, rating history,
+//                            warnings, provenance
 //   plots/<case>/overlay-<channel>.svg   measured vs simulated with corridors, and the residual
 //                                        (or against the channel the case names, and over time)
+//   plots/<case>/curve-<channel>[-against-<abscissa>].svg   a simulated curve the case plots
+//                                        without measurements (CaseValidation::plots)
 //   plots/<case>/trend-<channel>.svg     the rating over code versions (history of >= 2 points)
 //   .cvs-report-manifest     the files of the last report, so that the next one removes its stale ones
 // <case> and <channel> are the names reduced to [A-Za-z0-9._-] (others become '_'), made unique.
 // A comparison the case plots against another channel is named "<channel> against <abscissa>" in
 // the tables and headings, and its page says where each abscissa comes from and that the rating is
-// over time all the same.
+// over time all the same. A case's simulated curves without measurements get their own section
+// ("Simulated curves (no measurements)"), each plot or, when its channel is missing, its error, and
+// index.html counts them per case.
 //
 // Plain HTML 5 with a small inline style sheet: no script, no network resource, UTF-8, every text
 // from the data HTML-escaped (invalid UTF-8 and control characters replaced by U+FFFD). Every link

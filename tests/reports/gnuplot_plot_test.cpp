@@ -74,6 +74,22 @@ std::vector<std::string> directory_names(const fs::path& directory) {
   return names;
 }
 
+// Whether `points` go out to their largest abscissa in the middle of the curve and come back to
+// where they started, as a loading and unloading loop does.
+void expect_out_and_back(const std::vector<std::pair<double, double>>& points) {
+  ASSERT_GT(points.size(), 500u);
+  std::size_t farthest = 0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (points[k].first > points[farthest].first) farthest = k;
+  EXPECT_GT(farthest, points.size() / 4);
+  EXPECT_LT(farthest, 3 * points.size() / 4);
+  const double width = points[farthest].first - points.front().first;
+  EXPECT_GT(width, 400.0) << "the loop spans the panel";
+  EXPECT_NEAR(points.back().first, points.front().first, 0.02 * width) << "and comes back";
+  EXPECT_GT(std::abs(points[points.size() / 4].second - points[3 * points.size() / 4].second), 5.0)
+      << "loading and unloading differ at the same stroke";
+}
+
 TEST(GnuplotPlot, OverlayIsASelfContainedSvgWithTheTitleEscaped) {
   ScratchDirectory scratch;
   const fs::path directory = scratch.path() / "it's a \"dir\" $HOME `x`"; // quoting must survive this
@@ -121,19 +137,10 @@ TEST(GnuplotPlot, OverlayAgainstAChannelPlotsBothCurvesAgainstIt) {
   // Both curves drawn against the stroke as loops: out to the largest stroke and back, in time
   // order (a curve sorted by its abscissa would only go one way).
   for (const std::string title : {"measured", "simulated"}) {
-    const auto points = drawn_points(text, title);
-    ASSERT_GT(points.size(), 500u) << title;
-    std::size_t farthest = 0;
-    for (std::size_t k = 0; k < points.size(); ++k)
-      if (points[k].first > points[farthest].first) farthest = k;
-    EXPECT_GT(farthest, points.size() / 4) << title;
-    EXPECT_LT(farthest, 3 * points.size() / 4) << title;
-    const double width = points[farthest].first - points.front().first;
-    EXPECT_GT(width, 400.0) << title << ": the loop spans the panel";
-    EXPECT_NEAR(points.back().first, points.front().first, 0.02 * width) << title << ": and comes back";
-    EXPECT_GT(std::abs(points[points.size() / 4].second - points[3 * points.size() / 4].second), 5.0)
-        << title << ": loading and unloading differ at the same stroke";
+    SCOPED_TRACE(title);
+    expect_out_and_back(drawn_points(text, title));
   }
+
 }
 
 TEST(GnuplotPlot, OverlayAgainstTheSimulatedAbscissaSaysSo) {
@@ -164,6 +171,51 @@ TEST(GnuplotPlot, PairedPointsKeepTheTimeOrder) {
   const std::vector<gnuplot::Point> points = gnuplot::paired_points(stroke, force);
   const std::vector<gnuplot::Point> expected{{0.0, 0.0}, {3.0, 150.0}, {6.0, 300.0}, {3.0, 100.0}};
   EXPECT_EQ(points, expected) << "loading, then unloading; the missing sample left out";
+}
+
+TEST(GnuplotPlot, SimulatedCurveAgainstAChannelIsOneLabelledLoop) {
+  ScratchDirectory scratch;
+  const CurvePlot plot = force_against_stroke_plot();
+  plot_curve_svg(plot, scratch.path() / "curve.svg");
+  const std::string text = read_all(scratch.path() / "curve.svg");
+  EXPECT_TRUE(is_svg(text));
+  EXPECT_NE(text.find("width=\"900\" height=\"600\""), std::string::npos);
+  EXPECT_NE(text.find("penetrator.force (lb) against penetrator.stroke (in), simulated (no measured curve)"),
+            std::string::npos)
+      << "the title";
+  EXPECT_NE(text.find(">penetrator.stroke (in)<"), std::string::npos) << "the abscissa's label";
+  EXPECT_NE(text.find(">penetrator.force (lb)<"), std::string::npos) << "the value's label";
+  EXPECT_EQ(text.find("measured<"), std::string::npos) << "no measured curve";
+  EXPECT_EQ(text.find("corridor"), std::string::npos);
+  EXPECT_EQ(text.find("time (ms)"), std::string::npos) << "not against time";
+  EXPECT_EQ(text.find("<script"), std::string::npos);
+  expect_out_and_back(drawn_points(text, "simulated"));
+  EXPECT_EQ(directory_names(scratch.path()), std::vector<std::string>{"curve.svg"}) << "no temporary file is left";
+}
+
+TEST(GnuplotPlot, SimulatedCurveWithoutAbscissaIsAgainstTimeInMilliseconds) {
+  ScratchDirectory scratch;
+  CurvePlot plot = force_against_stroke_plot();
+  plot.against.clear();
+  plot.against_unit.clear();
+  plot.abscissa = {};
+  plot_curve_svg(plot, scratch.path() / "curve.svg");
+  const std::string text = read_all(scratch.path() / "curve.svg");
+  EXPECT_NE(text.find("penetrator.force (lb) against time (ms), simulated (no measured curve)"), std::string::npos);
+  EXPECT_EQ(curve_plot_title(plot), "penetrator.force (lb) against time (ms), simulated (no measured curve)");
+  // Over time the curve only goes forward, 0 to 1000 ms.
+  const auto points = drawn_points(text, "simulated");
+  ASSERT_GT(points.size(), 500u);
+  for (std::size_t k = 1; k < points.size(); ++k) ASSERT_GE(points[k].first, points[k - 1].first) << k;
+}
+
+TEST(GnuplotPlot, SimulatedCurveWithoutAFiniteSampleIsRejected) {
+  ScratchDirectory scratch;
+  CurvePlot plot = force_against_stroke_plot();
+  for (double& value : plot.abscissa.values) value = std::nan("");
+  EXPECT_THROW(plot_curve_svg(plot, scratch.path() / "curve.svg"), std::invalid_argument) << "no abscissa sample";
+  EXPECT_THROW(plot_curve_svg(CurvePlot{}, scratch.path() / "curve.svg"), std::invalid_argument) << "no sample";
+  EXPECT_FALSE(fs::exists(scratch.path() / "curve.svg"));
 }
 
 TEST(GnuplotPlot, OverlayOfAFailedComparisonSaysNotRated) {

@@ -298,6 +298,60 @@ TEST(HtmlReportAgainst, AComparisonPlottedAgainstAChannelSaysSo) {
   EXPECT_EQ(plain, 1u);
 }
 
+TEST(HtmlReportSimulatedCurves, EachPlotWithoutMeasurementsHasItsImageOrItsError) {
+  ScratchDirectory scratch;
+  CaseValidation v = verification_case();
+  v.case_name = "airbag_static";
+  v.plots.push_back(force_against_stroke_plot());
+  CurvePlot missing;
+  missing.channel = "<bag>.pressure";
+  missing.against = "penetrator.stroke";
+  missing.error = "the results have no channel <bag>.pressure & co";
+  v.plots.push_back(missing);
+  const fs::path report = scratch.path() / "report";
+  write_html_report({v}, report);
+
+  const std::string page = read_all(report / "cases" / "airbag_static.html");
+  const std::size_t section = page.find("<h2>Simulated curves (no measurements)</h2>");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_LT(section, page.find("<h2>Provenance</h2>"));
+  EXPECT_NE(page.find("<h3>penetrator.force against penetrator.stroke</h3>", section), std::string::npos);
+
+  // The plot's image: under the section, its SVG in the report, of the size the page gives.
+  const std::regex image("<img class=\"plot\" src=\"\\.\\./([^\"]*)\"[^>]*height=\"([0-9]+)\"");
+  std::smatch match;
+  const std::string after_section = page.substr(section);
+  ASSERT_TRUE(std::regex_search(after_section, match, image));
+  EXPECT_EQ(attribute_values(page, "src").size(), 1u) << "one image: the erroneous plot has none";
+  const fs::path svg = report / match[1].str();
+  ASSERT_TRUE(fs::is_regular_file(svg)) << svg;
+  EXPECT_NE(svg.filename().string().find("penetrator.force"), std::string::npos) << svg;
+  const std::string svg_text = read_all(svg);
+  EXPECT_NE(svg_text.find("height=\"" + match[2].str() + "\""), std::string::npos);
+  EXPECT_NE(svg_text.find("simulated (no measured curve)"), std::string::npos);
+
+  // The erroneous plot: its heading and its error, escaped.
+  EXPECT_NE(page.find("<h3>&lt;bag&gt;.pressure against penetrator.stroke</h3>"), std::string::npos);
+  EXPECT_NE(page.find("Not plotted: the results have no channel &lt;bag&gt;.pressure &amp; co"), std::string::npos);
+  EXPECT_EQ(page.find("<bag>"), std::string::npos) << "the raw error must not appear";
+
+  // The index counts the case's simulated curves and does not take the missing channel for a
+  // plot gnuplot could not draw.
+  const std::string index = read_all(report / "index.html");
+  EXPECT_NE(index.find("no curve comparisons; 2 simulated curves (no measurements)"), std::string::npos);
+  EXPECT_NE(index.find("<th>Simulated curves (no measurements)</th>"), std::string::npos);
+  EXPECT_EQ(index.find("could not be drawn"), std::string::npos);
+}
+
+TEST(HtmlReportSimulatedCurves, ACaseWithoutPlotsHasNoSuchSection) {
+  ScratchDirectory scratch;
+  write_html_report({verification_case()}, scratch.path() / "report");
+  const std::string page = read_all(scratch.path() / "report" / "cases" / "verification_free_fall.html");
+  EXPECT_EQ(page.find("Simulated curves"), std::string::npos);
+  const std::string index = read_all(scratch.path() / "report" / "index.html");
+  EXPECT_NE(index.find("no curve comparisons</td>"), std::string::npos);
+}
+
 TEST(HtmlReportEdges, NoCasesAndDuplicateNames) {
   ScratchDirectory scratch;
   write_html_report({}, scratch.path() / "empty");

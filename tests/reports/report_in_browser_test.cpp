@@ -75,13 +75,16 @@ TEST(ReportInBrowser, EveryPagePlotAndLinkResolvesInHeadlessChromium) {
   const fs::path directory = fs::temp_directory_path() / ("cvs_report_browser_" + std::to_string(::getpid()));
   fs::remove_all(directory);
   fs::create_directories(directory);
-  // A real report: verification cases with reference curves, one with scalars, and a failed case.
+  // A real report: verification cases with reference curves, one with scalars, a static air-bag
+  // test with simulated curves and no measurements, and a failed case.
   std::vector<CaseValidation> validations;
-  for (const char* name : {"compound_pendulum", "neck_torsion_fixture_3"}) {
-    const fs::path case_file = fs::path(CVS_SOURCE_DIR) / "cases/verification" / (std::string(name) + ".json");
+  for (const char* name : {"verification/compound_pendulum", "verification/neck_torsion_fixture_3",
+                           "airbag_static/configuration_1_031psi"}) {
+    const fs::path case_file = fs::path(CVS_SOURCE_DIR) / "cases" / (std::string(name) + ".json");
     validations.push_back(validate_case(case_file, directory / "results" / (std::string(name) + ".h5")));
     ASSERT_TRUE(validations.back().succeeded) << validations.back().error;
   }
+  ASSERT_FALSE(validations[2].plots.empty()) << "the simulated curves' plots are among those checked";
   std::ofstream(directory / "broken.json") << "{\"name\": 1}";
   validations.push_back(validate_case(directory / "broken.json", directory / "results" / "broken.h5"));
   const fs::path report = directory / "report";

@@ -1,5 +1,6 @@
 // Shared helpers of the report tests: a scratch directory, whole-file reading, what the pages
-// link to, and a comparison plotted against another channel.
+// link to, a comparison plotted against another channel, and a simulated curve without
+// measurements plotted against one.
 #pragma once
 
 #include "pipeline/case_validation.hpp"
@@ -101,6 +102,20 @@ inline CurveComparison force_against_stroke() {
   }
   comparison.score = score_curves(comparison.measured, comparison.simulated);
   return comparison;
+}
+
+// The simulated half of force_against_stroke() as a case's plot without measurements: the force
+// against the stroke, out to 6.12 in and back, a loop.
+inline CurvePlot force_against_stroke_plot() {
+  const CurveComparison comparison = force_against_stroke();
+  CurvePlot plot;
+  plot.channel = comparison.channel;
+  plot.unit = comparison.unit;
+  plot.against = comparison.against;
+  plot.against_unit = comparison.against_unit;
+  plot.curve = comparison.simulated;
+  plot.abscissa = comparison.simulated_against;
+  return plot;
 }
 
 } // namespace cvs::report_test
