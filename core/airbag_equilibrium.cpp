@@ -1,5 +1,6 @@
 #include "core/airbag_equilibrium.hpp"
 
+#include "core/contact_forces.hpp"
 #include "core/plane_geometry.hpp"
 
 #include <kinsol/kinsol.h>
@@ -17,6 +18,9 @@
 namespace cvs {
 
 namespace {
+
+// ATB BGG's friction ramp: full above 10 in/s.
+constexpr double airbag_friction_ramp_speed = 10.0 * 0.0254;
 
 // A segment's ellipsoid in the reference frame: centre r + D^T c, axes E D.
 PlacedEllipsoid placed(const Ellipsoid& ellipsoid, const SegmentPose& pose) {
@@ -128,7 +132,11 @@ void AirbagEquilibriumSolver::evaluate(double travel, double gauge_pressure, Air
   trial.semi_axes = bag.semi_axes * std::cbrt(std::max(trial.free_volume, 1e-6 * nominal) / nominal);
   const PlacedEllipsoid placed_bag{trial.center, bag.orientation, trial.semi_axes};
   trial.contacts.resize(bag.contacts.size());
+  trial.friction_forces.assign(bag.contacts.size(), Vec3::Zero());
   trial.penetration_volume = 0.0;
+  // The bag's velocity along its line since the previous equilibrium.
+  const Vec3 bag_velocity =
+      interval_ > 0.0 ? Vec3((travel - equilibrium_.travel) / interval_ * bag.travel_direction) : Vec3::Zero();
   Vec3 force = bag.mass * model_.gravity;
   for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
     const AirbagContact& contact = bag.contacts[c];
@@ -145,6 +153,18 @@ void AirbagEquilibriumSolver::evaluate(double travel, double gauge_pressure, Air
     trial.penetration_volume += penetration.volume;
     // The gauge pressure on the contact area pushes the bag away from the body.
     force -= gauge_pressure * penetration.area * penetration.direction;
+    // Friction against the slip of the bag on the body (planes do not move).
+    if (bag.friction > 0.0 && interval_ > 0.0) {
+      Vec3 body_velocity = Vec3::Zero();
+      if (contact.target == AirbagContact::Target::ellipsoid)
+        body_velocity = (poses_[contact.segment].position - previous_poses_[contact.segment].position) / interval_;
+      Vec3 slip = bag_velocity - body_velocity;
+      slip -= slip.dot(penetration.direction) * penetration.direction;
+      const Vec3 on_bag = bag.friction * gauge_pressure * penetration.area *
+                          friction_direction_factor(slip, airbag_friction_ramp_speed);
+      force += on_bag;
+      trial.friction_forces[c] = -on_bag;
+    }
   }
   const Normalisation scale = normalisation(bag);
   residual[0] = force.dot(bag.travel_direction) / (scale.pressure * scale.length * scale.length);
@@ -160,6 +180,8 @@ void AirbagEquilibriumSolver::evaluate(double travel, double gauge_pressure, Air
 const AirbagEquilibrium& AirbagEquilibriumSolver::start(const std::vector<SegmentPose>& poses) {
   const Airbag& bag = model_.airbags[airbag_];
   poses_ = poses;
+  previous_poses_ = poses;
+  interval_ = 0.0;
   starting_ = true;
   // Newton needs a contact to start from: move the bag along its weight until it touches.
   const double step = 1e-3 * bag.semi_axes.minCoeff();
@@ -192,7 +214,9 @@ const AirbagEquilibrium& AirbagEquilibriumSolver::advance(const std::vector<Segm
           term.advance(term.parameters, equilibrium_.gauge_pressure - bag.initial_gauge_pressure,
                        equilibrium_.term_states[t], interval);
   }
+  previous_poses_ = poses_;
   poses_ = poses;
+  interval_ = interval;
   solve();
   return equilibrium_;
 }

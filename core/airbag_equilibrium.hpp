@@ -27,6 +27,7 @@ struct AirbagEquilibrium {
   double penetration_volume = 0.0; // m^3, the bodies' volume inside it
   double gas_volume() const { return free_volume - penetration_volume; }
   std::vector<BagPenetration> contacts; // one per Airbag::contacts
+  std::vector<Vec3> friction_forces;    // N, on each body, reference axes (the bag takes the opposite)
   std::vector<double> term_states;      // one per Airbag::volume_terms
   long iterations = 0;                  // KINSOL's nonlinear iterations
 };
@@ -61,7 +62,8 @@ class AirbagEquilibriumSolver {
   AirbagEquilibrium equilibrium_;
   std::unique_ptr<Kinsol> kinsol_;
   bool starting_ = true;
-  std::vector<SegmentPose> poses_;
+  double interval_ = 0.0;              // s since the previous equilibrium (0: none, no slip)
+  std::vector<SegmentPose> poses_, previous_poses_;
   mutable AirbagEquilibrium trial_;
 };
 

@@ -7,11 +7,11 @@
 
 namespace cvs {
 
-Vec3 friction_direction_factor(const Vec3& sliding_velocity) {
+Vec3 friction_direction_factor(const Vec3& sliding_velocity, double ramp_speed) {
   const double speed = sliding_velocity.norm();
-  if (speed >= friction_ramp_speed) return -sliding_velocity / speed;
+  if (speed >= ramp_speed) return -sliding_velocity / speed;
   // v_t / v* = v_t (2 - |v_t|/V) / V below the ramp speed.
-  return -sliding_velocity * (2.0 - speed / friction_ramp_speed) / friction_ramp_speed;
+  return -sliding_velocity * (2.0 - speed / ramp_speed) / ramp_speed;
 }
 
 namespace {

@@ -14,7 +14,7 @@ inline constexpr double friction_ramp_speed = 2.0 * 0.0254;
 // Friction force per unit (mu |F_n|) for a sliding velocity: -v_t / v*, with v* = |v_t| above
 // the ramp speed V and V / (2 - |v_t|/V) below (ATB PLSEGF), i.e. magnitude x (2 - x) with
 // x = |v_t| / V: the same parabolic ramp as the joints' Coulomb friction.
-Vec3 friction_direction_factor(const Vec3& sliding_velocity);
+Vec3 friction_direction_factor(const Vec3& sliding_velocity, double ramp_speed = friction_ramp_speed);
 
 // Needs compute_kinematics. Fills State::contacts and adds the forces to the segments'
 // external forces; adds their power to State::dissipation_power. Allocation-free.

@@ -238,6 +238,9 @@ struct Airbag {
   // loading axis of a test symmetric about it (Section 4.3), so the lateral forces vanish.
   Vec3 travel_direction = Vec3::UnitZ();
   LensFormula lens = LensFormula::atb; // penetration volume and area (core/airbag_penetration)
+  // Friction of the fabric on the bodies (ATB VSCS): mu p A against the bag-minus-body slip,
+  // ramped up to full at 10 in/s as ATB BGG does.
+  double friction = 0.0;
   std::vector<AirbagContact> contacts;
   std::vector<AirbagVolumeTerm> volume_terms; // enabled fabric effects
 };

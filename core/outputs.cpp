@@ -46,7 +46,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> airbag{"pressure",          "absolute_pressure", "volume",
                                                "volume_change",     "relative_volume_change", "penetration_volume",
                                                "travel"};
-  static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume"};
+  static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume", "friction"};
   static const std::vector<std::string> prescribed_motion{"displacement"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
@@ -114,7 +114,8 @@ std::string describe(const OutputRequest& request, const std::string& component)
       if (component == "area") return "contact area of the body on the bag";
       if (component == "depth") return "penetration of the body into the bag";
       if (component == "volume") return "volume of the body inside the bag ellipsoid";
-      return "pressure force on the body, reference axes, " + component;
+      if (component == "friction") return "friction force of the bag on the body, magnitude";
+      return "pressure and friction force on the body, reference axes, " + component;
     case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
   }
   return component;

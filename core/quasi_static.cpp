@@ -73,7 +73,8 @@ double contact_value(const AirbagEquilibrium& now, int contact, int component) {
     case 0: return force;
     case 1:
     case 2:
-    case 3: return force * penetration.direction[component - 1];
+    case 3: return force * penetration.direction[component - 1] + now.friction_forces[contact][component - 1];
+    case 7: return now.friction_forces[contact].norm();
     case 4: return touching ? penetration.area : 0.0;
     case 5: return penetration.depth;
     default: return touching ? penetration.volume : 0.0;

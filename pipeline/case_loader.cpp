@@ -878,7 +878,8 @@ AirbagContact read_airbag_contact(const JsonValue& value, const Model& model) {
 Airbag read_airbag(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
   object.allow_only({"name", "notes", "semi_axes", "center", "orientation_ypr", "weight", "ambient_pressure",
-                     "initial_gauge_pressure", "polytropic_exponent", "travel_direction", "lens", "contacts"});
+                     "initial_gauge_pressure", "polytropic_exponent", "travel_direction", "lens", "friction",
+                     "contacts"});
   if (auto notes = object.find("notes")) notes->check_notes();
   Airbag bag;
   bag.name = object.text("name");
@@ -906,6 +907,7 @@ Airbag read_airbag(const JsonValue& value, const Model& model) {
     if (!(vector.norm() > 0.0)) direction->fail("expected a non-zero vector");
     bag.travel_direction = vector.normalized();
   }
+  bag.friction = non_negative_or(object, "friction", Dimension::dimensionless, 0.0);
   if (auto lens = object.find("lens"))
     bag.lens = lens->choice({"atb", "two_spheres"}) == "atb" ? LensFormula::atb : LensFormula::two_spheres;
   std::set<std::string> names;

@@ -75,3 +75,40 @@ TEST(QuasiStatic, RefusesOutputsItCannotGive) {
 
 } // namespace
 } // namespace cvs
+
+namespace cvs {
+namespace {
+
+TEST(QuasiStatic, FabricFrictionIsMuTimesThePressureForceAgainstTheSlip) {
+  // The sphere slides across the bag's top as it presses in (along (1, 0, 1)/sqrt 2, 0.5 m/s, far
+  // above ATB's 10 in/s ramp): the friction on it is mu p A, against its tangential slip (-x).
+  Model model = bag_on_floor(5.0, 0.1);
+  model.prescribed_motions[0] = {0, Vec3(1, 0, 1).normalized(), {0.0, 0.2}, {0.0, 0.1}};
+  model.solver.end_time = 0.2;
+  model.solver.output_interval = 0.01;
+  model.airbags[0].friction = 0.3;
+  OutputRequest friction;
+  friction.name = "slide";
+  friction.kind = OutputRequest::Kind::airbag_contact;
+  friction.airbag = 0;
+  friction.contact = 1;
+  friction.components = {"friction", "x"};
+  model.outputs.push_back(friction);
+  const Results results = simulate(model);
+  int sliding = 0;
+  for (std::size_t k = 1; k < results.time.size(); ++k) {
+    const double pressure_force = channel(results, "top.force")[k];
+    if (!(pressure_force > 1.0)) continue;
+    EXPECT_NEAR(channel(results, "slide.friction")[k], 0.3 * pressure_force, 1e-9 * pressure_force) << results.time[k];
+    EXPECT_LT(channel(results, "slide.x")[k], 0.0) << results.time[k];
+    ++sliding;
+  }
+  EXPECT_GT(sliding, 10);
+  // Without friction the body feels no force along x beyond the pressure's.
+  model.airbags[0].friction = 0.0;
+  const Results smooth = simulate(model);
+  EXPECT_DOUBLE_EQ(channel(smooth, "slide.friction").back(), 0.0);
+}
+
+} // namespace
+} // namespace cvs
