@@ -105,7 +105,7 @@ AirbagEquilibriumSolver::AirbagEquilibriumSolver(const Model& model, int airbag)
   k.matrix = SUNDenseMatrix(2, 2, k.context);
   k.linear_solver = SUNLinSol_Dense(k.unknowns, k.matrix, k.context);
   check(KINSetLinearSolver(k.memory, k.linear_solver, k.matrix), "KINSetLinearSolver");
-  check(KINSetFuncNormTol(k.memory, 1e-12), "KINSetFuncNormTol");
+  check(KINSetFuncNormTol(k.memory, airbag_residual_tolerance), "KINSetFuncNormTol");
   check(KINSetScaledStepTol(k.memory, 1e-14), "KINSetScaledStepTol");
   check(KINSetNumMaxIters(k.memory, 200), "KINSetNumMaxIters");
   // A fresh Jacobian at every iteration: two unknowns, a cheap difference quotient.

@@ -18,6 +18,9 @@ struct SegmentPose {
   Mat3 attitude = Mat3::Identity();
 };
 
+// KINSOL's stopping tolerance on the max norm of the normalised residuals.
+inline constexpr double airbag_residual_tolerance = 1e-12;
+
 struct AirbagEquilibrium {
   double travel = 0.0;             // m, of the centre along the travel line from its start
   Vec3 center = Vec3::Zero();      // m, reference axes

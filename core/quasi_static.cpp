@@ -132,6 +132,7 @@ Results simulate_quasi_static(const Model& model) {
     previous_time = time;
   }
   results.solver.method = "quasi_static";
+  results.solver.relative_tolerance = airbag_residual_tolerance;
   results.solver.steps = samples;
   results.solver.rhs_evaluations = iterations;
   results.solver.wall_seconds =

@@ -24,7 +24,7 @@ struct Scalar {
 };
 
 struct SolverStatistics {
-  std::string method;        // "adams" or "bdf"
+  std::string method;        // "adams", "bdf", or "quasi_static" (steps: equilibria; rhs_evaluations: Newton iterations)
   double relative_tolerance = 0.0;
   double absolute_tolerance = 0.0;
   long steps = 0;

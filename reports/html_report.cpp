@@ -637,7 +637,8 @@ std::string case_page(const CasePlan& plan) {
   html += key_row("Tolerances (relative / absolute)",
                   html_escape(number(solver.relative_tolerance) + " / " + number(solver.absolute_tolerance)));
   html += key_row("Steps", html_escape(std::to_string(solver.steps)));
-  html += key_row("Right-hand side evaluations", html_escape(std::to_string(solver.rhs_evaluations)));
+  html += key_row(solver.method == "quasi_static" ? "Newton iterations (KINSOL)" : "Right-hand side evaluations",
+                  html_escape(std::to_string(solver.rhs_evaluations)));
   html += key_row("Events", html_escape(std::to_string(solver.events)));
   html += key_row("Reinitialisations", html_escape(std::to_string(solver.reinitializations)));
   html += key_row("Solver wall time", html_escape(wall_time(solver.wall_seconds)));

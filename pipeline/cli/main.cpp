@@ -178,8 +178,13 @@ int show_command(const std::vector<std::string>& arguments) {
   }
   std::printf("case %s, code %s, created %s\n", metadata.case_name.c_str(), metadata.code_version.c_str(),
               metadata.created_utc.c_str());
-  std::printf("solver %s: %ld steps, %ld right-hand sides, %ld events, %.3f s\n", results.solver.method.c_str(),
-              results.solver.steps, results.solver.rhs_evaluations, results.solver.events, results.solver.wall_seconds);
+  // A quasi-static run counts equilibria and KINSOL's Newton iterations in the same fields.
+  if (results.solver.method == "quasi_static")
+    std::printf("solver quasi_static: %ld equilibria, %ld Newton iterations, %.3f s\n", results.solver.steps,
+                results.solver.rhs_evaluations, results.solver.wall_seconds);
+  else
+    std::printf("solver %s: %ld steps, %ld right-hand sides, %ld events, %.3f s\n", results.solver.method.c_str(),
+                results.solver.steps, results.solver.rhs_evaluations, results.solver.events, results.solver.wall_seconds);
   for (const auto& scalar : results.scalars)
     std::printf("scalar  %-40s %14.6g %s\n", scalar.name.c_str(), scalar.value, scalar.unit.c_str());
   for (const auto& channel : results.channels) {
