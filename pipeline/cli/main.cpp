@@ -292,11 +292,13 @@ int validate_command(const std::vector<std::string>& arguments) {
                   v.wall_seconds);
       if (!v.succeeded) std::printf("        %s\n", v.error.c_str());
       for (const auto& curve : v.curves) {
+        // Rated over time even when plotted against another channel.
+        const std::string& name = curve.channel;
         if (curve.error.empty())
-          std::printf("        %-34s ISO 18571 %.3f %s\n", curve.channel.c_str(), curve.score.iso18571.overall,
+          std::printf("        %-34s ISO 18571 %.3f %s\n", name.c_str(), curve.score.iso18571.overall,
                       curve.score.iso18571.grade.c_str());
         else
-          std::printf("        %-34s not compared: %s\n", curve.channel.c_str(), curve.error.c_str());
+          std::printf("        %-34s not compared: %s\n", name.c_str(), curve.error.c_str());
       }
       for (const auto& scalar : v.scalars)
         if (scalar.error.empty())
@@ -304,6 +306,8 @@ int validate_command(const std::vector<std::string>& arguments) {
                       scalar.measured, 100.0 * scalar.relative_error);
         else
           std::printf("        %-34s not compared: %s\n", scalar.name.c_str(), scalar.error.c_str());
+      for (const auto& plot : v.plots)
+        if (!plot.error.empty()) std::printf("        %-34s not plotted: %s\n", plot.channel.c_str(), plot.error.c_str());
       std::fflush(stdout);
     }
   };
