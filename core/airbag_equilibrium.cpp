@@ -61,14 +61,15 @@ Normalisation normalisation(const Airbag& bag) {
 struct ResidualContext {
   const AirbagEquilibriumSolver* solver = nullptr;
   Normalisation scale;
+  AirbagEquilibrium* trial = nullptr; // the solver's workspace, sized once
 };
 
 int residual_function(N_Vector u, N_Vector f, void* user_data) {
   const auto* context = static_cast<const ResidualContext*>(user_data);
   const double* unknowns = N_VGetArrayPointer(u);
   double* residual = N_VGetArrayPointer(f);
-  AirbagEquilibrium trial;
-  context->solver->evaluate(unknowns[0] * context->scale.length, unknowns[1] * context->scale.pressure, trial, residual);
+  context->solver->evaluate(unknowns[0] * context->scale.length, unknowns[1] * context->scale.pressure, *context->trial,
+                            residual);
   return std::isfinite(residual[0]) && std::isfinite(residual[1]) ? 0 : 1;
 }
 
@@ -224,7 +225,7 @@ const AirbagEquilibrium& AirbagEquilibriumSolver::advance(const std::vector<Segm
 void AirbagEquilibriumSolver::solve() {
   const Airbag& bag = model_.airbags[airbag_];
   const Normalisation scale = normalisation(bag);
-  ResidualContext context{this, scale};
+  ResidualContext context{this, scale, &trial_};
   Kinsol& k = *kinsol_;
   double* unknowns = N_VGetArrayPointer(k.unknowns);
   unknowns[0] = equilibrium_.travel / scale.length;
@@ -235,11 +236,10 @@ void AirbagEquilibriumSolver::solve() {
     throw std::runtime_error("air bag " + bag.name + ": KINSOL found no equilibrium (" + flag_name(flag) + ")");
   long iterations = 0;
   KINGetNumNonlinSolvIters(k.memory, &iterations);
+  // The state at the solution (evaluate keeps the fabric effects' states).
   double residual[2];
-  const std::vector<double> states = equilibrium_.term_states;
   evaluate(unknowns[0] * scale.length, unknowns[1] * scale.pressure, trial_, residual);
   equilibrium_ = trial_;
-  equilibrium_.term_states = states;
   equilibrium_.iterations = iterations;
 }
 

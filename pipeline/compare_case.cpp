@@ -69,35 +69,6 @@ double conversion_factor(const std::string& unit, const std::string& target) {
   return si_per(unit) / si_per(target);
 }
 
-// `signal` linearly interpolated at `times`; NaN at a time outside its time range (beyond a
-// rounding tolerance) and everywhere for an empty signal.
-Signal sampled_at(const Signal& signal, const std::vector<double>& times) {
-  constexpr double end_tolerance = 1e-9; // s
-  Signal sampled;
-  sampled.time = times;
-  sampled.values.reserve(times.size());
-  for (const double t : times) {
-    if (signal.time.empty() || t < signal.time.front() - end_tolerance || t > signal.time.back() + end_tolerance) {
-      sampled.values.push_back(std::numeric_limits<double>::quiet_NaN());
-      continue;
-    }
-    const auto after = std::upper_bound(signal.time.begin(), signal.time.end(), t);
-    if (after == signal.time.begin()) {
-      sampled.values.push_back(signal.values.front());
-      continue;
-    }
-    if (after == signal.time.end()) {
-      sampled.values.push_back(signal.values.back());
-      continue;
-    }
-    const auto k = static_cast<std::size_t>(after - signal.time.begin());
-    const double t0 = signal.time[k - 1], t1 = signal.time[k];
-    const double v0 = signal.values[k - 1], v1 = signal.values[k];
-    sampled.values.push_back(v0 + (v1 - v0) * (t - t0) / (t1 - t0));
-  }
-  return sampled;
-}
-
 // The abscissa the comparison is plotted against: the simulated channel at the simulated curve's
 // times (its time zero applied), and the measured source's channel `measured_against`, in the
 // simulated abscissa's unit, at the measured curve's times; when the source has no such channel,
@@ -106,21 +77,21 @@ void fill_abscissa(const CurveComparisonRequest& request, const Channel& simulat
                    const std::vector<double>& simulated_times, const MeasuredDataset& measured_data,
                    CurveComparison& comparison) {
   const Signal simulated{simulated_times, simulated_abscissa.values};
-  comparison.simulated_against = sampled_at(simulated, comparison.simulated.time);
+  comparison.simulated_against = interpolated_at(simulated, comparison.simulated.time);
   const std::string measured_name = request.measured_against.empty() ? request.against : request.measured_against;
   const MeasuredChannel* measured = find_measured_channel(measured_data, measured_name);
   if (!measured) {
     comparison.measured_against_simulated = true;
     comparison.against_source = "simulated " + request.against + " (" + request.measured.string() + " has no channel " +
                                 measured_name + ")";
-    comparison.measured_against = sampled_at(simulated, comparison.measured.time);
+    comparison.measured_against = interpolated_at(simulated, comparison.measured.time);
     return;
   }
   comparison.against_source = request.measured.string() + " : " + measured_name;
   Signal abscissa = signal_of(*measured);
   const double factor = conversion_factor(measured->unit, simulated_abscissa.unit);
   for (double& value : abscissa.values) value *= factor;
-  comparison.measured_against = sampled_at(abscissa, comparison.measured.time);
+  comparison.measured_against = interpolated_at(abscissa, comparison.measured.time);
 }
 
 Signal window_of(const Signal& signal, double from, double to) {

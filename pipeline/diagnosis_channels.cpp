@@ -104,18 +104,7 @@ Signal simulated_on_measured_samples(const DiagnosisChannel& channel, const Resu
   const std::vector<double>& values = simulated->values;
   if (time.size() < 2 || channel.measured.time.front() < time.front() - 1e-9 || channel.measured.time.back() > time.back() + 1e-9)
     throw std::runtime_error("the run does not cover the measured window of " + channel.name);
-  // Linear interpolation onto the measured samples (both increasing).
-  Signal curve;
-  curve.time = channel.measured.time;
-  curve.values.resize(curve.time.size());
-  std::size_t j = 0;
-  for (std::size_t k = 0; k < curve.time.size(); ++k) {
-    const double t = curve.time[k];
-    while (j + 2 < time.size() && time[j + 1] < t) ++j;
-    const double span = time[j + 1] - time[j];
-    const double f = span > 0.0 ? std::clamp((t - time[j]) / span, 0.0, 1.0) : 0.0;
-    curve.values[k] = values[j] + f * (values[j + 1] - values[j]);
-  }
+  Signal curve = interpolated_at({time, values}, channel.measured.time);
   if (channel.cfc > 0.0) curve = cfc_filter(curve, channel.cfc);
   return curve;
 }

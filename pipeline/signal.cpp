@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -80,6 +81,33 @@ Signal shift_in_time(const Signal& signal, double offset) {
   Signal shifted = signal;
   for (double& t : shifted.time) t += offset;
   return shifted;
+}
+
+Signal interpolated_at(const Signal& signal, const std::vector<double>& times) {
+  constexpr double end_tolerance = 1e-9; // s
+  Signal sampled;
+  sampled.time = times;
+  sampled.values.reserve(times.size());
+  for (const double t : times) {
+    if (signal.time.empty() || t < signal.time.front() - end_tolerance || t > signal.time.back() + end_tolerance) {
+      sampled.values.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const auto after = std::upper_bound(signal.time.begin(), signal.time.end(), t);
+    if (after == signal.time.begin()) {
+      sampled.values.push_back(signal.values.front());
+      continue;
+    }
+    if (after == signal.time.end()) {
+      sampled.values.push_back(signal.values.back());
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(after - signal.time.begin());
+    const double t0 = signal.time[k - 1], t1 = signal.time[k];
+    const double v0 = signal.values[k - 1], v1 = signal.values[k];
+    sampled.values.push_back(v0 + (v1 - v0) * (t - t0) / (t1 - t0));
+  }
+  return sampled;
 }
 
 } // namespace cvs

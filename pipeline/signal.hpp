@@ -29,6 +29,10 @@ Signal common_base(const Signal& signal, const Signal& other, double interval = 
 // correlation module does the same before ISO/TS 18571 (10 kHz over the shared range).
 std::pair<Signal, Signal> on_common_base(const Signal& test, const Signal& cae, double interval = 1e-4);
 
+// `signal` linearly interpolated at `times` (any order); NaN at a time outside its time range
+// (beyond 1e-9 s) and everywhere for an empty signal.
+Signal interpolated_at(const Signal& signal, const std::vector<double>& times);
+
 // The same values at time + offset (s): a positive offset delays the curve.
 Signal shift_in_time(const Signal& signal, double offset);
 
