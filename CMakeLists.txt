@@ -13,6 +13,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
+# ccache, when installed, caches every compilation (a rebuild after `git pull` or a branch switch
+# recompiles only what changed); CVS_USE_CCACHE=OFF turns it off. Its sloppiness settings let it
+# cache translation units that use the precompiled headers below.
+option(CVS_USE_CCACHE "Compile through ccache when it is installed" ON)
+find_program(CCACHE_PROGRAM ccache)
+if(CVS_USE_CCACHE AND CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
+  message(STATUS "Compiling through ${CCACHE_PROGRAM}")
+endif()
+
 # ---------------------------------------------------------------------------
 # Dependencies: all from Debian packages, nothing fetched.
 # ---------------------------------------------------------------------------
@@ -105,7 +116,8 @@ add_custom_target(cvs_code_version ALL
 # (cvs_core then becomes an interface library so that its dependants still link).
 # ---------------------------------------------------------------------------
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
-file(GLOB pipeline_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pipeline/*.cpp)
+file(GLOB_RECURSE pipeline_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pipeline/*.cpp)
+list(FILTER pipeline_sources EXCLUDE REGEX "/pipeline/cli/")
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pipeline/cli/*.cpp)
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/reports/*.cpp)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
@@ -143,6 +155,26 @@ if(cli_sources)
   target_link_libraries(cvs PRIVATE cvs_reports)
 endif()
 
+# Precompiled headers: the heavy third-party headers (Eigen, nlohmann-json, GoogleTest) and the
+# standard headers most files include are parsed once per target instead of once per file.
+# CVS_PRECOMPILED_HEADERS=OFF builds without them (to check that every file includes what it uses).
+option(CVS_PRECOMPILED_HEADERS "Precompile the heavy third-party and standard headers" ON)
+set(cvs_standard_headers <algorithm> <array> <cmath> <cstddef> <filesystem> <functional> <limits> <map>
+    <memory> <optional> <stdexcept> <string> <string_view> <utility> <vector>)
+set(cvs_engine_headers <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky> ${cvs_standard_headers})
+set(cvs_pipeline_headers ${cvs_engine_headers} <nlohmann/json.hpp>)
+function(cvs_precompile target)
+  if(CVS_PRECOMPILED_HEADERS AND TARGET ${target})
+    get_target_property(target_type ${target} TYPE)
+    if(NOT target_type STREQUAL "INTERFACE_LIBRARY")
+      target_precompile_headers(${target} PRIVATE ${ARGN})
+    endif()
+  endif()
+endfunction()
+cvs_precompile(cvs_core ${cvs_engine_headers})
+cvs_precompile(cvs_pipeline ${cvs_pipeline_headers})
+cvs_precompile(cvs_reports ${cvs_pipeline_headers})
+
 # Tests: GoogleTest, run from the source root so that cases/... open by relative path.
 enable_testing()
 if(test_sources)
@@ -150,6 +182,7 @@ if(test_sources)
   add_executable(cvs_tests ${test_sources})
   target_compile_definitions(cvs_tests PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(cvs_tests PRIVATE cvs_reports GTest::gmock GTest::gtest_main)
+  cvs_precompile(cvs_tests ${cvs_pipeline_headers} <gtest/gtest.h>)
   gtest_discover_tests(cvs_tests
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
@@ -160,4 +193,5 @@ if(bench_sources)
   add_executable(cvs_bench ${bench_sources})
   target_compile_definitions(cvs_bench PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(cvs_bench PRIVATE cvs_reports benchmark::benchmark_main)
+  cvs_precompile(cvs_bench ${cvs_pipeline_headers} <benchmark/benchmark.h>)
 endif()

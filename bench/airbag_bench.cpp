@@ -2,7 +2,7 @@
 // 15 in bag, and a whole static test (1441 KINSOL equilibria of configuration 2 at 0.31 psi).
 #include "core/airbag_penetration.hpp"
 #include "core/simulate.hpp"
-#include "pipeline/case_loader.hpp"
+#include "pipeline/case/case_loader.hpp"
 
 #include <benchmark/benchmark.h>
 

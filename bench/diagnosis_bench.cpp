@@ -1,7 +1,7 @@
 // Speed of `cvs diagnose`: one case's whole diagnosis (baseline evidence, every candidate effect
 // fitted on two threads, the verdict) on committed hidden-effect data: the head/neck pendulum with
 // a hidden arm mode (11 candidates) and the torso pendulum with two hidden effects at depth 2.
-#include "pipeline/diagnose.hpp"
+#include "pipeline/diagnosis/diagnose.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,7 +1,7 @@
 // Speed of the engine on the 15-segment Part 572 dummy: one right-hand-side evaluation (forward
 // dynamics with every CVS joint torque) and a whole 0.2 s fall (cases/dummy/part572_free_fall.json).
 #include "core/simulate.hpp"
-#include "pipeline/case_loader.hpp"
+#include "pipeline/case/case_loader.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // Speed of the injury criteria (pipeline/injury_criteria.hpp) on a 0.3 s head resultant at 10 kHz:
 // the pruned exact HIC against the exhaustive O(n w) scan, HIC36 and HIC15, plus HSI and the 3 ms clips.
-#include "pipeline/injury_criteria.hpp"
+#include "pipeline/metrics/injury_criteria.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,8 +1,8 @@
 // Speed of the validation metrics on crash-test-sized channels: the ISO/TS 18571 rating of two
 // 0.3 s curves at 10 kHz (3001 samples; phase scan over ±600 shifts, DTW band of radius 301) and
 // SAE J211-1 CFC 1000 filtering of 0.3 s at 10 kHz.
-#include "pipeline/cfc_filter.hpp"
-#include "pipeline/iso18571.hpp"
+#include "pipeline/signal/cfc_filter.hpp"
+#include "pipeline/metrics/iso18571.hpp"
 
 #include <benchmark/benchmark.h>
 

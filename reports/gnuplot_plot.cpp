@@ -1,6 +1,6 @@
 #include "reports/gnuplot_plot.hpp"
 
-#include "reports/atomic_file.hpp"
+#include "pipeline/files/atomic_file.hpp"
 #include "reports/text_escape.hpp"
 
 #include <algorithm>
@@ -335,39 +335,36 @@ void render_svg(const fs::path& svg_file, const std::string& data, const std::st
   const fs::path data_file = fs::absolute(work.path() / "data.dat");
   const fs::path script_file = fs::absolute(work.path() / "plot.gp");
   const fs::path log_file = work.path() / "gnuplot.log";
-  const fs::path temporary_svg = temporary_sibling(destination);
-
   write_text(data_file, data, context);
-  std::string script = "set terminal svg enhanced standalone size 900," + std::to_string(options.height) +
-                       " font 'sans,11' background '#ffffff'\n"
-                       "set encoding utf8\n"
-                       "set datafile missing 'NaN'\n"
-                       "set output " + gnuplot_path(temporary_svg, context) + "\n";
-  script += "data = " + gnuplot_path(data_file, context) + "\n";
-  script += script_body;
-  script += "unset output\n";
-  write_text(script_file, script, context);
+  try {
+    replace_file_atomically(destination, [&](const fs::path& temporary_svg) {
+      std::string script = "set terminal svg enhanced standalone size 900," + std::to_string(options.height) +
+                           " font 'sans,11' background '#ffffff'\n"
+                           "set encoding utf8\n"
+                           "set datafile missing 'NaN'\n"
+                           "set output " + gnuplot_path(temporary_svg, context) + "\n";
+      script += "data = " + gnuplot_path(data_file, context) + "\n";
+      script += script_body;
+      script += "unset output\n";
+      write_text(script_file, script, context);
 
-  const int status = run_gnuplot(script_file, log_file, context);
-  std::error_code ec;
-  const bool exited_cleanly = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!exited_cleanly || !fs::exists(temporary_svg, ec) || fs::file_size(temporary_svg, ec) == 0) {
-    fs::remove(temporary_svg, ec);
-    work.keep();
-    std::string how;
-    if (WIFEXITED(status)) how = "exit status " + std::to_string(WEXITSTATUS(status));
-    else if (WIFSIGNALED(status)) how = "signal " + std::to_string(WTERMSIG(status));
-    else how = "wait status " + std::to_string(status);
-    if (exited_cleanly) how += " but wrote no SVG";
-    const std::string output = tail_of(log_file);
-    throw std::runtime_error("gnuplot failed (" + how + "); script " + script_file.string() +
-                             (output.empty() ? std::string() : ": " + output));
-  }
-  fs::rename(temporary_svg, destination, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary_svg, ignored);
-    throw std::runtime_error(context + ": cannot rename the SVG to " + destination.string() + ": " + ec.message());
+      const int status = run_gnuplot(script_file, log_file, context);
+      std::error_code ec;
+      const bool exited_cleanly = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      if (!exited_cleanly || !fs::exists(temporary_svg, ec) || fs::file_size(temporary_svg, ec) == 0) {
+        work.keep();
+        std::string how;
+        if (WIFEXITED(status)) how = "exit status " + std::to_string(WEXITSTATUS(status));
+        else if (WIFSIGNALED(status)) how = "signal " + std::to_string(WTERMSIG(status));
+        else how = "wait status " + std::to_string(status);
+        if (exited_cleanly) how += " but wrote no SVG";
+        const std::string output = tail_of(log_file);
+        throw std::runtime_error("gnuplot failed (" + how + "); script " + script_file.string() +
+                                 (output.empty() ? std::string() : ": " + output));
+      }
+    });
+  } catch (const fs::filesystem_error& error) {
+    throw std::runtime_error(context + ": cannot rename the SVG to " + destination.string() + ": " + error.code().message());
   }
 }
 

@@ -13,8 +13,8 @@
 // gnuplot prints it literally and escapes it for XML.
 #pragma once
 
-#include "pipeline/case_validation.hpp"
-#include "reports/history_point.hpp"
+#include "pipeline/comparison/case_validation.hpp"
+#include "pipeline/validation/history_point.hpp"
 
 #include <cstddef>
 #include <filesystem>

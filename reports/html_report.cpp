@@ -1,6 +1,6 @@
 #include "reports/html_report.hpp"
 
-#include "reports/atomic_file.hpp"
+#include "pipeline/files/atomic_file.hpp"
 #include "reports/gnuplot_plot.hpp"
 #include "reports/html_page.hpp"
 #include "reports/text_escape.hpp"

@@ -31,8 +31,8 @@
 // nothing else in report_directory is touched.
 #pragma once
 
-#include "pipeline/case_validation.hpp"
-#include "reports/history_point.hpp"
+#include "pipeline/comparison/case_validation.hpp"
+#include "pipeline/validation/history_point.hpp"
 
 #include <filesystem>
 #include <map>

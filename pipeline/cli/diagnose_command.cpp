@@ -1,7 +1,7 @@
 #include "pipeline/cli/diagnose_command.hpp"
 
-#include "pipeline/case_error.hpp"
-#include "pipeline/diagnose.hpp"
+#include "pipeline/json/case_error.hpp"
+#include "pipeline/diagnosis/diagnose.hpp"
 #include "reports/diagnosis_page.hpp"
 
 #include <cstdio>

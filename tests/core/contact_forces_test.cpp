@@ -160,8 +160,12 @@ TEST(Contact, FrictionTurnsASlidingSphereIntoARollingOneAtFiveSevenths) {
   const double transition = 2.0 * v0 / (7.0 * mu * standard_gravity);
   for (std::size_t i = 0; i < results.time.size(); ++i) {
     const double t = results.time[i];
-    if (t < 0.9 * transition) EXPECT_NEAR(vx[i], v0 - mu * standard_gravity * t, 2e-3 * v0) << t;
-    if (t > 1.2 * transition) EXPECT_NEAR(vx[i], 5.0 / 7.0 * v0, 2e-3 * v0) << t;
+    if (t < 0.9 * transition) {
+      EXPECT_NEAR(vx[i], v0 - mu * standard_gravity * t, 2e-3 * v0) << t;
+    }
+    if (t > 1.2 * transition) {
+      EXPECT_NEAR(vx[i], 5.0 / 7.0 * v0, 2e-3 * v0) << t;
+    }
   }
 }
 

@@ -39,8 +39,12 @@ TEST(JointEvents, LockedPinUnlocksWhenItsHoldingTorqueReachesTheMaximum) {
   const double unlock_time = maximum / (m * c * r);
   const auto& rate = results.find_channel("body.angular_velocity.y")->values;
   for (std::size_t i = 0; i < results.time.size(); ++i) {
-    if (results.time[i] < unlock_time - 1e-3) EXPECT_EQ(rate[i], 0.0) << "t = " << results.time[i];
-    if (results.time[i] > unlock_time + 2e-3) EXPECT_NE(rate[i], 0.0) << "t = " << results.time[i];
+    if (results.time[i] < unlock_time - 1e-3) {
+      EXPECT_EQ(rate[i], 0.0) << "t = " << results.time[i];
+    }
+    if (results.time[i] > unlock_time + 2e-3) {
+      EXPECT_NE(rate[i], 0.0) << "t = " << results.time[i];
+    }
   }
 }
 
@@ -99,8 +103,12 @@ TEST(JointEvents, StopImpulseReversesTheRateWithTheRestitutionCoefficient) {
   const double impact = stop / w0;
   const auto& rate = results.find_channel("body.angular_velocity.y")->values;
   for (std::size_t i = 0; i < results.time.size(); ++i) {
-    if (results.time[i] < impact - 1e-3) EXPECT_NEAR(rate[i], w0, 1e-9);
-    if (results.time[i] > impact + 1e-3) EXPECT_NEAR(rate[i], -e * w0, 1e-9);
+    if (results.time[i] < impact - 1e-3) {
+      EXPECT_NEAR(rate[i], w0, 1e-9);
+    }
+    if (results.time[i] > impact + 1e-3) {
+      EXPECT_NEAR(rate[i], -e * w0, 1e-9);
+    }
   }
 }
 
@@ -124,8 +132,12 @@ TEST(JointEvents, DampedPinRelocksWhenItsSpeedFallsBelowTheMinimum) {
   const auto& rate = results.find_channel("body.angular_velocity.y")->values;
   for (std::size_t k = 0; k < results.time.size(); ++k) {
     const double t = results.time[k];
-    if (t < lock_time - 1e-3) EXPECT_NEAR(rate[k], w0 * std::exp(-c * t / inertia), 1e-7) << t;
-    if (t > lock_time + 1e-3) EXPECT_EQ(rate[k], 0.0) << t;
+    if (t < lock_time - 1e-3) {
+      EXPECT_NEAR(rate[k], w0 * std::exp(-c * t / inertia), 1e-7) << t;
+    }
+    if (t > lock_time + 1e-3) {
+      EXPECT_EQ(rate[k], 0.0) << t;
+    }
   }
 }
 

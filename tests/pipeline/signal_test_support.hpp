@@ -2,7 +2,7 @@
 // copies of them, and a reproducible white Gaussian noise.
 #pragma once
 
-#include "pipeline/signal.hpp"
+#include "pipeline/signal/signal.hpp"
 
 #include <cmath>
 #include <cstddef>

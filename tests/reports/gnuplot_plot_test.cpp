@@ -1,6 +1,6 @@
 #include "reports/gnuplot_plot.hpp"
 
-#include "pipeline/curve_score.hpp"
+#include "pipeline/metrics/curve_score.hpp"
 #include "tests/reports/report_test_support.hpp"
 #include "reports/text_escape.hpp"
 

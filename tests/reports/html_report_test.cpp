@@ -1,7 +1,7 @@
 #include "reports/html_report.hpp"
 
-#include "pipeline/curve_score.hpp"
-#include "pipeline/injury_summary.hpp"
+#include "pipeline/metrics/curve_score.hpp"
+#include "pipeline/metrics/injury_summary.hpp"
 #include "tests/reports/report_test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // measurements plotted against one.
 #pragma once
 
-#include "pipeline/case_validation.hpp"
-#include "pipeline/curve_score.hpp"
+#include "pipeline/comparison/case_validation.hpp"
+#include "pipeline/metrics/curve_score.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // and the force balance at every stroke, the report's "less than 5 percent" volume fall, and the
 // loader's errors for bag input.
 #include "core/simulate.hpp"
-#include "pipeline/case_loader.hpp"
+#include "pipeline/case/case_loader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -3,9 +3,9 @@
 // committed dataset the planted effect (read here from its truth recipe, which the diagnosis never
 // opens) must rank first, its fitted parameters within 10 % of the truth, and the model with it
 // must reach the noise floor; on the noise-only control nothing may be claimed.
-#include "pipeline/correlation_history.hpp"
-#include "pipeline/diagnose.hpp"
-#include "pipeline/run_case.hpp"
+#include "pipeline/validation/correlation_history.hpp"
+#include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/run/run_case.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -3,8 +3,8 @@
 
 #include "core/results.hpp"
 #include "core/simulate.hpp"
-#include "pipeline/case_loader.hpp"
-#include "pipeline/scalar_requests.hpp"
+#include "pipeline/case/case_loader.hpp"
+#include "pipeline/case/scalar_requests.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include "core/kinematics.hpp"
 #include "core/simulate.hpp"
 #include "core/state.hpp"
-#include "pipeline/case_loader.hpp"
+#include "pipeline/case/case_loader.hpp"
 #include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>

@@ -11,7 +11,7 @@
 #include "core/effects/effect_library.hpp"
 
 #include "core/simulate.hpp"
-#include "pipeline/case_loader.hpp"
+#include "pipeline/case/case_loader.hpp"
 #include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>

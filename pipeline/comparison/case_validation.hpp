@@ -1,0 +1,86 @@
+// What `cvs validate` learns about one case: the run, and every comparison of its results with
+// measured data (curves scored by ISO/TS 18571 and the field's other metrics, scalars by their
+// relative error), plus injury criteria and the simulated curves it plots without measurements.
+// The report generator and the history read this.
+#pragma once
+
+#include "core/results.hpp"
+#include "pipeline/metrics/curve_score.hpp"
+#include "pipeline/metrics/injury_summary.hpp"
+#include "pipeline/signal/signal.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct CurveComparison {
+  std::string channel;          // simulated channel, e.g. "honeycomb.force"
+  std::string measured_source;  // file (and channel) of the measured curve
+  std::string unit;             // of both curves as compared
+  double cfc = 0.0;             // CFC class applied to both (0: none)
+  double weight = 1.0;
+  Signal simulated;             // on the common 10 kHz base, for plots
+  Signal measured;
+  // The abscissa of the plots when the case plots the curves against a channel instead of time
+  // (its "against", e.g. the penetrator's stroke); `against` empty: time. The rating and every
+  // metric are taken over time all the same.
+  std::string against;                  // simulated abscissa channel
+  std::string against_unit;             // of both abscissas
+  std::string against_source;           // where the measured abscissa comes from
+  bool measured_against_simulated = false; // the measured data have no abscissa: the simulated one stands in
+  Signal simulated_against;             // at the times of `simulated`, sample by sample, unfiltered
+  Signal measured_against;              // at the times of `measured`, sample by sample, unfiltered
+  CurveScore score;
+  std::string error;            // non-empty when the comparison could not be made
+};
+
+struct ScalarComparison {
+  std::string name;             // simulated scalar
+  std::string measured_source;  // file and scalar name
+  std::string unit;
+  double simulated = 0.0;
+  double measured = 0.0;
+  double uncertainty = 0.0;     // of the measured value, NaN if unknown
+  double relative_error = 0.0;  // (simulated - measured) / |measured|
+  std::string error;
+};
+
+// A simulated curve the case plots without measurements (its "plots", e.g. the static air-bag
+// tests' force against the penetrator's stroke, whose measured curves are lost): straight from
+// the results, unfiltered, against another channel or against time.
+struct CurvePlot {
+  std::string channel;          // simulated channel, e.g. "penetrator.force"
+  std::string unit;             // of the channel
+  std::string against;          // abscissa channel; empty: time
+  std::string against_unit;     // of the abscissa channel
+  Signal curve;                 // the channel against time
+  Signal abscissa;              // the abscissa channel at the times of `curve`; empty against time
+  std::string error;            // non-empty when the curve could not be taken, e.g. a missing channel
+};
+
+struct InjuryEvaluation {
+  std::string channel;          // resultant acceleration in g
+  InjurySummary summary;
+};
+
+struct CaseValidation {
+  std::string case_name;
+  std::filesystem::path case_file;
+  std::filesystem::path results_file;
+  std::string case_sha256;
+  std::string code_version;
+  std::vector<std::string> effects; // effects the case enables, "type@element"
+  bool succeeded = false;
+  std::string error;
+  std::vector<std::string> warnings;   // the loader's and the run's messages
+  SolverStatistics solver;
+  double wall_seconds = 0.0;
+  std::vector<CurveComparison> curves;
+  std::vector<ScalarComparison> scalars;
+  std::vector<InjuryEvaluation> injuries;
+  std::vector<CurvePlot> plots;        // in the case's order
+};
+
+} // namespace cvs

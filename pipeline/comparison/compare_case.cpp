@@ -1,0 +1,246 @@
+#include "pipeline/comparison/compare_case.hpp"
+
+#include "pipeline/signal/cfc_filter.hpp"
+#include "pipeline/measured/iso_mme.hpp"
+#include "pipeline/measured/measured_csv.hpp"
+#include "pipeline/units/measured_units.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace cvs {
+
+namespace {
+
+// Measured datasets are read once per run, whatever the number of cases using them.
+const MeasuredDataset& measured_dataset(const std::filesystem::path& path) {
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, MeasuredDataset> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto found = cache.find(path);
+  if (found != cache.end()) return found->second;
+  MeasuredDataset dataset = std::filesystem::is_directory(path) ? read_iso_mme(path) : read_measured_csv(path);
+  return cache.emplace(path, std::move(dataset)).first->second;
+}
+
+// The channel of `dataset` with this name or ISO-MME code; null when there is none.
+const MeasuredChannel* find_measured_channel(const MeasuredDataset& dataset, const std::string& name) {
+  for (const auto& channel : dataset.channels)
+    if (channel.name == name || (!channel.iso_code.empty() && channel.iso_code == name)) return &channel;
+  return nullptr;
+}
+
+const MeasuredChannel& measured_channel(const MeasuredDataset& dataset, const std::string& name, const std::filesystem::path& path) {
+  if (const MeasuredChannel* channel = find_measured_channel(dataset, name)) return *channel;
+  throw std::runtime_error(path.string() + ": no channel " + name);
+}
+
+double scalar_named(const Results& results, const std::string& name) {
+  for (const auto& scalar : results.scalars)
+    if (scalar.name == name) return scalar.value;
+  throw std::runtime_error("no scalar " + name + " in the results");
+}
+
+// SI value of one unit of `unit`; 1 when the name is unknown to the measured-data table.
+double si_per(const std::string& unit) {
+  const auto found = find_measured_unit(unit);
+  return found ? found->si_per_unit : 1.0;
+}
+
+// Whether the measured channel's recorded filter class is "CFC<cfc>".
+bool already_filtered_at(const MeasuredChannel& channel, double cfc) {
+  if (channel.filter_class.rfind("CFC", 0) != 0) return false;
+  try {
+    return std::abs(std::stod(channel.filter_class.substr(3)) - cfc) < 1e-9;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// The factor taking values in `unit` into `target`; throws when the two measure different quantities.
+double conversion_factor(const std::string& unit, const std::string& target) {
+  const auto unit_found = find_measured_unit(unit), target_found = find_measured_unit(target);
+  if (unit_found && target_found && unit_found->dimension != target_found->dimension)
+    throw std::runtime_error("units " + target + " and " + unit + " do not measure the same quantity");
+  return si_per(unit) / si_per(target);
+}
+
+// The abscissa the comparison is plotted against: the simulated channel at the simulated curve's
+// times (its time zero applied), and the measured source's channel `measured_against`, in the
+// simulated abscissa's unit, at the measured curve's times; when the source has no such channel,
+// the simulated abscissa at the measured curve's times stands in. Neither is filtered.
+void fill_abscissa(const CurveComparisonRequest& request, const Channel& simulated_abscissa,
+                   const std::vector<double>& simulated_times, const MeasuredDataset& measured_data,
+                   CurveComparison& comparison) {
+  const Signal simulated{simulated_times, simulated_abscissa.values};
+  comparison.simulated_against = interpolated_at(simulated, comparison.simulated.time);
+  const std::string measured_name = request.measured_against.empty() ? request.against : request.measured_against;
+  const MeasuredChannel* measured = find_measured_channel(measured_data, measured_name);
+  if (!measured) {
+    comparison.measured_against_simulated = true;
+    comparison.against_source = "simulated " + request.against + " (" + request.measured.string() + " has no channel " +
+                                measured_name + ")";
+    comparison.measured_against = interpolated_at(simulated, comparison.measured.time);
+    return;
+  }
+  comparison.against_source = request.measured.string() + " : " + measured_name;
+  Signal abscissa = signal_of(*measured);
+  const double factor = conversion_factor(measured->unit, simulated_abscissa.unit);
+  for (double& value : abscissa.values) value *= factor;
+  comparison.measured_against = interpolated_at(abscissa, comparison.measured.time);
+}
+
+Signal window_of(const Signal& signal, double from, double to) {
+  Signal window;
+  for (std::size_t k = 0; k < signal.time.size(); ++k)
+    if (signal.time[k] >= from - 1e-12 && (to <= from || signal.time[k] <= to + 1e-12)) {
+      window.time.push_back(signal.time[k]);
+      window.values.push_back(signal.values[k]);
+    }
+  return window;
+}
+
+CurveComparison compare_curve(const CurveComparisonRequest& request, const Results& results) {
+  CurveComparison comparison;
+  comparison.channel = request.channel;
+  comparison.measured_source = request.measured.string() + " : " + request.measured_channel;
+  comparison.cfc = request.cfc;
+  comparison.weight = request.weight;
+  comparison.against = request.against;
+  try {
+    const Channel* simulated_channel = results.find_channel(request.channel);
+    if (!simulated_channel) throw std::runtime_error("the results have no channel " + request.channel);
+    comparison.unit = simulated_channel->unit;
+    // The abscissa of the plots, when the case names one, must be simulated too.
+    const Channel* simulated_abscissa = nullptr;
+    if (!request.against.empty()) {
+      simulated_abscissa = results.find_channel(request.against);
+      if (!simulated_abscissa)
+        throw std::runtime_error("the results have no channel " + request.against + " to plot " + request.channel + " against");
+      comparison.against_unit = simulated_abscissa->unit;
+    }
+    const MeasuredDataset& measured_data = measured_dataset(request.measured);
+    const MeasuredChannel& measured = measured_channel(measured_data, request.measured_channel, request.measured);
+    const double factor = conversion_factor(measured.unit, simulated_channel->unit);
+    Signal simulated{results.time, simulated_channel->values};
+    if (!request.time_zero.empty()) {
+      const double zero = scalar_named(results, request.time_zero);
+      if (!(zero >= 0.0)) throw std::runtime_error("time zero " + request.time_zero + " did not happen in the run");
+      for (double& t : simulated.time) t -= zero;
+    }
+    Signal test = signal_of(measured);
+    for (double& value : test.values) value *= factor;
+    // Both curves on the common base, filtered there with the same class, then windowed. The
+    // base is ISO/TS 18571's 10 kHz, unless the record is longer than 20 s (a static test sampled
+    // at 10 Hz over minutes, where 10 kHz would invent samples by the million): then the measured
+    // rate, or 200,000 samples over the record if that is coarser.
+    const double duration = test.time.size() > 1 ? test.time.back() - test.time.front() : 0.0;
+    const double measured_interval = test.time.size() > 1 ? duration / static_cast<double>(test.time.size() - 1) : 0.0;
+    constexpr double iso_interval = 1e-4, longest_base = 2e5;
+    const double base_interval = duration / iso_interval > longest_base
+                                     ? std::max({iso_interval, measured_interval, duration / longest_base})
+                                     : iso_interval;
+    auto [test_base, simulated_base] = on_common_base(test, simulated, base_interval);
+    if (request.cfc > 0.0) {
+      // A measured curve the lab already filtered at this class (ISO-MME records it) is not
+      // filtered twice; the simulated one is filtered as the lab filtered the test.
+      if (!already_filtered_at(measured, request.cfc)) test_base = cfc_filter(test_base, request.cfc);
+      simulated_base = cfc_filter(simulated_base, request.cfc);
+    }
+    comparison.measured = window_of(test_base, request.from, request.to);
+    comparison.simulated = window_of(simulated_base, request.from, request.to);
+    if (simulated_abscissa) fill_abscissa(request, *simulated_abscissa, simulated.time, measured_data, comparison);
+    comparison.score = score_curves(comparison.measured, comparison.simulated, base_interval);
+  } catch (const std::exception& error) {
+    comparison.error = error.what();
+  }
+  return comparison;
+}
+
+ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Results& results) {
+  ScalarComparison comparison;
+  comparison.name = request.scalar;
+  comparison.measured_source = request.measured.string() + " : " + request.measured_scalar;
+  comparison.uncertainty = std::numeric_limits<double>::quiet_NaN();
+  try {
+    const Scalar* simulated = nullptr;
+    for (const auto& scalar : results.scalars)
+      if (scalar.name == request.scalar) simulated = &scalar;
+    if (!simulated) throw std::runtime_error("the results have no scalar " + request.scalar);
+    const std::vector<MeasuredScalar> measured = read_measured_scalars(request.measured);
+    const auto found = std::find_if(measured.begin(), measured.end(), [&](const MeasuredScalar& m) { return m.name == request.measured_scalar; });
+    if (found == measured.end()) throw std::runtime_error(request.measured.string() + ": no scalar " + request.measured_scalar);
+    // The measured value in the simulated scalar's unit.
+    const double factor = si_per(found->unit) / si_per(simulated->unit);
+    comparison.unit = simulated->unit;
+    comparison.simulated = simulated->value;
+    comparison.measured = found->value * factor;
+    comparison.uncertainty = found->uncertainty * factor;
+    comparison.relative_error = (comparison.simulated - comparison.measured) / std::abs(comparison.measured);
+  } catch (const std::exception& error) {
+    comparison.error = error.what();
+  }
+  return comparison;
+}
+
+// The simulated channel `name` over the results' time; throws naming it (and `role`) when the
+// results lack it or its samples do not match the times.
+Signal simulated_curve(const Results& results, const std::string& name, const std::string& role, std::string& unit) {
+  const Channel* channel = results.find_channel(name);
+  if (!channel) throw std::runtime_error("the results have no channel " + name + role);
+  if (channel->values.size() != results.time.size())
+    throw std::runtime_error("channel " + name + " has " + std::to_string(channel->values.size()) + " samples for " +
+                             std::to_string(results.time.size()) + " times");
+  unit = channel->unit;
+  return {results.time, channel->values};
+}
+
+CurvePlot curve_plot(const PlotRequest& request, const Results& results) {
+  CurvePlot plot;
+  plot.channel = request.channel;
+  plot.against = request.against;
+  try {
+    Signal curve = simulated_curve(results, request.channel, "", plot.unit);
+    if (!request.against.empty())
+      plot.abscissa = simulated_curve(results, request.against, " to plot " + request.channel + " against",
+                                      plot.against_unit);
+    plot.curve = std::move(curve);
+  } catch (const std::exception& error) {
+    plot.abscissa = {};
+    plot.error = error.what();
+  }
+  return plot;
+}
+
+} // namespace
+
+std::vector<CurvePlot> curve_plots(const std::vector<PlotRequest>& requests, const Results& results) {
+  std::vector<CurvePlot> plots;
+  plots.reserve(requests.size());
+  for (const auto& request : requests) plots.push_back(curve_plot(request, results));
+  return plots;
+}
+
+void compare_with_measurements(const LoadedCase& loaded, const Results& results, CaseValidation& validation) {
+  for (const auto& request : loaded.comparisons) validation.curves.push_back(compare_curve(request, results));
+  for (const auto& request : loaded.scalar_comparisons) validation.scalars.push_back(compare_scalar(request, results));
+  for (const auto& name : loaded.injury_channels) {
+    const Channel* channel = results.find_channel(name);
+    if (!channel) {
+      validation.warnings.push_back("injury criteria: the results have no channel " + name);
+      continue;
+    }
+    // To g whatever the channel's unit.
+    Signal curve{results.time, channel->values};
+    const double factor = si_per(channel->unit) / 9.80665;
+    for (double& value : curve.values) value *= factor;
+    validation.injuries.push_back({name, injury_summary(curve)});
+  }
+  validation.plots = curve_plots(loaded.plots, results);
+}
+
+} // namespace cvs

@@ -1,0 +1,539 @@
+#include "pipeline/diagnosis/diagnose.hpp"
+
+#include "core/simulate.hpp"
+#include "pipeline/diagnosis/effect_fit.hpp"
+#include "pipeline/case/effect_loader.hpp"
+#include "pipeline/version.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+namespace cvs {
+
+namespace {
+
+// A claimed effect must lower the residual this much beyond what its parameters could by
+// fitting noise: F = ((S_before - S_after) / p) / (S_after / (n_eff - p)).
+constexpr double significant_f_statistic = 25.0;
+// Fraction of the noise floor's spread (and at least this rating) counted as reaching it.
+constexpr double least_floor_tolerance = 0.02;
+// A residual within this multiple of the noise's own sum of squares is noise (the lab's offsets
+// and the estimate's scatter take some of the margin).
+constexpr double noise_objective_factor = 2.0;
+// A claimed effect removes at least this share of the residual beyond the noise's.
+constexpr double least_mended_share = 0.5;
+
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, a, b, c);
+  return text;
+}
+
+double weighted_rating(const std::vector<DiagnosisChannel>& channels, const std::vector<double>& ratings) {
+  double sum = 0.0, weights = 0.0;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    sum += channels[c].weight * ratings[c];
+    weights += channels[c].weight;
+  }
+  return weights > 0.0 ? sum / weights : 0.0;
+}
+
+std::vector<double> channel_ratings(const std::vector<DiagnosisChannel>& channels, const std::vector<Signal>& curves) {
+  std::vector<double> ratings;
+  for (std::size_t c = 0; c < channels.size(); ++c)
+    ratings.push_back(iso18571_rating(channels[c].measured.values, curves[c].values).overall);
+  return ratings;
+}
+
+Signal residual_of(const Signal& measured, const Signal& simulated) {
+  Signal residual{measured.time, measured.values};
+  for (std::size_t k = 0; k < residual.values.size(); ++k) residual.values[k] = simulated.values[k] - measured.values[k];
+  return residual;
+}
+
+double window_energy(const Signal& residual, double start, double end) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < residual.time.size(); ++k)
+    if (residual.time[k] >= start - 1e-12 && residual.time[k] <= end + 1e-12) sum += residual.values[k] * residual.values[k];
+  return sum;
+}
+
+// Spectrum amplitude of a residual nearest to a frequency (the largest within +-3 % of it).
+double amplitude_near(const Signal& residual, double frequency) {
+  const Spectrum spectrum = amplitude_spectrum(residual);
+  double amplitude = 0.0;
+  for (std::size_t k = 0; k < spectrum.frequency.size(); ++k)
+    if (std::abs(spectrum.frequency[k] - frequency) <= 0.03 * frequency) amplitude = std::max(amplitude, spectrum.amplitude[k]);
+  return amplitude;
+}
+
+struct Candidate {
+  const EffectDescriptor* descriptor = nullptr;
+  std::string on;
+};
+
+// Effects the search may add: every effect x element it attaches to, not already enabled, whose
+// accelerometer (or segment's accelerometers) is among the compared channels when it is a sensor effect.
+std::vector<Candidate> candidate_effects(const Model& model, const std::vector<DiagnosisChannel>& channels,
+                                         const std::set<std::string>& enabled) {
+  std::set<std::string> compared;
+  for (const auto& channel : channels) compared.insert(channel.name);
+  auto request_compared = [&](const OutputRequest& request) {
+    for (std::size_t k = 0; k < request.components.size(); ++k) {
+      const std::string name = request.channel_names.empty() ? request.name + "." + request.components[k] : request.channel_names[k];
+      if (compared.count(name)) return true;
+    }
+    return false;
+  };
+  std::vector<Candidate> candidates;
+  for (const EffectDescriptor& descriptor : effect_library()) {
+    const std::vector<std::string> names = element_names(model, descriptor.target);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i].empty() || enabled.count(descriptor.type + " " + names[i])) continue;
+      if (!descriptor.check(model, static_cast<int>(i)).empty()) continue;
+      if (descriptor.target == EffectTarget::accelerometer && !request_compared(model.outputs[i])) continue;
+      if (descriptor.target == EffectTarget::segment) {
+        bool seen = false;
+        for (const auto& request : model.outputs)
+          if (request.kind == OutputRequest::Kind::accelerometer && request.segment == static_cast<int>(i) && request_compared(request))
+            seen = true;
+        if (!seen) continue;
+      }
+      candidates.push_back({&descriptor, names[i]});
+    }
+  }
+  return candidates;
+}
+
+EnabledEffect default_effect(const Candidate& candidate) {
+  EnabledEffect effect{candidate.descriptor->type, candidate.on, {}};
+  for (std::size_t k = 0; k < candidate.descriptor->parameters.size(); ++k)
+    effect.parameters[k] = candidate.descriptor->parameters[k].default_value;
+  return effect;
+}
+
+// The same effect with its fitted parameters three quarters up their bounds: a probe of
+// whether it touches the compared channels at all.
+EnabledEffect probe_effect(const Candidate& candidate) {
+  EnabledEffect effect = default_effect(candidate);
+  for (std::size_t k = 0; k < candidate.descriptor->parameters.size(); ++k) {
+    const EffectParameter& parameter = candidate.descriptor->parameters[k];
+    if (!parameter.fitted) continue;
+    effect.parameters[k] = parameter.logarithmic && parameter.lower > 0.0
+                               ? parameter.lower * std::pow(parameter.upper / parameter.lower, 0.75)
+                               : parameter.lower + 0.75 * (parameter.upper - parameter.lower);
+  }
+  return effect;
+}
+
+std::vector<ParameterEstimate> estimates(const EnabledEffect& effect, const std::vector<FittedParameter>& fitted,
+                                         const UnitSystem& units) {
+  std::vector<ParameterEstimate> list;
+  const EffectDescriptor* descriptor = find_effect(effect.type);
+  for (std::size_t k = 0; k < descriptor->parameters.size(); ++k) {
+    const EffectParameter& parameter = descriptor->parameters[k];
+    const double factor = effect_parameter_factor(parameter, units);
+    ParameterEstimate estimate;
+    estimate.name = parameter.name;
+    estimate.unit = effect_parameter_unit(parameter, units);
+    estimate.value = effect.parameters[k] / factor;
+    if (k < fitted.size()) {
+      estimate.uncertainty = fitted[k].uncertainty / factor;
+      estimate.fitted = fitted[k].fitted;
+      estimate.at_bound = fitted[k].at_bound;
+    }
+    list.push_back(estimate);
+  }
+  return list;
+}
+
+struct SearchContext {
+  const Model* base = nullptr; // the case's model with the effects found so far
+  const std::vector<DiagnosisChannel>* channels = nullptr;
+  const std::vector<ChannelDiagnosis>* baseline = nullptr; // evidence of the depth-1 baseline
+  const UnitSystem* units = nullptr;
+  std::vector<Signal> base_curves;
+  std::vector<double> base_ratings;
+  double base_objective = 0.0;
+  double independent_samples = 0.0;
+  double noise_objective = 0.0; // the sum of squares the data's noise alone gives
+  int max_evaluations = 90;
+};
+
+CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candidate& candidate) {
+  CandidateDiagnosis result;
+  result.effect = candidate.descriptor->type;
+  result.on = candidate.on;
+  result.objective_before = context.base_objective;
+  result.rating_before = weighted_rating(*context.channels, context.base_ratings);
+  try {
+    // Does it touch the compared channels at all?
+    const double probed = sum_of_squares(channel_residuals(*context.channels, run_with_effects(*context.base, {probe_effect(candidate)})));
+    if (std::abs(probed - context.base_objective) <= 1e-9 * std::max(context.base_objective, 1e-30)) {
+      result.error = "does not change the compared channels";
+      result.evaluations = 1;
+      return result;
+    }
+    // Seeds from the evidence: a frequency parameter starts at each residual spectrum peak.
+    std::vector<std::vector<EnabledEffect>> seeds;
+    for (std::size_t k = 0; k < candidate.descriptor->parameters.size(); ++k) {
+      const EffectParameter& parameter = candidate.descriptor->parameters[k];
+      if (parameter.dimension != "frequency" || !parameter.fitted) continue;
+      for (const ChannelDiagnosis& channel : *context.baseline)
+        for (std::size_t p = 0; p < std::min<std::size_t>(2, channel.spectrum_peaks.size()); ++p) {
+          const double frequency = channel.spectrum_peaks[p].frequency;
+          if (frequency < parameter.lower || frequency > parameter.upper) continue;
+          EnabledEffect seed = default_effect(candidate);
+          seed.parameters[k] = frequency;
+          seeds.push_back({seed});
+        }
+    }
+    const EffectFit fit = fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds, context.max_evaluations);
+    result.evaluations = fit.evaluations + 1;
+    if (!fit.error.empty()) {
+      result.error = fit.error;
+      return result;
+    }
+    result.parameters = estimates(fit.effects.front(), fit.parameters.front(), *context.units);
+    const Results results = run_with_effects(*context.base, fit.effects);
+    result.objective_after = sum_of_squares(channel_residuals(*context.channels, results, &result.simulated));
+    const std::vector<double> ratings = channel_ratings(*context.channels, result.simulated);
+    result.rating_after = weighted_rating(*context.channels, ratings);
+    std::size_t fitted_count = 0;
+    for (const auto& parameter : result.parameters) fitted_count += parameter.fitted ? 1 : 0;
+    const double p = static_cast<double>(std::max<std::size_t>(1, fitted_count));
+    const double dof = std::max(1.0, context.independent_samples - p);
+    result.f_statistic = result.objective_after > 0.0
+                             ? ((result.objective_before - result.objective_after) / p) / (result.objective_after / dof)
+                             : std::numeric_limits<double>::infinity();
+    // Evidence: ratings, windows mended, spectrum peaks removed.
+    for (std::size_t c = 0; c < context.channels->size(); ++c) {
+      const DiagnosisChannel& channel = (*context.channels)[c];
+      result.channels.push_back({channel.name, context.base_ratings[c], ratings[c]});
+      if (std::abs(ratings[c] - context.base_ratings[c]) >= 0.01)
+        result.evidence.push_back(channel.name + ": rating " + format("%.3f -> %.3f", context.base_ratings[c], ratings[c]));
+      const Signal before = residual_of(channel.measured, context.base_curves[c]);
+      const Signal after = residual_of(channel.measured, result.simulated[c]);
+      const double total = window_energy(before, before.time.front(), before.time.back());
+      const ChannelDiagnosis& evidence = (*context.baseline)[c];
+      for (std::size_t w = 0; w < std::min<std::size_t>(3, evidence.windows.size()); ++w) {
+        const ErrorWindow& window = evidence.windows[w];
+        if (window.share_of_error < 0.05 || total <= 0.0) continue;
+        const double was = window_energy(before, window.start, window.end), now = window_energy(after, window.start, window.end);
+        if (was > 0.0 && now < 0.5 * was)
+          result.evidence.push_back(channel.name + ": window " + format("%.1f-%.1f ms", 1e3 * window.start, 1e3 * window.end) +
+                                    format(" (%.0f %% of its error) mended, residual energy -%.0f %%", 100.0 * window.share_of_error,
+                                           100.0 * (1.0 - now / was)));
+      }
+      for (std::size_t k = 0; k < std::min<std::size_t>(2, evidence.spectrum_peaks.size()); ++k) {
+        const SpectrumPeak& peak = evidence.spectrum_peaks[k];
+        const double was = amplitude_near(before, peak.frequency), now = amplitude_near(after, peak.frequency);
+        if (was > 0.0 && now < 0.5 * was)
+          result.evidence.push_back(channel.name + ": residual spectrum peak at " + format("%.0f Hz", peak.frequency) +
+                                    format(" falls from %.3g to %.3g ", was, now) + channel.unit);
+      }
+    }
+  } catch (const std::exception& error) {
+    result.error = error.what();
+  }
+  return result;
+}
+
+DiagnosisSearch search(const SearchContext& context, const Model& base_model, const std::set<std::string>& enabled,
+                       int depth, int threads, double noise_floor, double tolerance) {
+  DiagnosisSearch found;
+  found.depth = depth;
+  for (const auto& name : enabled) found.enabled_before.push_back(name);
+  found.rating_before = weighted_rating(*context.channels, context.base_ratings);
+  const std::vector<Candidate> candidates = candidate_effects(base_model, *context.channels, enabled);
+  std::vector<CandidateDiagnosis> results(candidates.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < candidates.size(); i = next++) results[i] = diagnose_candidate(context, candidates[i]);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+  for (auto& thread : pool) thread.join();
+  std::stable_sort(results.begin(), results.end(), [](const CandidateDiagnosis& a, const CandidateDiagnosis& b) {
+    if (a.error.empty() != b.error.empty()) return a.error.empty();
+    if (a.rating_after != b.rating_after) return a.rating_after > b.rating_after;
+    return a.objective_after < b.objective_after;
+  });
+  found.candidates = std::move(results);
+  const double threshold = noise_floor - tolerance;
+  found.objective_before = context.base_objective;
+  found.noise_objective = context.noise_objective;
+  const double noise_limit = noise_objective_factor * context.noise_objective;
+  if (context.base_objective <= noise_limit) {
+    found.verdict = "unexplained";
+    found.reason = format("the model already rates %.3f (noise floor %.3f) and its residual is %.2f times the noise's: "
+                          "nothing is missing that these data can show",
+                          found.rating_before, noise_floor, context.base_objective / std::max(context.noise_objective, 1e-300));
+    return found;
+  }
+  if (!found.candidates.empty() && found.candidates.front().error.empty()) {
+    CandidateDiagnosis& best = found.candidates.front();
+    const double ratio = best.objective_after / std::max(context.noise_objective, 1e-300);
+    // Significant, and mending at least half of what the residual holds beyond the noise.
+    const double excess = context.base_objective - context.noise_objective;
+    if (best.f_statistic >= significant_f_statistic &&
+        context.base_objective - best.objective_after >= least_mended_share * excess) {
+      best.claimed = true;
+      if (best.rating_after >= threshold && best.objective_after <= noise_limit) {
+        found.verdict = "explained";
+        found.reason = best.effect + " on " + best.on + format(" lifts the rating from %.3f to %.3f (noise floor %.3f)",
+                                                               best.rating_before, best.rating_after, noise_floor) +
+                       format(" and leaves %.2f times the noise's residual", ratio);
+      } else {
+        found.verdict = "partly_explained";
+        found.reason = best.effect + " on " + best.on + format(" lifts the rating from %.3f to %.3f", best.rating_before, best.rating_after) +
+                       format(" but leaves %.2f times the noise's residual (noise floor %.3f): another effect is missing", ratio, noise_floor);
+      }
+      return found;
+    }
+    found.verdict = "unexplained";
+    found.reason = "no candidate explains this: the best, " + best.effect + " on " + best.on +
+                   format(", reaches %.3f against a noise floor of %.3f", best.rating_after, noise_floor) +
+                   format(" and leaves %.2f times the noise's residual", ratio);
+    return found;
+  }
+  found.verdict = "unexplained";
+  found.reason = "no candidate effect applies to the compared channels";
+  return found;
+}
+
+SearchContext context_for(const Model& model, const std::vector<DiagnosisChannel>& channels,
+                          const std::vector<ChannelDiagnosis>& baseline, const UnitSystem& units, int max_evaluations) {
+  SearchContext context;
+  context.base = &model;
+  context.channels = &channels;
+  context.baseline = &baseline;
+  context.units = &units;
+  context.max_evaluations = max_evaluations;
+  context.base_objective = sum_of_squares(channel_residuals(channels, simulate(model), &context.base_curves));
+  context.base_ratings = channel_ratings(channels, context.base_curves);
+  context.independent_samples = effective_sample_count(channels);
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const double sigma = baseline[c].noise_floor.sigma * channels[c].weight / channels[c].scale;
+    context.noise_objective += sigma * sigma;
+  }
+  return context;
+}
+
+} // namespace
+
+Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Diagnosis diagnosis;
+  const LoadedCase loaded = load_case(case_file);
+  diagnosis.case_name = loaded.name;
+  diagnosis.case_file = case_file;
+  diagnosis.code_version = code_version();
+  diagnosis.measured_source = options.measured ? options.measured->string() : "the case's comparisons";
+  const Results baseline = simulate(loaded.model);
+  const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, options.measured);
+
+  // 1. Where it fails.
+  std::vector<double> floors, spreads;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const DiagnosisChannel& channel = channels[c];
+    ChannelDiagnosis evidence;
+    evidence.name = channel.name;
+    evidence.unit = channel.unit;
+    evidence.measured_source = channel.measured_source;
+    evidence.cfc = channel.cfc;
+    evidence.measured = channel.measured;
+    evidence.simulated = simulated_on_measured_samples(channel, baseline);
+    evidence.rating = iso18571_rating(channel.measured.values, evidence.simulated.values);
+    evidence.windows = corridor_exceedances(channel.measured, evidence.simulated);
+    evidence.events = match_events(channel.measured, evidence.simulated);
+    // From 5 Hz up (below, the residual is the curve's own shape), or from a tenth of Nyquist for
+    // slowly sampled records (a static test at 10 Hz).
+    const Signal residual = residual_of(channel.measured, evidence.simulated);
+    const double interval = residual.time.size() > 1 ? (residual.time.back() - residual.time.front()) / (residual.time.size() - 1) : 0.0;
+    const double nyquist = interval > 0.0 ? 0.5 / interval : 0.0;
+    evidence.spectrum_peaks = residual_spectrum_peaks(residual, std::min(5.0, 0.1 * nyquist));
+    // Unfiltered data count as filtered at the highest class their sampling carries (CFC 1000 at
+    // 10 kHz; CFC 2 for a static test sampled at 10 Hz: cfc_filter needs CFC T < 0.24).
+    const double unfiltered_class = interval > 0.0 ? std::min(1000.0, 0.2 / interval) : 1000.0;
+    evidence.noise_floor = noise_floor_rating(channel.measured, channel.cfc > 0.0 ? channel.cfc : unfiltered_class, 1u + static_cast<unsigned>(c));
+    floors.push_back(evidence.noise_floor.rating);
+    spreads.push_back(evidence.noise_floor.spread);
+    diagnosis.channels.push_back(std::move(evidence));
+  }
+  std::vector<double> ratings;
+  for (const auto& channel : diagnosis.channels) ratings.push_back(channel.rating.overall);
+  diagnosis.rating_before = weighted_rating(channels, ratings);
+  diagnosis.noise_floor = weighted_rating(channels, floors);
+  diagnosis.noise_floor_spread = weighted_rating(channels, spreads);
+  diagnosis.noise_floor_tolerance = std::max(least_floor_tolerance, 3.0 * diagnosis.noise_floor_spread);
+  // The impact energy where a contact's force and deflection are both measured.
+  for (const auto& force : diagnosis.channels) {
+    const std::string suffix = ".force";
+    if (force.name.size() <= suffix.size() || force.name.compare(force.name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string contact = force.name.substr(0, force.name.size() - suffix.size());
+    for (const auto& deflection : diagnosis.channels)
+      if (deflection.name == contact + "_crush.deflection" && deflection.measured.time.size() == force.measured.time.size()) {
+        diagnosis.measured_energy = impact_energy(force.measured, deflection.measured);
+        diagnosis.simulated_energy = impact_energy(force.simulated, deflection.simulated);
+        diagnosis.energy_channels = force.name + " / " + deflection.name;
+      }
+  }
+
+  // 2. and 3. Which effect, at each depth.
+  Model model = loaded.model;
+  std::set<std::string> enabled;
+  for (const auto& effect : loaded.effects) enabled.insert(effect.type + " " + effect.on);
+  for (int depth = 1; depth <= std::max(1, options.depth); ++depth) {
+    const SearchContext context = context_for(model, channels, diagnosis.channels, loaded.units, options.max_evaluations);
+    DiagnosisSearch found = search(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
+                                   diagnosis.noise_floor_tolerance);
+    const bool claimed = found.verdict != "unexplained";
+    const bool complete = found.verdict == "explained";
+    if (claimed) {
+      const CandidateDiagnosis& best = found.candidates.front();
+      EnabledEffect effect{best.effect, best.on, {}};
+      const EffectDescriptor* descriptor = find_effect(best.effect);
+      for (std::size_t k = 0; k < best.parameters.size(); ++k)
+        effect.parameters[k] = best.parameters[k].value * effect_parameter_factor(descriptor->parameters[k], loaded.units);
+      diagnosis.found.push_back(effect);
+      enable_effect(model, effect);
+      enabled.insert(effect.type + " " + effect.on);
+    }
+    diagnosis.searches.push_back(std::move(found));
+    if (!claimed || complete) break;
+  }
+  // Refit the finds together when there are several.
+  if (diagnosis.found.size() > 1) {
+    const EffectFit joint = fit_effects(loaded.model, channels, diagnosis.found, {}, 2 * options.max_evaluations);
+    if (joint.error.empty()) diagnosis.found = joint.effects;
+  }
+  nlohmann::json fragments = nlohmann::json::array();
+  for (const auto& effect : diagnosis.found) fragments.push_back(effect_to_json(effect, loaded.units));
+  diagnosis.fix = {{"effects", fragments}};
+  // The verdict: do the finds, together, bring the model to the noise floor?
+  const DiagnosisSearch& last = diagnosis.searches.back();
+  diagnosis.noise_objective = last.noise_objective;
+  diagnosis.objective_before = diagnosis.searches.front().objective_before;
+  if (!diagnosis.found.empty()) {
+    std::vector<Signal> curves;
+    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, run_with_effects(loaded.model, diagnosis.found), &curves));
+    diagnosis.rating_after = weighted_rating(channels, channel_ratings(channels, curves));
+    const bool at_floor = diagnosis.rating_after >= diagnosis.noise_floor - diagnosis.noise_floor_tolerance &&
+                          diagnosis.objective_after <= noise_objective_factor * diagnosis.noise_objective;
+    std::string names;
+    for (const auto& effect : diagnosis.found) names += (names.empty() ? "" : " and ") + effect.type + " on " + effect.on;
+    diagnosis.verdict = at_floor ? "explained" : "unexplained";
+    diagnosis.reason = names + format(" lift the rating from %.3f to %.3f", diagnosis.rating_before, diagnosis.rating_after) +
+                       format(at_floor ? ", at the noise floor (%.3f)" : ", short of the noise floor (%.3f)", diagnosis.noise_floor) +
+                       (at_floor ? "" : last.verdict == "partly_explained" ? ": search deeper (--depth)" : ": the rest is not in the library");
+  } else {
+    diagnosis.objective_after = diagnosis.objective_before;
+    diagnosis.rating_after = diagnosis.rating_before;
+    diagnosis.verdict = "unexplained";
+    diagnosis.reason = last.reason;
+  }
+  diagnosis.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return diagnosis;
+}
+
+namespace {
+
+nlohmann::json candidate_json(const CandidateDiagnosis& candidate) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& parameter : candidate.parameters) {
+    nlohmann::json entry{{"value", parameter.value}, {"unit", parameter.unit}, {"fitted", parameter.fitted}};
+    if (parameter.fitted) entry["uncertainty"] = parameter.uncertainty;
+    if (parameter.at_bound) entry["at_bound"] = true;
+    parameters[parameter.name] = entry;
+  }
+  nlohmann::json channels = nlohmann::json::array();
+  for (const auto& change : candidate.channels)
+    channels.push_back({{"channel", change.channel}, {"rating_before", change.rating_before}, {"rating_after", change.rating_after}});
+  nlohmann::json entry{{"effect", candidate.effect},
+                       {"on", candidate.on},
+                       {"parameters", parameters},
+                       {"rating_before", candidate.rating_before},
+                       {"rating_after", candidate.rating_after},
+                       {"objective_before", candidate.objective_before},
+                       {"objective_after", candidate.objective_after},
+                       {"f_statistic", std::isfinite(candidate.f_statistic) ? candidate.f_statistic : 1e300},
+                       {"claimed", candidate.claimed},
+                       {"channels", channels},
+                       {"evidence", candidate.evidence},
+                       {"evaluations", candidate.evaluations}};
+  if (!candidate.error.empty()) entry["error"] = candidate.error;
+  return entry;
+}
+
+
+} // namespace
+
+nlohmann::json to_json(const Diagnosis& diagnosis) {
+  nlohmann::json channels = nlohmann::json::array();
+  for (const auto& channel : diagnosis.channels) {
+    nlohmann::json windows = nlohmann::json::array(), events = nlohmann::json::array(), peaks = nlohmann::json::array();
+    for (const auto& window : channel.windows)
+      windows.push_back({{"start", window.start}, {"end", window.end}, {"share_of_error", window.share_of_error},
+                         {"peak_residual", window.peak_residual}, {"mean_residual", window.mean_residual}});
+    for (const auto& event : channel.events)
+      events.push_back({{"kind", event.kind}, {"measured_time", event.measured_time}, {"simulated_time", event.simulated_time},
+                        {"measured_value", event.measured_value}, {"simulated_value", event.simulated_value},
+                        {"time_error", event.time_error}});
+    for (const auto& peak : channel.spectrum_peaks)
+      peaks.push_back({{"frequency", peak.frequency}, {"amplitude", peak.amplitude}, {"share", peak.share}});
+    channels.push_back({{"channel", channel.name},
+                        {"unit", channel.unit},
+                        {"measured", channel.measured_source},
+                        {"cfc", channel.cfc},
+                        {"rating", {{"overall", channel.rating.overall}, {"corridor", channel.rating.corridor},
+                                    {"phase", channel.rating.phase}, {"magnitude", channel.rating.magnitude},
+                                    {"slope", channel.rating.slope}, {"grade", channel.rating.grade}}},
+                        {"noise_floor", {{"rating", channel.noise_floor.rating}, {"spread", channel.noise_floor.spread},
+                                         {"sigma", channel.noise_floor.sigma}}},
+                        {"windows", windows},
+                        {"events", events},
+                        {"residual_spectrum_peaks", peaks}});
+  }
+  nlohmann::json searches = nlohmann::json::array();
+  for (const auto& found : diagnosis.searches) {
+    nlohmann::json candidates = nlohmann::json::array();
+    for (const auto& candidate : found.candidates) candidates.push_back(candidate_json(candidate));
+    searches.push_back({{"depth", found.depth}, {"enabled_before", found.enabled_before}, {"rating_before", found.rating_before},
+                        {"objective_before", found.objective_before}, {"noise_objective", found.noise_objective},
+                        {"verdict", found.verdict}, {"reason", found.reason}, {"candidates", candidates}});
+  }
+  nlohmann::json document{{"case", diagnosis.case_name},
+                          {"case_file", diagnosis.case_file.string()},
+                          {"measured", diagnosis.measured_source},
+                          {"code_version", diagnosis.code_version},
+                          {"verdict", diagnosis.verdict},
+                          {"reason", diagnosis.reason},
+                          {"rating_before", diagnosis.rating_before},
+                          {"rating_after", diagnosis.rating_after},
+                          {"noise_floor", diagnosis.noise_floor},
+                          {"noise_floor_spread", diagnosis.noise_floor_spread},
+                          {"noise_floor_tolerance", diagnosis.noise_floor_tolerance},
+                          {"objective_before", diagnosis.objective_before},
+                          {"objective_after", diagnosis.objective_after},
+                          {"noise_objective", diagnosis.noise_objective},
+                          {"channels", channels},
+                          {"candidates", searches.empty() ? nlohmann::json::array() : searches.front()["candidates"]},
+                          {"searches", searches},
+                          {"fix", diagnosis.fix},
+                          {"wall_seconds", diagnosis.wall_seconds}};
+  if (diagnosis.measured_energy && diagnosis.simulated_energy)
+    document["energy_balance"] = {{"channels", diagnosis.energy_channels},
+                                  {"measured", {{"absorbed", diagnosis.measured_energy->absorbed}, {"returned", diagnosis.measured_energy->returned}}},
+                                  {"simulated", {{"absorbed", diagnosis.simulated_energy->absorbed}, {"returned", diagnosis.simulated_energy->returned}}}};
+  return document;
+}
+
+} // namespace cvs
