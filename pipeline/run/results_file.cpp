@@ -408,6 +408,16 @@ void write_layout(const Results& results, const ResultsMetadata& metadata, const
   root.close("closing the file");
 }
 
+// Calls visit(name, dataset) for every dataset of the group `group_name` of `parent`, in member order.
+template <class Visit>
+void for_each_dataset(hid_t parent, const std::string& group_name, Visit visit) {
+  const Handle group = open_group(parent, group_name);
+  for (const std::string& name : member_names(group.get(), "/" + group_name)) {
+    const Handle dataset = open_dataset(group.get(), name);
+    visit(name, dataset.get());
+  }
+}
+
 Results read_layout(const std::filesystem::path& file, ResultsMetadata* metadata) {
   const Handle root(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening the file");
   Results results;
@@ -425,35 +435,26 @@ Results read_layout(const std::filesystem::path& file, ResultsMetadata* metadata
     results.time = read_vector_dataset(time.get(), "time");
   }
 
-  {
-    const Handle channels = open_group(root.get(), "channels");
-    for (const std::string& name : member_names(channels.get(), "/channels")) {
-      const Handle dataset = open_dataset(channels.get(), name);
-      Channel channel;
-      channel.name = name;
-      channel.values = read_vector_dataset(dataset.get(), name);
-      if (channel.values.size() != results.time.size())
-        throw std::runtime_error("channel " + name + " has " + std::to_string(channel.values.size()) +
-                                 " values for " + std::to_string(results.time.size()) + " time samples");
-      channel.unit = read_string_attribute(dataset.get(), "unit");
-      channel.description = read_string_attribute(dataset.get(), "description");
-      channel.source = read_string_attribute(dataset.get(), "source");
-      results.channels.push_back(std::move(channel));
-    }
-  }
-
-  {
-    const Handle scalars = open_group(root.get(), "scalars");
-    for (const std::string& name : member_names(scalars.get(), "/scalars")) {
-      const Handle dataset = open_dataset(scalars.get(), name);
-      Scalar scalar;
-      scalar.name = name;
-      scalar.value = read_scalar_dataset(dataset.get(), name);
-      scalar.unit = read_string_attribute(dataset.get(), "unit");
-      scalar.description = read_string_attribute(dataset.get(), "description");
-      results.scalars.push_back(std::move(scalar));
-    }
-  }
+  for_each_dataset(root.get(), "channels", [&](const std::string& name, hid_t dataset) {
+    Channel channel;
+    channel.name = name;
+    channel.values = read_vector_dataset(dataset, name);
+    if (channel.values.size() != results.time.size())
+      throw std::runtime_error("channel " + name + " has " + std::to_string(channel.values.size()) + " values for " +
+                               std::to_string(results.time.size()) + " time samples");
+    channel.unit = read_string_attribute(dataset, "unit");
+    channel.description = read_string_attribute(dataset, "description");
+    channel.source = read_string_attribute(dataset, "source");
+    results.channels.push_back(std::move(channel));
+  });
+  for_each_dataset(root.get(), "scalars", [&](const std::string& name, hid_t dataset) {
+    Scalar scalar;
+    scalar.name = name;
+    scalar.value = read_scalar_dataset(dataset, name);
+    scalar.unit = read_string_attribute(dataset, "unit");
+    scalar.description = read_string_attribute(dataset, "description");
+    results.scalars.push_back(std::move(scalar));
+  });
 
   {
     const Handle solver = open_group(root.get(), "solver");
