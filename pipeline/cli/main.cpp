@@ -10,6 +10,8 @@
 #include "pipeline/measured/reference_data.hpp"
 #include "pipeline/run/results_file.hpp"
 #include "pipeline/run/run_case.hpp"
+#include "pipeline/validation/case_files.hpp"
+#include "pipeline/validation/validate_case.hpp"
 #include "pipeline/diagnosis/synthesize.hpp"
 #include "pipeline/cli/diagnose_command.hpp"
 #include "pipeline/version.hpp"

@@ -1,9 +1,13 @@
-// Running cases end to end: load the JSON, simulate, write the HDF5 results file.
+// Running a case end to end: load the JSON, simulate, compute the case scalars, write the HDF5
+// results file. Nothing here compares with measured data (pipeline/validation/validate_case does,
+// over the run kept in CaseRun).
 #pragma once
 
-#include "pipeline/comparison/case_validation.hpp"
+#include "core/results.hpp"
+#include "pipeline/case/case_loader.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,25 +16,22 @@ namespace cvs {
 struct CaseRun {
   std::filesystem::path case_file;
   std::filesystem::path results_file;
+  std::string case_name;        // the case's name, or the file's stem when it did not load
+  std::string case_sha256;      // of every file the case read, once loaded
+  std::string code_version;
   bool succeeded = false;
   std::string error;            // what went wrong, naming the file (and JSON pointer) where it can
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings; // the loader's, then (after the run) the run's messages
   double wall_seconds = 0.0;
+  std::optional<LoadedCase> loaded; // once the case loaded
+  std::optional<Results> results;   // once the run finished (succeeded: and its file is written)
 };
 
 // Runs one case and writes its results atomically; never throws for a bad case or a failed run.
 CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file);
 
-// The same, then every comparison the case asks for (curves, scalars, injury criteria); a
-// comparison that cannot be made records its error and the others go on.
-CaseValidation validate_case(const std::filesystem::path& case_file, const std::filesystem::path& results_file);
-
-// Every case file under `cases_directory` (recursively, *.json), leaving out shared models
-// (any folder named "models"), in a stable order.
-std::vector<std::filesystem::path> find_case_files(const std::filesystem::path& cases_directory);
-
-// Where a case's results go: <out>/results/<path of the case under the cases folder>.h5.
-std::filesystem::path results_path_for(const std::filesystem::path& case_file, const std::filesystem::path& cases_directory,
-                                       const std::filesystem::path& out_directory);
+// The message of the exception being handled (call inside a catch block): a CaseError's own text
+// (it names the file and JSON pointer), anything else prefixed with the case file.
+std::string case_error_message(const std::filesystem::path& case_file);
 
 } // namespace cvs

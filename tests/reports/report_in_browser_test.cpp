@@ -2,7 +2,7 @@
 // opens every page of a real report and checks, with the browser's own URL resolution and image
 // decoding, that every link resolves to a file and every plot loads as an image; no page may
 // reference the network.
-#include "pipeline/run/run_case.hpp"
+#include "pipeline/validation/validate_case.hpp"
 #include "reports/html_report.hpp"
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // must reach the noise floor; on the noise-only control nothing may be claimed.
 #include "pipeline/validation/correlation_history.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
-#include "pipeline/run/run_case.hpp"
+#include "pipeline/validation/validate_case.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // from the results as they are, with their abscissa at the same times, and a missing channel or
 // abscissa gives that plot an error naming it while the case and the other plots go on.
 #include "pipeline/comparison/compare_case.hpp"
-#include "pipeline/run/run_case.hpp"
+#include "pipeline/validation/validate_case.hpp"
 
 #include "tests/reports/report_test_support.hpp"
 

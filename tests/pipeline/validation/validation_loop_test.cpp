@@ -1,7 +1,7 @@
 // The loop a user runs: validate, change the model, validate again, and see the rating move in
 // the history and in the report's trend plot.
 #include "pipeline/validation/correlation_history.hpp"
-#include "pipeline/run/run_case.hpp"
+#include "pipeline/validation/validate_case.hpp"
 #include "reports/html_report.hpp"
 
 #include <gtest/gtest.h>
