@@ -1,14 +1,15 @@
 // The loop a user runs: validate, change the model, validate again, and see the rating move in
 // the history and in the report's trend plot.
 #include "pipeline/validation/correlation_history.hpp"
+#include "pipeline/validation/rating_trends.hpp"
 #include "pipeline/validation/validate_case.hpp"
 #include "reports/html_report.hpp"
+#include "tests/pipeline/validation/neck_case_fixture.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <unistd.h>
 
 namespace cvs {
@@ -20,16 +21,11 @@ TEST(ValidationLoop, AModelChangeShowsInTheHistoryAndTheTrendPlot) {
   const fs::path directory = fs::temp_directory_path() / ("cvs_validation_loop_" + std::to_string(::getpid()));
   fs::remove_all(directory);
   fs::create_directories(directory);
-  // The two-joint neck against its exact reference, the reference found by an absolute path.
-  std::ifstream source(fs::path(CVS_SOURCE_DIR) / "cases/verification/neck_two_joint_oscillation.json");
-  nlohmann::json text = nlohmann::json::parse(source);
-  text["comparisons"][0]["measured"] = (fs::path(CVS_SOURCE_DIR) / "measured/verification/neck_two_joint_oscillation/exact.csv").string();
-  text.erase("scalar_comparisons");
-  text["solver"]["end_time"] = 0.5;
+  nlohmann::json text = short_neck_case();
   const fs::path case_file = directory / "neck.json";
   const fs::path history_file = directory / "history.tsv";
   auto validate = [&](const std::string& created) {
-    std::ofstream(case_file) << text.dump(2);
+    write_case(text, case_file);
     const CaseValidation validation = validate_case(case_file, directory / "neck.h5");
     EXPECT_TRUE(validation.succeeded) << validation.error;
     append_history(history_file, history_rows(validation, created));
@@ -37,7 +33,7 @@ TEST(ValidationLoop, AModelChangeShowsInTheHistoryAndTheTrendPlot) {
   };
   const CaseValidation before = validate("2026-01-01T00:00:00Z");
   // A model change: the neck's joints 20 % stiffer.
-  for (auto& joint : text["joints"]) joint["flexure"]["linear"] = 29.95 * 1.2;
+  stiffen_neck(text, 1.2);
   const CaseValidation after = validate("2026-01-02T00:00:00Z");
   ASSERT_EQ(before.curves.size(), 1u);
   ASSERT_EQ(after.curves.size(), 1u);
@@ -51,9 +47,7 @@ TEST(ValidationLoop, AModelChangeShowsInTheHistoryAndTheTrendPlot) {
   ASSERT_EQ(drops.size(), 1u);
   EXPECT_EQ(drops[0].comparison, "head.pitch");
   // The report draws the trend.
-  std::map<std::string, std::vector<HistoryPoint>> trends;
-  for (const auto& row : history) trends[history_key(row.case_name, row.comparison)].push_back({row.code_version, row.created_utc, row.overall});
-  write_html_report({after}, directory / "report", trends);
+  write_html_report({after}, directory / "report", rating_trends(history));
   bool trend_plot = false;
   for (const auto& entry : fs::recursive_directory_iterator(directory / "report"))
     trend_plot = trend_plot || entry.path().filename().string().rfind("trend-", 0) == 0;
