@@ -181,6 +181,8 @@ if(test_sources)
   include(GoogleTest)
   add_executable(cvs_tests ${test_sources})
   target_compile_definitions(cvs_tests PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(cvs_tests PRIVATE CVS_BINARY="$<TARGET_FILE:cvs>")
+  add_dependencies(cvs_tests cvs)
   target_link_libraries(cvs_tests PRIVATE cvs_reports GTest::gmock GTest::gtest_main)
   cvs_precompile(cvs_tests ${cvs_pipeline_headers} <gtest/gtest.h>)
   gtest_discover_tests(cvs_tests

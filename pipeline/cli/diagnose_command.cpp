@@ -1,6 +1,6 @@
-#include "pipeline/cli/diagnose_command.hpp"
-
-#include "pipeline/json/case_error.hpp"
+// `cvs diagnose`: where a case fails against its measured curves and which effect is missing;
+// writes <out>/diagnosis.json and <out>/index.html (default out/diagnosis/<case name>).
+#include "pipeline/cli/subcommand.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
 #include "reports/diagnosis_page.hpp"
 
@@ -11,6 +11,9 @@
 
 namespace cvs {
 
+namespace {
+
+// Exit code: 0 done, 2 bad input or a failure.
 int diagnose_command(const std::vector<std::string>& arguments) {
   std::string case_file, out;
   DiagnosisOptions options;
@@ -63,5 +66,17 @@ int diagnose_command(const std::vector<std::string>& arguments) {
     return 2;
   }
 }
+
+} // namespace
+
+const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N]
+                                        where the case fails against its measured curves (the
+                                        case's comparisons, or every channel of the ISO-MME folder
+                                        DIR), which effect of the library is missing (each fitted,
+                                        ranked by the rating it reaches, claimed only at the noise
+                                        floor), the fix; writes DIR (default out/diagnosis/<case>)
+                                        /diagnosis.json and index.html, linked from the report of
+                                        a later cvs validate --out out
+)", diagnose_command};
 
 } // namespace cvs
