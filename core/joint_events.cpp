@@ -98,8 +98,7 @@ std::vector<JointEvent> possible_joint_events(const Model& model, const State& s
         events.push_back({JointEvent::Kind::lock_by_speed, j, d, -1});
     }
     // Stops with a restitution impulse, on unlocked spring axes.
-    const int spring_axes = joint.type == JointType::ball ? 2 : (joint.type == JointType::pin ? 1 : 3);
-    for (int a = 0; a < spring_axes; ++a) {
+    for (int a = 0; a < spring_axis_count(joint.type); ++a) {
       const int lock_unit = whole_joint(joint) ? 0 : a;
       if (state.locked[j][lock_unit] || (!whole_joint(joint) && joint.permanently_locked[a])) continue;
       if (damping_of(joint, a).restitution > 0.0 && joint.axes[a].spring.stop > 0.0)

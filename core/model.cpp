@@ -4,6 +4,16 @@
 
 namespace cvs {
 
+int spring_axis_count(JointType type) {
+  switch (type) {
+    case JointType::free: return 0;
+    case JointType::ball: return 2;
+    case JointType::pin: return 1;
+    case JointType::euler: return 3;
+  }
+  return 0;
+}
+
 void finalize_model(Model& model) {
   const int segment_count = static_cast<int>(model.segments.size());
   for (auto& segment : model.segments) {

@@ -120,6 +120,10 @@ struct JointAxis {
 // `free` is the six-dof joint of a segment with no joint to the reference.
 enum class JointType { free, ball, pin, euler };
 
+// How many axes of a joint type carry a spring (Joint::axes, JointTorqueTerm::axis): pin 1
+// (flexure), ball 2 (flexure, torsion), Euler 3 (precession, nutation, spin); a free joint none.
+int spring_axis_count(JointType type);
+
 // Reference segment index: a joint whose parent is this connects to the reference frame
 // (the inertial frame, or the vehicle when the case prescribes vehicle motion).
 inline constexpr int reference_frame = -1;

@@ -4,6 +4,7 @@
 // were measured on unloading after the maximum load had been held several minutes, with no leak
 // and the initial pressure back at the end, "slight additional stretching of the fabric" during
 // the hold. Between equilibria the state follows the exact solution at the previous pressure.
+#include "core/effects/bag_effect_support.hpp"
 #include "core/effects/effect_library.hpp"
 
 #include <cmath>
@@ -19,8 +20,6 @@ double advance_creep(const EffectParameters& parameters, double pressure_rise, d
   return target + (state - target) * std::exp(-interval / parameters[1]);
 }
 
-std::string always(const Model&, int) { return ""; }
-
 void enable(Model& model, int airbag, const EffectParameters& parameters) {
   model.airbags[airbag].volume_terms.push_back({creep_volume, advance_creep, parameters});
 }
@@ -33,10 +32,9 @@ EffectDescriptor bag_fabric_creep_effect() {
           "and shrinks back as slowly when unloaded; after a hold at maximum load the unloading force is lower.",
           "Report Section 4.3 (lower forces and pressures on unloading after a hold of several minutes, no leak).",
           EffectTarget::airbag,
-          {{"compliance", "volume_compliance", "long-term free volume gained per unit gauge pressure",
-            100.0 * cubic_inch_per_psi, 1.0 * cubic_inch_per_psi, 5000.0 * cubic_inch_per_psi, true, true},
+          {fabric_compliance_parameter("long-term free volume gained per unit gauge pressure"),
            {"time_constant", "time", "creep time constant", 60.0, 5.0, 3600.0, true, true}},
-          always,
+          attaches_to_any,
           enable};
 }
 

@@ -5,6 +5,7 @@
 // which the report attributes to this stretch (the weave's distortion near the penetrator).
 // The isothermal gas alone gives dV/dp = -V/p_abs (about 420 in^3/psi for the 6283 in^3 bag at
 // 15 psi); a fabric compliance C takes C/(C + V/p_abs) of the pressure rise away.
+#include "core/effects/bag_effect_support.hpp"
 #include "core/effects/effect_library.hpp"
 
 namespace cvs {
@@ -14,8 +15,6 @@ namespace {
 double stretch_volume(const EffectParameters& parameters, double pressure_rise, double) {
   return parameters[0] * pressure_rise;
 }
-
-std::string always(const Model&, int) { return ""; }
 
 void enable(Model& model, int airbag, const EffectParameters& parameters) {
   // The stretch counts from the initial inflation, where the bag has its nominal axes.
@@ -30,9 +29,8 @@ EffectDescriptor bag_fabric_stretch_effect() {
           "(V = V_nominal + C (p - p_initial)); the pressure and the force rise less under a penetrator.",
           "Report Section 4.3 (force over-predicted, bag volume change too large, fabric stretching on the bias).",
           EffectTarget::airbag,
-          {{"compliance", "volume_compliance", "free volume gained per unit gauge pressure", 100.0 * cubic_inch_per_psi,
-            1.0 * cubic_inch_per_psi, 5000.0 * cubic_inch_per_psi, true, true}},
-          always,
+          {fabric_compliance_parameter("free volume gained per unit gauge pressure")},
+          attaches_to_any,
           enable};
 }
 

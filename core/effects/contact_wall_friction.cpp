@@ -14,8 +14,6 @@ double wall_friction_force(const EffectParameters& parameters, const ContactMoti
   return parameters[0] * parabolic_ramp(motion.deflection_rate, parameters[1]);
 }
 
-std::string always(const Model&, int) { return ""; }
-
 void enable(Model& model, int contact, const EffectParameters& parameters) {
   model.contacts[contact].force_terms.push_back({wall_friction_force, parameters});
 }
@@ -32,7 +30,7 @@ EffectDescriptor contact_wall_friction_effect() {
           {{"force", "force", "wall friction force", 100.0 * pound_in_newtons, 0.0, 2000.0 * pound_in_newtons, true, false},
            {"full_speed", "linear_speed", "deflection rate at which it reaches its full value", 2.0 * inch_in_meters,
             0.01 * inch_in_meters, 100.0 * inch_in_meters, false, false}},
-          always,
+          attaches_to_any,
           enable};
 }
 

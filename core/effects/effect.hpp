@@ -1,6 +1,7 @@
 // The effect library: optional physical mechanisms a case may enable ("effects" in its JSON) and
 // `cvs diagnose` fits when the baseline model misses the measurements. Each effect is one file
-// in this folder that returns its descriptor; effect_library.cpp registers them.
+// in this folder that returns its descriptor; effect_library.cpp registers them, and
+// joint_effect_support and bag_effect_support hold what the joint and the bag effects share.
 //
 // An effect attaches to one model element (a contact, a joint, a segment, an accelerometer, an
 // air bag) and works through the Model's hooks (core/model.hpp: joint torque terms, contact force
@@ -63,6 +64,8 @@ std::string target_name(EffectTarget target);
 std::vector<std::string> element_names(const Model& model, EffectTarget target);
 // Index of the element named `on`, or -1.
 int find_element(const Model& model, EffectTarget target, const std::string& on);
+// The check of an effect that attaches to every element of its kind (always "").
+std::string attaches_to_any(const Model& model, int element);
 // Enables `effect` in `model`; throws std::invalid_argument naming the problem (unknown type or
 // element, an element it cannot attach to, a parameter outside its bounds).
 void enable_effect(Model& model, const EnabledEffect& effect);

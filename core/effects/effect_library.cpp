@@ -61,6 +61,8 @@ int find_element(const Model& model, EffectTarget target, const std::string& on)
   return found == names.end() || on.empty() ? -1 : static_cast<int>(found - names.begin());
 }
 
+std::string attaches_to_any(const Model&, int) { return ""; }
+
 void enable_effect(Model& model, const EnabledEffect& effect) {
   const EffectDescriptor* descriptor = find_effect(effect.type);
   if (!descriptor) throw std::invalid_argument("no effect \"" + effect.type + "\" in the library");

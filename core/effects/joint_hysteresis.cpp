@@ -4,6 +4,7 @@
 // 1 - h * x (2 - x), x = min(1, |rate| / full_rate): the loop's area is the fraction h of the
 // loading energy, and the parabolic ramp keeps the torque continuous at the turning points.
 #include "core/effects/effect_library.hpp"
+#include "core/effects/joint_effect_support.hpp"
 
 #include <cmath>
 
@@ -16,14 +17,8 @@ double unloading_loss_torque(const EffectParameters& parameters, const JointAxis
   return -parameters[0] * std::abs(parabolic_ramp(motion.rate, parameters[1])) * motion.spring_torque;
 }
 
-std::string has_spring(const Model& model, int joint) {
-  return model.joints[joint].type == JointType::free ? "a free joint has no spring" : "";
-}
-
 void enable(Model& model, int joint, const EffectParameters& parameters) {
-  Joint& target = model.joints[joint];
-  const int axes = target.type == JointType::pin ? 1 : target.type == JointType::ball ? 2 : 3;
-  for (int axis = 0; axis < axes; ++axis) target.torque_terms.push_back({axis, unloading_loss_torque, parameters});
+  add_torque_on_spring_axes(model.joints[joint], unloading_loss_torque, parameters);
 }
 
 } // namespace
@@ -38,7 +33,7 @@ EffectDescriptor joint_hysteresis_effect() {
           {{"loss", "dimensionless", "fraction of the spring torque lost while unloading", 0.3, 0.0, 0.9, true, false},
            {"full_rate", "angular_speed", "unloading rate at which the loss is complete", 5.0 * degree,
             0.1 * degree, 100.0 * degree, false, false}},
-          has_spring,
+          joint_has_spring,
           enable};
 }
 

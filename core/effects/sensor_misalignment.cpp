@@ -8,8 +8,6 @@ namespace cvs {
 
 namespace {
 
-std::string always(const Model&, int) { return ""; }
-
 void enable(Model& model, int output, const EffectParameters& parameters) {
   OutputRequest& request = model.outputs[output];
   request.sensor_axes = ypr_matrix(parameters[0], parameters[1], parameters[2]) * request.sensor_axes;
@@ -26,7 +24,7 @@ EffectDescriptor sensor_misalignment_effect() {
           {{"yaw", "angle", "rotation about the sensor z axis", 0.0, -20.0 * degree, 20.0 * degree, false, false},
            {"pitch", "angle", "rotation about the sensor y axis", 0.0, -20.0 * degree, 20.0 * degree, true, false},
            {"roll", "angle", "rotation about the sensor x axis", 0.0, -20.0 * degree, 20.0 * degree, false, false}},
-          always,
+          attaches_to_any,
           enable};
 }
 

@@ -9,6 +9,7 @@
 // k w A^3 / (3 doubling_rate); a free oscillation decays, and by harmonic balance its frequency
 // is w0 sqrt(static_ratio) (1 + eps / (3 pi static_ratio)), eps = A w / doubling_rate.
 #include "core/effects/effect_library.hpp"
+#include "core/effects/joint_effect_support.hpp"
 
 #include <cmath>
 
@@ -22,14 +23,8 @@ double rate_stiffening_torque(const EffectParameters& parameters, const JointAxi
   return static_part + motion.spring_torque * std::abs(motion.rate) / parameters[0];
 }
 
-std::string has_spring(const Model& model, int joint) {
-  return model.joints[joint].type == JointType::free ? "a free joint has no spring" : "";
-}
-
 void enable(Model& model, int joint, const EffectParameters& parameters) {
-  Joint& target = model.joints[joint];
-  const int axes = target.type == JointType::pin ? 1 : target.type == JointType::ball ? 2 : 3;
-  for (int axis = 0; axis < axes; ++axis) target.torque_terms.push_back({axis, rate_stiffening_torque, parameters});
+  add_torque_on_spring_axes(model.joints[joint], rate_stiffening_torque, parameters);
 }
 
 } // namespace
@@ -45,7 +40,7 @@ EffectDescriptor viscoelastic_joint_effect() {
           {{"doubling_rate", "angular_speed", "loading rate that adds the case's stiffness once more", 500.0 * degree,
             20.0 * degree, 20000.0 * degree, true, true},
            {"static_ratio", "dimensionless", "stiffness at low rate over the case's", 1.0, 0.3, 1.0, true, false}},
-          has_spring,
+          joint_has_spring,
           enable};
 }
 

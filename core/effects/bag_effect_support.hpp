@@ -1,0 +1,14 @@
+// What the effects on an air bag's fabric share: the fabric's volume compliance as a parameter.
+#pragma once
+
+#include "core/effects/effect.hpp"
+
+#include <string>
+
+namespace cvs {
+
+// The "compliance" parameter (free volume gained per unit gauge pressure) with the bounds every
+// fabric effect fits it within; `meaning` says which volume it gives (at once, or in the long term).
+EffectParameter fabric_compliance_parameter(const std::string& meaning);
+
+} // namespace cvs
