@@ -3,9 +3,12 @@
 #include "core/rotation.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 
 namespace cvs {
 
@@ -74,6 +77,15 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
 
 namespace {
 
+// The description of `component` in a kind's table of (component, description), `otherwise` if it is not there.
+std::string described(const std::string& component,
+                      std::initializer_list<std::pair<std::string_view, std::string_view>> descriptions,
+                      const std::string& otherwise) {
+  for (const auto& [name, description] : descriptions)
+    if (name == component) return std::string(description);
+  return otherwise;
+}
+
 std::string describe(const OutputRequest& request, const std::string& component) {
   using Kind = OutputRequest::Kind;
   switch (request.kind) {
@@ -91,31 +103,35 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::joint_torque: return "torque on the proximal segment about the joint, reference axes, " + component;
     case Kind::energy: return component + " energy";
     case Kind::contact:
-      if (component == "force") return "normal contact force on the segment";
-      if (component == "friction") return "friction force on the segment, magnitude";
-      if (component == "deflection") return "deflection of the ellipsoid into the plane";
-      return "contact force on the segment, reference axes, " + component;
+      return described(component,
+                       {{"force", "normal contact force on the segment"},
+                        {"friction", "friction force on the segment, magnitude"},
+                        {"deflection", "deflection of the ellipsoid into the plane"}},
+                       "contact force on the segment, reference axes, " + component);
     case Kind::relative_orientation: return component + " of the segment axes against a frame of another segment";
     case Kind::potentiometers:
-      if (component == "phi") return "angle of the line from the point to the base point, about the base frame's y axis from its z axis";
-      if (component == "theta") return "theta_plus_phi less phi";
-      if (component == "theta_plus_phi") return "angle of the segment's z axis about the base frame's y axis from its z axis";
-      return "distance from the base point to the point";
+      return described(component,
+                       {{"phi", "angle of the line from the point to the base point, about the base frame's y axis from its z axis"},
+                        {"theta", "theta_plus_phi less phi"},
+                        {"theta_plus_phi", "angle of the segment's z axis about the base frame's y axis from its z axis"}},
+                       "distance from the base point to the point");
     case Kind::airbag:
-      if (component == "pressure") return "gauge pressure of the bag's gas";
-      if (component == "absolute_pressure") return "absolute pressure of the bag's gas";
-      if (component == "volume") return "gas volume: the bag ellipsoid's less the bodies pressed into it";
-      if (component == "volume_change") return "gas volume less its value at the start";
-      if (component == "relative_volume_change") return "gas volume change over the gas volume at the start";
-      if (component == "penetration_volume") return "volume of the bodies inside the bag ellipsoid";
-      return "translation of the bag along its travel line from the start";
+      return described(component,
+                       {{"pressure", "gauge pressure of the bag's gas"},
+                        {"absolute_pressure", "absolute pressure of the bag's gas"},
+                        {"volume", "gas volume: the bag ellipsoid's less the bodies pressed into it"},
+                        {"volume_change", "gas volume less its value at the start"},
+                        {"relative_volume_change", "gas volume change over the gas volume at the start"},
+                        {"penetration_volume", "volume of the bodies inside the bag ellipsoid"}},
+                       "translation of the bag along its travel line from the start");
     case Kind::airbag_contact:
-      if (component == "force") return "pressure force on the body: gauge pressure times contact area";
-      if (component == "area") return "contact area of the body on the bag";
-      if (component == "depth") return "penetration of the body into the bag";
-      if (component == "volume") return "volume of the body inside the bag ellipsoid";
-      if (component == "friction") return "friction force of the bag on the body, magnitude";
-      return "pressure and friction force on the body, reference axes, " + component;
+      return described(component,
+                       {{"force", "pressure force on the body: gauge pressure times contact area"},
+                        {"area", "contact area of the body on the bag"},
+                        {"depth", "penetration of the body into the bag"},
+                        {"volume", "volume of the body inside the bag ellipsoid"},
+                        {"friction", "friction force of the bag on the body, magnitude"}},
+                       "pressure and friction force on the body, reference axes, " + component);
     case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
   }
   return component;
