@@ -15,55 +15,17 @@ constexpr double radius = 0.05, mass = 2.0;
 
 // A sphere on a free joint above a floor z = 0 whose normal faces up (-z, Z is down).
 Model sphere_above_floor(double height, const Vec3& launch_velocity, const ForceFunction& force) {
-  Model model;
-  model.name = "sphere";
-  Segment sphere = test::make_segment("ball", mass, Vec3::Constant(0.4 * mass * radius * radius));
-  Ellipsoid surface;
-  surface.name = "surface";
-  surface.semi_axes = Vec3::Constant(radius);
-  sphere.ellipsoids.push_back(surface);
-  model.segments.push_back(sphere);
-  model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
-  JointInitialState initial;
-  initial.position = Vec3(0, 0, -radius - height);
-  initial.linear_velocity = launch_velocity;
-  model.initial_state.push_back(initial);
-  model.planes.push_back({"floor", Vec3(-10, -10, 0), Vec3(-10, 10, 0), Vec3(10, -10, 0)});
-  Contact contact;
-  contact.name = "floor";
-  contact.force_deflection = force;
-  model.contacts.push_back(contact);
-  OutputRequest position;
-  position.name = "ball.position";
-  position.kind = OutputRequest::Kind::segment_position;
-  position.segment = 0;
-  position.components = {"x", "z"};
-  OutputRequest velocity = position;
-  velocity.name = "ball.velocity";
-  velocity.kind = OutputRequest::Kind::segment_velocity;
-  OutputRequest deflection;
-  deflection.name = "floor";
-  deflection.kind = OutputRequest::Kind::contact;
-  deflection.contact = 0;
-  deflection.components = {"deflection", "force"};
-  OutputRequest energy;
-  energy.name = "energy";
-  energy.kind = OutputRequest::Kind::energy;
-  energy.components = {"total", "dissipated"};
-  model.outputs = {position, velocity, deflection, energy};
-  model.solver.method = IntegrationMethod::adams;
-  model.solver.relative_tolerance = 1e-10;
-  model.solver.absolute_tolerance = 1e-12;
+  Model model = test::sphere_over_floor("sphere", mass, radius, Vec3(0, 0, -radius - height), launch_velocity, force);
+  using Kind = OutputRequest::Kind;
+  model.outputs = {test::output_request("ball.position", Kind::segment_position, 0, {"x", "z"}),
+                   test::output_request("ball.velocity", Kind::segment_velocity, 0, {"x", "z"}),
+                   test::output_request("floor", Kind::contact, 0, {"deflection", "force"}),
+                   test::output_request("energy", Kind::energy, -1, {"total", "dissipated"})};
+  test::use_precise_adams(model.solver);
   model.solver.max_step = 1e-4;
   model.solver.output_interval = 1e-4;
   finalize_model(model);
   return model;
-}
-
-ForceFunction linear_spring(double stiffness) {
-  std::array<double, 6> coefficients{};
-  coefficients[1] = stiffness;
-  return polynomial_function(coefficients, 0.0, 1.0);
 }
 
 TEST(Contact, FloorNormalFacesUpAndFrictionRampsParabolically) {
@@ -79,7 +41,7 @@ TEST(Contact, ElasticSphereBouncesBackToItsDropHeight) {
   // A linear spring contact with R = 1 and no friction returns all the energy: the sphere
   // climbs back to the height it fell from, and the contact's work returns to zero.
   const double height = 0.2;
-  Model model = sphere_above_floor(height, Vec3::Zero(), linear_spring(2e5));
+  Model model = sphere_above_floor(height, Vec3::Zero(), test::linear_force_deflection(2e5));
   model.solver.end_time = 0.45;
   const Results results = simulate(model);
   const auto& z = results.find_channel("ball.position.z")->values;
@@ -102,7 +64,7 @@ struct Rebound {
   Results results;
 };
 Rebound drop_with_r_and_g(double k, double r, double g_factor, double v0) {
-  Model model = sphere_above_floor(0.0, Vec3(0, 0, v0), linear_spring(k));
+  Model model = sphere_above_floor(0.0, Vec3(0, 0, v0), test::linear_force_deflection(k));
   model.contacts[0].has_energy_absorption = true;
   model.contacts[0].energy_absorption = constant_function(r);
   model.contacts[0].has_permanent_set = true;
@@ -152,7 +114,7 @@ TEST(Contact, FrictionTurnsASlidingSphereIntoARollingOneAtFiveSevenths) {
   const double k = 2e5, mu = 0.3, v0 = 2.0;
   const double resting = mass * standard_gravity / k;
   Model model = sphere_above_floor(-resting, Vec3(v0, 0, 0), constant_function(0.0));
-  model.contacts[0].force_deflection = linear_spring(k);
+  model.contacts[0].force_deflection = test::linear_force_deflection(k);
   model.contacts[0].friction = constant_function(mu);
   model.solver.end_time = 0.4;
   const Results results = simulate(model);
@@ -181,11 +143,7 @@ TEST(EllipsoidContact, EqualSpheresExchangeTheirVelocitiesInAnElasticHeadOnColli
   Model model;
   model.gravity.setZero();
   for (int s = 0; s < 2; ++s) {
-    Segment sphere = test::make_segment(s == 0 ? "a" : "b", mass, Vec3::Constant(0.4 * mass * radius * radius));
-    Ellipsoid surface;
-    surface.name = "surface";
-    surface.semi_axes = Vec3::Constant(radius);
-    sphere.ellipsoids.push_back(surface);
+    const Segment sphere = test::sphere_segment(s == 0 ? "a" : "b", mass, radius);
     model.segments.push_back(sphere);
     model.joints.push_back(test::make_joint(sphere.name + ".free", JointType::free, reference_frame, s, Vec3::Zero(), Vec3::Zero()));
   }
@@ -199,20 +157,11 @@ TEST(EllipsoidContact, EqualSpheresExchangeTheirVelocitiesInAnElasticHeadOnColli
   contact.target = Contact::Target::ellipsoid;
   contact.segment = 0;
   contact.other_segment = 1;
-  contact.force_deflection = linear_spring(2e5);
+  contact.force_deflection = test::linear_force_deflection(2e5);
   model.contacts.push_back(contact);
-  OutputRequest velocity;
-  velocity.name = "b.velocity";
-  velocity.kind = OutputRequest::Kind::segment_velocity;
-  velocity.segment = 1;
-  velocity.components = {"x"};
-  OutputRequest other = velocity;
-  other.name = "a.velocity";
-  other.segment = 0;
-  model.outputs = {velocity, other};
-  model.solver.method = IntegrationMethod::adams;
-  model.solver.relative_tolerance = 1e-10;
-  model.solver.absolute_tolerance = 1e-12;
+  model.outputs = {test::output_request("b.velocity", OutputRequest::Kind::segment_velocity, 1, {"x"}),
+                   test::output_request("a.velocity", OutputRequest::Kind::segment_velocity, 0, {"x"})};
+  test::use_precise_adams(model.solver);
   model.solver.max_step = 1e-4;
   model.solver.end_time = 0.3;
   model.solver.output_interval = 1e-3;

@@ -11,12 +11,7 @@ namespace {
 JointSpring pin_spine_run2() {
   // Appendix C pin spine: 8.25 in-lb/deg linear, 1.25 in-lb/deg^2 beyond a 40 deg stop,
   // 84 % dissipation on unloading (coefficient 0.16). Work in in-lb and degrees here.
-  JointSpring spring;
-  spring.linear = 8.25;
-  spring.quadratic = 1.25;
-  spring.stop = 40.0;
-  spring.energy_dissipation = 0.16;
-  return spring;
+  return {.linear = 8.25, .quadratic = 1.25, .energy_dissipation = 0.16, .stop = 40.0};
 }
 
 TEST(SpringTorque, ReportPinSpineReaches995InLbAt60Degrees) {

@@ -13,12 +13,7 @@ namespace cvs {
 namespace {
 
 OutputRequest pitch_rate_output(int segment) {
-  OutputRequest request;
-  request.name = "body.angular_velocity";
-  request.kind = OutputRequest::Kind::segment_angular_velocity;
-  request.segment = segment;
-  request.components = {"y"};
-  return request;
+  return test::output_request("body.angular_velocity", OutputRequest::Kind::segment_angular_velocity, segment, {"y"});
 }
 
 TEST(JointEvents, LockedPinUnlocksWhenItsHoldingTorqueReachesTheMaximum) {

@@ -36,12 +36,8 @@ TEST(Accelerometer, ReadsTheAccelerationAlongItsOwnPitchedAxes) {
   model.segments.push_back(test::make_segment("body", 2.0, Vec3(0.3, 0.2, 0.1)));
   model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
   model.initial_state.resize(1);
-  OutputRequest sensor;
-  sensor.name = "chest";
-  sensor.kind = OutputRequest::Kind::accelerometer;
-  sensor.segment = 0;
+  OutputRequest sensor = test::output_request("chest", OutputRequest::Kind::accelerometer, 0, {"x", "z", "r"});
   sensor.sensor_axes = ypr_matrix(0.0, 6.0 * degree, 0.0);
-  sensor.components = {"x", "z", "r"};
   model.outputs.push_back(sensor);
   model.solver.end_time = 0.01;
   model.solver.output_interval = 0.01;
@@ -83,15 +79,9 @@ TEST(VehicleMotion, FreeBodyInADeceleratingVehicleMovesForwardRelativeToIt) {
   model.vehicle.kind = VehicleMotion::Kind::table;
   model.vehicle.table_time = {0.0, 0.02, 0.08, 0.1};
   model.vehicle.table_deceleration = {0.0, 20.0 * standard_gravity, 20.0 * standard_gravity, 0.0};
-  OutputRequest velocity;
-  velocity.name = "v";
-  velocity.kind = OutputRequest::Kind::segment_velocity;
-  velocity.segment = 0;
-  velocity.components = {"x"};
-  OutputRequest acceleration = velocity;
-  acceleration.name = "a";
-  acceleration.kind = OutputRequest::Kind::segment_acceleration;
-  model.outputs = {velocity, acceleration};
+  using Kind = OutputRequest::Kind;
+  model.outputs = {test::output_request("v", Kind::segment_velocity, 0, {"x"}),
+                   test::output_request("a", Kind::segment_acceleration, 0, {"x"})};
   model.solver.method = IntegrationMethod::adams;
   model.solver.end_time = 0.12;
   model.solver.output_interval = 0.01;

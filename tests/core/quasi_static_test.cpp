@@ -6,6 +6,7 @@
 #include "core/airbag_penetration.hpp"
 #include "core/simulate.hpp"
 #include "tests/core/airbag_test_models.hpp"
+#include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,11 +66,7 @@ TEST(QuasiStatic, EveryEquilibriumHoldsTheIsothermalGasLawAndTheForceBalance) {
 
 TEST(QuasiStatic, RefusesOutputsItCannotGive) {
   Model model = bag_on_floor(5.0, 0.1);
-  OutputRequest energy;
-  energy.name = "energy";
-  energy.kind = OutputRequest::Kind::energy;
-  energy.components = {"total"};
-  model.outputs.push_back(energy);
+  model.outputs.push_back(test::output_request("energy", OutputRequest::Kind::energy, -1, {"total"}));
   EXPECT_THROW(simulate(model), std::invalid_argument);
 }
 

@@ -1,10 +1,62 @@
 // Small models built in code for the engine's unit tests (SI units).
 #pragma once
 
+#include "core/effects/effect.hpp"
+#include "core/force_function.hpp"
 #include "core/model.hpp"
 #include "core/rotation.hpp"
 
+#include <array>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace cvs::test {
+
+// An effect's parameters in its descriptor's order (the rest zero).
+inline EffectParameters effect_parameters(std::initializer_list<double> values) {
+  EffectParameters parameters{};
+  std::size_t k = 0;
+  for (double value : values) parameters[k++] = value;
+  return parameters;
+}
+
+// An effect's defaults, in its descriptor's order.
+inline EffectParameters default_parameters(const EffectDescriptor& descriptor) {
+  EffectParameters parameters{};
+  for (std::size_t k = 0; k < descriptor.parameters.size(); ++k) parameters[k] = descriptor.parameters[k].default_value;
+  return parameters;
+}
+
+// An output request of `kind` named `name` with `components`, on `element`: the joint of a joint
+// output, the contact of a contact output, the segment of the others (the energies have none).
+inline OutputRequest output_request(const std::string& name, OutputRequest::Kind kind, int element,
+                                    std::vector<std::string> components) {
+  using Kind = OutputRequest::Kind;
+  OutputRequest request;
+  request.name = name;
+  request.kind = kind;
+  request.components = std::move(components);
+  switch (kind) {
+    case Kind::joint_angle:
+    case Kind::joint_force:
+    case Kind::joint_torque: request.joint = element; break;
+    case Kind::contact: request.contact = element; break;
+    case Kind::energy: break;
+    default: request.segment = element; break;
+  }
+  return request;
+}
+
+// Adams at a relative tolerance of 1e-10 and an absolute one of 1e-12: the tests' reference runs.
+inline void use_precise_adams(SolverSettings& solver) {
+  solver.method = IntegrationMethod::adams;
+  solver.relative_tolerance = 1e-10;
+  solver.absolute_tolerance = 1e-12;
+}
+
+// ---- Models -----------------------------------------------------------------------------------
 
 inline Segment make_segment(const std::string& name, double mass, const Vec3& moments, const Vec3& principal_ypr = Vec3::Zero()) {
   Segment segment;
@@ -38,6 +90,52 @@ inline Model pin_pendulum(double mass, double inertia_y, double arm, double angl
   initial.rates[0] = rate;
   model.initial_state.push_back(initial);
   finalize_model(model);
+  return model;
+}
+
+// A pure rotor on a pin to the reference (CG on the axis, no gravity), named "pivot", turning
+// from `angle` at `rate`; its spring is the caller's.
+inline Model pin_rotor(double inertia, double angle, double rate) {
+  Model model = pin_pendulum(1.0, inertia, 0.0, angle, rate);
+  model.gravity = Vec3::Zero();
+  return model;
+}
+
+// A solid sphere (I = 0.4 m r^2) with one ellipsoid, "surface", its own shape.
+inline Segment sphere_segment(const std::string& name, double mass, double radius) {
+  Segment sphere = make_segment(name, mass, Vec3::Constant(0.4 * mass * radius * radius));
+  Ellipsoid surface;
+  surface.name = "surface";
+  surface.semi_axes = Vec3::Constant(radius);
+  sphere.ellipsoids.push_back(surface);
+  return sphere;
+}
+
+// A contact force linear in the deflection, k d.
+inline ForceFunction linear_force_deflection(double stiffness) {
+  std::array<double, 6> coefficients{};
+  coefficients[1] = stiffness;
+  return polynomial_function(coefficients, 0.0, 1.0);
+}
+
+// A sphere "ball" (its ellipsoid "surface") on a free joint "free", its CG at `position` moving
+// at `velocity`, over a floor z = 0 whose normal faces up (-z, Z is down), and their contact
+// "floor" with `force_deflection`. The caller adds outputs and solver settings, then finalizes.
+inline Model sphere_over_floor(const std::string& name, double mass, double radius, const Vec3& position,
+                               const Vec3& velocity, const ForceFunction& force_deflection) {
+  Model model;
+  model.name = name;
+  model.segments.push_back(sphere_segment("ball", mass, radius));
+  model.joints.push_back(make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
+  JointInitialState initial;
+  initial.position = position;
+  initial.linear_velocity = velocity;
+  model.initial_state.push_back(initial);
+  model.planes.push_back({"floor", Vec3(-10, -10, 0), Vec3(-10, 10, 0), Vec3(10, -10, 0)});
+  Contact contact;
+  contact.name = "floor";
+  contact.force_deflection = force_deflection;
+  model.contacts.push_back(contact);
   return model;
 }
 

@@ -4,27 +4,22 @@
 // loader's errors for bag input.
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path cases = fs::path(CVS_SOURCE_DIR) / "cases/airbag_static";
+const fs::path cases = test::source_directory / "cases/airbag_static";
 constexpr double ambient_psi = 14.696, bag_weight_lb = 0.5;
 
 const std::vector<double>& channel(const Results& results, const std::string& name) {
@@ -104,20 +99,13 @@ TEST(AirbagStaticConfigurationTwo, VolumeFallsByLessThanTheReportsFivePercentAtT
   }
 }
 
-class AirbagCaseErrors : public testing::Test {
+class AirbagCaseErrors : public test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() / ("cvs_airbag_errors_" + std::to_string(::getpid()));
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
   // The CaseError of the configuration-1 case with one change.
   std::string error_with(void (*change)(nlohmann::json&)) {
-    std::ifstream stream(cases / "configuration_1_031psi.json");
-    nlohmann::json text = nlohmann::json::parse(stream);
+    nlohmann::json text = test::read_json(cases / "configuration_1_031psi.json");
     change(text);
-    const fs::path file = directory_ / "case.json";
-    std::ofstream(file) << text.dump(2);
+    const fs::path file = write_json("case.json", text);
     try {
       load_case(file);
     } catch (const CaseError& error) {
@@ -126,7 +114,6 @@ class AirbagCaseErrors : public testing::Test {
     }
     return "loaded";
   }
-  fs::path directory_;
 };
 
 TEST_F(AirbagCaseErrors, NameThePointerAndWhatIsExpected) {

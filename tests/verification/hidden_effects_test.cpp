@@ -6,30 +6,25 @@
 #include "pipeline/validation/correlation_history.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
 #include "pipeline/validation/validate_case.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace cvs {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path source_directory = CVS_SOURCE_DIR;
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream stream(file);
-  return nlohmann::json::parse(stream);
-}
-
 nlohmann::json truth_of(const std::string& dataset) {
-  return read_json(source_directory / "measured/synthetic/truths" / (dataset + ".json"));
+  return test::read_json(test::source_directory / "measured/synthetic/truths" / (dataset + ".json"));
 }
 
 struct HiddenEffectCase {
@@ -46,7 +41,7 @@ TEST_P(HiddenEffects, PlantedEffectsRankFirstInOrderWithinTenPercentAndReachTheN
   const nlohmann::json truth = truth_of(test.dataset);
   DiagnosisOptions options;
   options.depth = test.depth;
-  const Diagnosis diagnosis = diagnose(source_directory / "cases/hidden_effects" / (test.dataset + ".json"), options);
+  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/" + test.dataset), options);
   const nlohmann::json& planted = truth["effects"];
   ASSERT_GE(diagnosis.searches.size(), planted.size());
   // Each search's best candidate is the next planted effect, the larger first.
@@ -94,7 +89,7 @@ TEST(HiddenEffectsControl, NoiseOnlyDataClaimsNoEffect) {
   ASSERT_TRUE(truth_of("torso_rubber_spine_noise_only")["effects"].empty());
   DiagnosisOptions options;
   options.depth = 2;
-  const Diagnosis diagnosis = diagnose(source_directory / "cases/hidden_effects/torso_rubber_spine_noise_only.json", options);
+  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/torso_rubber_spine_noise_only"), options);
   EXPECT_EQ(diagnosis.verdict, "unexplained");
   EXPECT_TRUE(diagnosis.found.empty());
   EXPECT_TRUE(diagnosis.fix["effects"].empty());
@@ -112,20 +107,13 @@ struct LoopCase {
 
 std::string loop_name(const testing::TestParamInfo<LoopCase>& info) { return info.param.dataset; }
 
-class HiddenEffectsLoop : public testing::TestWithParam<LoopCase> {};
+class HiddenEffectsLoop : public test::ScratchDirectoryTest, public testing::WithParamInterface<LoopCase> {};
 
 TEST_P(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
   const LoopCase& loop = GetParam();
-  const fs::path directory = fs::temp_directory_path() / ("cvs_hidden_loop_" + loop.dataset + "_" + std::to_string(::getpid()));
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  const fs::path original = source_directory / "cases/hidden_effects" / (loop.dataset + ".json");
-  nlohmann::json text = read_json(original);
+  const fs::path& directory = directory_;
   // The copy finds the shared model and the measured data by absolute paths.
-  if (text.contains("include"))
-    for (auto& include : text["include"]) include = (original.parent_path() / include.get<std::string>()).lexically_normal().string();
-  for (auto& comparison : text["comparisons"])
-    comparison["measured"] = (original.parent_path() / comparison["measured"].get<std::string>()).lexically_normal().string();
+  nlohmann::json text = test::committed_case_with_absolute_paths("hidden_effects/" + loop.dataset);
   const fs::path case_file = directory / "hidden.json";
   const fs::path history_file = directory / "history.tsv";
   auto validate = [&](const std::string& created) {
@@ -154,7 +142,6 @@ TEST_P(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
     after += rows[half + k].overall;
   }
   EXPECT_GT(after / half, before / half + 0.1);
-  fs::remove_all(directory);
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsLoop,

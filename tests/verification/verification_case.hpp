@@ -5,6 +5,7 @@
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/case/scalar_requests.hpp"
+#include "tests/test_support/committed_cases.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ namespace cvs::test {
 
 // Runs a committed case (path under cases/, without .json) with its case scalars.
 inline Results run_committed_case(const std::string& path) {
-  const LoadedCase loaded = load_case(std::string(CVS_SOURCE_DIR) + "/cases/" + path + ".json");
+  const LoadedCase loaded = load_case(committed_case_file(path));
   Results results = simulate(loaded.model);
   compute_scalars(loaded.scalars, results);
   return results;

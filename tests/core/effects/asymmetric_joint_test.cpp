@@ -9,6 +9,7 @@
 #include "core/simulate.hpp"
 #include "core/state.hpp"
 #include "pipeline/case/case_loader.hpp"
+#include "tests/core/effects/pin_torque.hpp"
 #include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
@@ -29,29 +30,16 @@ namespace {
 
 constexpr double ratio = 2.5;
 
-EffectParameters extension(double value) {
-  EffectParameters parameters{};
-  parameters[0] = value;
-  return parameters;
-}
+EffectParameters extension(double value) { return test::effect_parameters({value}); }
 
 // A CVS spring with a linear part and a quadratic stop, so that "the CVS torque" is not just k theta.
-JointSpring spring() {
-  JointSpring result;
-  result.linear = 40.0;
-  result.quadratic = 300.0;
-  result.stop = 0.2;
-  return result;
-}
+JointSpring spring() { return {.linear = 40.0, .quadratic = 300.0, .stop = 0.2}; }
 
 // The torque of the joint on its axis (resisting a positive angle) at a pin angle.
 double pin_torque(const Model& model, double angle) {
   Model posed = model;
   posed.initial_state[0].angles[0] = angle;
-  State state = make_state(posed);
-  compute_kinematics(posed, state);
-  compute_joint_torques(posed, state);
-  return -state.joints[0].generalized_force[0];
+  return test::initial_pin_torque(posed);
 }
 
 TEST(AsymmetricJoint, PinTorqueOnTheNegativeSideIsTheRatioTimesTheCvsTorque) {
@@ -111,22 +99,11 @@ TEST(AsymmetricJoint, BilinearOscillatorSwingsLessAndFasterOnTheStifferSide) {
   // 1/2 k A+^2 = 1/2 r k A-^2, so A- = A+ / sqrt(r); each half is half a harmonic period of its
   // own stiffness: T = pi sqrt(I / k) (1 + 1 / sqrt(r)).
   const double k = 100.0, inertia = 1.0, amplitude = 0.3;
-  Model model = test::pin_pendulum(1.0, inertia, 0.0, amplitude, 0.0);
-  model.gravity = Vec3::Zero();
+  Model model = test::pin_rotor(inertia, amplitude, 0.0);
   model.joints[0].axes[0].spring.linear = k;
-  OutputRequest angle;
-  angle.name = "pivot";
-  angle.kind = OutputRequest::Kind::joint_angle;
-  angle.joint = 0;
-  angle.components = {"flexure"};
-  OutputRequest energy;
-  energy.name = "energy";
-  energy.kind = OutputRequest::Kind::energy;
-  energy.components = {"total", "dissipated"};
-  model.outputs = {angle, energy};
-  model.solver.method = IntegrationMethod::adams;
-  model.solver.relative_tolerance = 1e-10;
-  model.solver.absolute_tolerance = 1e-12;
+  model.outputs = {test::output_request("pivot", OutputRequest::Kind::joint_angle, 0, {"flexure"}),
+                   test::output_request("energy", OutputRequest::Kind::energy, -1, {"total", "dissipated"})};
+  test::use_precise_adams(model.solver);
   model.solver.output_interval = 1e-4;
   model.solver.end_time = 2.0;
   enable_effect(model, {"asymmetric_joint", "pivot", extension(ratio)});

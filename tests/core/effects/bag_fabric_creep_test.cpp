@@ -5,6 +5,7 @@
 
 #include "core/simulate.hpp"
 #include "tests/core/airbag_test_models.hpp"
+#include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,13 +43,8 @@ double value_at(const Results& results, const std::string& name, double time) {
 TEST(BagFabricCreep, LongHoldEndsAtTheStretchEquilibriumOfTheSameCompliance) {
   const double tau = 5.0, hold_end = 200.0; // 38 time constants
   Model creeping = loaded_and_held(hold_end), stretched = creeping;
-  EffectParameters creep{};
-  creep[0] = compliance;
-  creep[1] = tau;
-  enable_effect(creeping, {"bag_fabric_creep", "bag", creep});
-  EffectParameters stretch{};
-  stretch[0] = compliance;
-  enable_effect(stretched, {"bag_fabric_stretch", "bag", stretch});
+  enable_effect(creeping, {"bag_fabric_creep", "bag", test::effect_parameters({compliance, tau})});
+  enable_effect(stretched, {"bag_fabric_stretch", "bag", test::effect_parameters({compliance})});
   const Results a = simulate(creeping), b = simulate(stretched);
   const double creep_end = value_at(a, "bag.pressure", hold_end), stretch_end = value_at(b, "bag.pressure", hold_end);
   EXPECT_NEAR(creep_end / stretch_end, 1.0, 1e-9);
@@ -59,10 +55,7 @@ TEST(BagFabricCreep, LongHoldEndsAtTheStretchEquilibriumOfTheSameCompliance) {
 TEST(BagFabricCreep, UnloadingAfterTheHoldPressesLessThanLoadingAtTheSameStroke) {
   const double hold_end = 130.0;
   Model model = loaded_and_held(hold_end);
-  EffectParameters creep{};
-  creep[0] = compliance;
-  creep[1] = 60.0;
-  enable_effect(model, {"bag_fabric_creep", "bag", creep});
+  enable_effect(model, {"bag_fabric_creep", "bag", test::effect_parameters({compliance, 60.0})});
   const Results results = simulate(model);
   for (const double stroke : {0.02, 0.04, 0.06}) {
     const double loading = value_at(results, "top.force", stroke / 0.08 * 10.0);

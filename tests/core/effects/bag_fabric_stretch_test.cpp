@@ -4,6 +4,7 @@
 
 #include "core/simulate.hpp"
 #include "tests/core/airbag_test_models.hpp"
+#include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,11 +24,7 @@ const double nominal_volume = 4.0 / 3.0 * std::numbers::pi * std::pow(bag_radius
 // The isothermal gas's own compliance -dV/dp = V / p_abs at the start, m^3/Pa.
 const double gas_compliance = nominal_volume / (ambient + initial_gauge);
 
-EffectParameters compliance(double value) {
-  EffectParameters parameters{};
-  parameters[0] = value;
-  return parameters;
-}
+EffectParameters compliance(double value) { return test::effect_parameters({value}); }
 
 TEST(BagFabricStretch, FreeVolumeGrowsByTheComplianceTimesThePressureRise) {
   Model model = bag_on_floor(5.0, 0.1);

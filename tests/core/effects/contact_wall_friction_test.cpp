@@ -23,49 +23,17 @@ constexpr double impact_speed = 3.0; // m/s
 // A sphere on a free joint, no gravity, touching a floor z = 0 (normal up, -z) and moving into it
 // at v0; a linear elastic contact k d with the wall friction enabled on it.
 Model sphere_into_floor(double force, double speed) {
-  Model model;
-  model.name = "wall_friction";
+  Model model = test::sphere_over_floor("wall_friction", mass, radius, Vec3(0, 0, -radius), Vec3(0, 0, impact_speed),
+                                        test::linear_force_deflection(stiffness));
   model.gravity = Vec3::Zero();
-  Segment sphere = test::make_segment("ball", mass, Vec3::Constant(0.4 * mass * radius * radius));
-  Ellipsoid surface;
-  surface.name = "surface";
-  surface.semi_axes = Vec3::Constant(radius);
-  sphere.ellipsoids.push_back(surface);
-  model.segments.push_back(sphere);
-  model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
-  JointInitialState initial;
-  initial.position = Vec3(0, 0, -radius);
-  initial.linear_velocity = Vec3(0, 0, impact_speed);
-  model.initial_state.push_back(initial);
-  model.planes.push_back({"floor", Vec3(-10, -10, 0), Vec3(-10, 10, 0), Vec3(10, -10, 0)});
-  Contact contact;
-  contact.name = "floor";
-  std::array<double, 6> coefficients{};
-  coefficients[1] = stiffness;
-  contact.force_deflection = polynomial_function(coefficients, 0.0, 1.0);
-  model.contacts.push_back(contact);
-  OutputRequest velocity;
-  velocity.name = "ball.velocity";
-  velocity.kind = OutputRequest::Kind::segment_velocity;
-  velocity.segment = 0;
-  velocity.components = {"z"};
-  OutputRequest floor;
-  floor.name = "floor";
-  floor.kind = OutputRequest::Kind::contact;
-  floor.contact = 0;
-  floor.components = {"deflection", "force"};
-  model.outputs = {velocity, floor};
-  model.solver.method = IntegrationMethod::adams;
-  model.solver.relative_tolerance = 1e-10;
-  model.solver.absolute_tolerance = 1e-12;
+  model.outputs = {test::output_request("ball.velocity", OutputRequest::Kind::segment_velocity, 0, {"z"}),
+                   test::output_request("floor", OutputRequest::Kind::contact, 0, {"deflection", "force"})};
+  test::use_precise_adams(model.solver);
   model.solver.max_step = 1e-5;
   model.solver.output_interval = 1e-5;
   model.solver.end_time = 0.015; // the contact lasts about pi sqrt(m/k) = 10 ms
   finalize_model(model);
-  EffectParameters parameters{};
-  parameters[0] = force;
-  parameters[1] = speed;
-  enable_effect(model, {"contact_wall_friction", "floor", parameters});
+  enable_effect(model, {"contact_wall_friction", "floor", test::effect_parameters({force, speed})});
   return model;
 }
 

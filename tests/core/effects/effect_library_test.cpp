@@ -41,16 +41,8 @@ Model library_model() {
   contact.segment = 3;
   contact.force_deflection = constant_function(1.0);
   model.contacts.push_back(contact);
-  OutputRequest energy;
-  energy.name = "energy";
-  energy.kind = OutputRequest::Kind::energy;
-  energy.components = {"total"};
-  OutputRequest accelerometer;
-  accelerometer.name = "head_acc";
-  accelerometer.kind = OutputRequest::Kind::accelerometer;
-  accelerometer.segment = 1;
-  accelerometer.components = {"x", "y", "z"};
-  model.outputs = {energy, accelerometer};
+  model.outputs = {test::output_request("energy", OutputRequest::Kind::energy, -1, {"total"}),
+                   test::output_request("head_acc", OutputRequest::Kind::accelerometer, 1, {"x", "y", "z"})};
   finalize_model(model);
   return model;
 }
@@ -66,11 +58,7 @@ std::string error_of(Model& model, const EnabledEffect& effect) {
 }
 
 // The descriptor's defaults as an EffectParameters array.
-EffectParameters defaults_of(const EffectDescriptor& descriptor) {
-  EffectParameters parameters{};
-  for (std::size_t k = 0; k < descriptor.parameters.size(); ++k) parameters[k] = descriptor.parameters[k].default_value;
-  return parameters;
-}
+EffectParameters defaults_of(const EffectDescriptor& descriptor) { return test::default_parameters(descriptor); }
 
 TEST(EffectLibrary, EveryDescriptorIsCompleteAndItsDefaultsLieWithinTheBounds) {
   // What the diagnosis and the loader rely on: a meaning and a source for the report, one to

@@ -3,10 +3,9 @@
 #include "core/effects/effect_library.hpp"
 
 #include "core/joint_characteristics.hpp"
-#include "core/joint_torque.hpp"
-#include "core/kinematics.hpp"
 #include "core/simulate.hpp"
 #include "core/state.hpp"
+#include "tests/core/effects/pin_torque.hpp"
 #include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
@@ -22,37 +21,16 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-EffectParameters hysteresis(double loss, double full_rate) {
-  EffectParameters parameters{};
-  parameters[0] = loss;
-  parameters[1] = full_rate;
-  return parameters;
-}
+EffectParameters hysteresis(double loss, double full_rate) { return test::effect_parameters({loss, full_rate}); }
 
 // A pure rotor on a pin, no gravity, with a CVS spring.
 Model rotor(const JointSpring& spring, double angle, double rate) {
-  Model model = test::pin_pendulum(1.0, 1.0, 0.0, angle, rate);
-  model.gravity = Vec3::Zero();
+  Model model = test::pin_rotor(1.0, angle, rate);
   model.joints[0].axes[0].spring = spring;
   return model;
 }
 
-// The pin's torque (resisting a positive angle) at an angle and rate, through the engine's hook.
-double pin_torque(const Model& model, State& state, double angle, double rate) {
-  state.positions[0] = angle;
-  state.velocities[0] = rate;
-  compute_kinematics(model, state);
-  compute_joint_torques(model, state);
-  return -state.joints[0].generalized_force[0];
-}
-
-JointSpring stiffening_spring() {
-  JointSpring spring;
-  spring.linear = 100.0;
-  spring.quadratic = 800.0;
-  spring.stop = 0.15;
-  return spring;
-}
+JointSpring stiffening_spring() { return {.linear = 100.0, .quadratic = 800.0, .stop = 0.15}; }
 
 TEST(JointHysteresis, UnloadingReturnsOneMinusTheLossOfTheLoadingWork) {
   // theta = A sin(w t) prescribed: the work into the spring from 0 to A is the loading energy
@@ -69,7 +47,7 @@ TEST(JointHysteresis, UnloadingReturnsOneMinusTheLossOfTheLoadingWork) {
   for (int n = 0; n < 2 * steps; ++n) {
     const double t = (n + 0.5) * dt;
     const double angle = amplitude * std::sin(w * t), rate = amplitude * w * std::cos(w * t);
-    const double power = pin_torque(model, state, angle, rate) * rate;
+    const double power = test::pin_torque_at(model, state, angle, rate) * rate;
     (n < steps ? loading : unloading) += power * dt;
   }
   const double stored = spring_potential(stiffening_spring(), amplitude); // the loading curve's energy
@@ -81,7 +59,7 @@ TEST(JointHysteresis, UnloadingReturnsOneMinusTheLossOfTheLoadingWork) {
   for (int n = 0; n < steps; ++n) {
     const double t = 3.0 * quarter + (n + 0.5) * dt; // from -A back to 0
     const double angle = amplitude * std::sin(w * t), rate = amplitude * w * std::cos(w * t);
-    negative_unloading += pin_torque(model, state, angle, rate) * rate * dt;
+    negative_unloading += test::pin_torque_at(model, state, angle, rate) * rate * dt;
   }
   EXPECT_NEAR(-negative_unloading, (1.0 - loss) * stored, 1e-3 * (1.0 - loss) * stored);
 }
@@ -94,13 +72,13 @@ TEST(JointHysteresis, LoadingIsUntouchedAndTheRampKeepsTheTorqueContinuous) {
   enable_effect(model, {"joint_hysteresis", "pivot", hysteresis(loss, full_rate)});
   State state = make_state(model);
   const double angle = 0.3, cvs = 50.0 * angle;
-  EXPECT_NEAR(pin_torque(model, state, angle, 1.0), cvs, 1e-12);          // loading
-  EXPECT_NEAR(pin_torque(model, state, -angle, -1.0), -cvs, 1e-12);       // loading, other side
-  EXPECT_NEAR(pin_torque(model, state, angle, 0.0), cvs, 1e-12);          // at the turning point
-  EXPECT_NEAR(pin_torque(model, state, angle, -0.1), cvs * (1 - loss * 0.75), 1e-12); // half ramp
-  EXPECT_NEAR(pin_torque(model, state, angle, -1.0), cvs * (1 - loss), 1e-12);        // full loss
-  EXPECT_NEAR(pin_torque(model, state, -angle, 1.0), -cvs * (1 - loss), 1e-12);
-  EXPECT_NEAR(pin_torque(model, state, angle, -1e-9), cvs, 1e-6);          // continuous at rate 0
+  EXPECT_NEAR(test::pin_torque_at(model, state, angle, 1.0), cvs, 1e-12);          // loading
+  EXPECT_NEAR(test::pin_torque_at(model, state, -angle, -1.0), -cvs, 1e-12);       // loading, other side
+  EXPECT_NEAR(test::pin_torque_at(model, state, angle, 0.0), cvs, 1e-12);          // at the turning point
+  EXPECT_NEAR(test::pin_torque_at(model, state, angle, -0.1), cvs * (1 - loss * 0.75), 1e-12); // half ramp
+  EXPECT_NEAR(test::pin_torque_at(model, state, angle, -1.0), cvs * (1 - loss), 1e-12);        // full loss
+  EXPECT_NEAR(test::pin_torque_at(model, state, -angle, 1.0), -cvs * (1 - loss), 1e-12);
+  EXPECT_NEAR(test::pin_torque_at(model, state, angle, -1e-9), cvs, 1e-6);          // continuous at rate 0
 }
 
 TEST(JointHysteresis, FreeOscillationKeepsTheSquareRootOfOneMinusTheLossEachHalfSwing) {
@@ -110,12 +88,7 @@ TEST(JointHysteresis, FreeOscillationKeepsTheSquareRootOfOneMinusTheLossEachHalf
   JointSpring spring;
   spring.linear = 100.0; // w0 = 10 rad/s
   Model model = rotor(spring, amplitude, 0.0);
-  OutputRequest angle;
-  angle.name = "pivot";
-  angle.kind = OutputRequest::Kind::joint_angle;
-  angle.joint = 0;
-  angle.components = {"flexure", "flexure_rate"};
-  model.outputs = {angle};
+  model.outputs = {test::output_request("pivot", OutputRequest::Kind::joint_angle, 0, {"flexure", "flexure_rate"})};
   model.solver.method = IntegrationMethod::bdf;
   model.solver.relative_tolerance = 1e-9;
   model.solver.absolute_tolerance = 1e-11;

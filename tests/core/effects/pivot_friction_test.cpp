@@ -13,45 +13,30 @@
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "tests/core/test_models.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
-#include <unistd.h>
 #include <vector>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
 
-namespace fs = std::filesystem;
 using json = nlohmann::json;
 constexpr double pi = std::numbers::pi;
 constexpr double inch_pound = 0.0254 * 4.4482216152605;
 
-class PivotFriction : public ::testing::Test {
+class PivotFriction : public test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    directory_ = fs::temp_directory_path() / ("cvs_pivot_friction_" + test_name + "_" + std::to_string(::getpid()));
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
   // The compound pendulum released at rest from `release` deg, with the pin angle as an output.
   LoadedCase compound_pendulum(double release, double end_time, const json& effects) {
-    std::ifstream in(fs::path(CVS_SOURCE_DIR) / "cases/verification/compound_pendulum.json");
-    json text = json::parse(in);
-    text.erase("comparisons");
+    json text = test::committed_case_copy("verification/compound_pendulum");
     text["initial_state"]["joints"]["PT"]["angle"] = release;
     text["solver"]["end_time"] = end_time;
     text["solver"]["output_interval"] = 1e-4;
@@ -59,9 +44,7 @@ class PivotFriction : public ::testing::Test {
     text["solver"]["absolute_tolerance"] = 1e-11;
     text["outputs"] = json::parse(R"([{"name": "pin", "kind": "joint_angle", "joint": "PT"}])");
     text["effects"] = effects;
-    const fs::path path = directory_ / "case.json";
-    std::ofstream(path) << text.dump(2);
-    return load_case(path);
+    return load_case(write_json("case.json", text));
   }
 
   // |angle| at each turning point (rate changing sign), starting with the release.
@@ -83,8 +66,6 @@ class PivotFriction : public ::testing::Test {
     const double m = model.segments[0].mass;
     return {m * standard_gravity * l, model.segments[0].principal_moments.y() + m * l * l};
   }
-
-  fs::path directory_;
 };
 
 TEST_F(PivotFriction, CoulombTorqueTakesItsWorkFromEachHalfSwing) {

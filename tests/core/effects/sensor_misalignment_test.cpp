@@ -7,18 +7,15 @@
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "tests/core/test_models.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <unistd.h>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
+#include <string>
 
 namespace cvs {
 namespace {
@@ -26,51 +23,29 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-EffectParameters angles(double yaw, double pitch, double roll) {
-  EffectParameters parameters{};
-  parameters[0] = yaw;
-  parameters[1] = pitch;
-  parameters[2] = roll;
-  return parameters;
-}
+EffectParameters angles(double yaw, double pitch, double roll) { return test::effect_parameters({yaw, pitch, roll}); }
 
 Model pendulum_with_accelerometer(const Mat3& nominal_axes) {
   Model model = test::pin_pendulum(3.0, 0.2, 0.4, 0.5, 0.0);
-  OutputRequest sensor;
-  sensor.name = "sensor";
-  sensor.kind = OutputRequest::Kind::accelerometer;
-  sensor.segment = 0;
+  OutputRequest sensor = test::output_request("sensor", OutputRequest::Kind::accelerometer, 0, {"x", "y", "z"});
   sensor.sensor_axes = nominal_axes;
-  sensor.components = {"x", "y", "z"};
   model.outputs = {sensor};
   return model;
 }
 
-class SensorMisalignment : public ::testing::Test {
+class SensorMisalignment : public test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() / ("cvs_sensor_misalignment_" + std::to_string(::getpid()));
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
   // The verification compound pendulum (cases/verification/compound_pendulum.json, in/lb/deg)
   // with an accelerometer off its CG and the given effects, for 0.3 s.
   fs::path compound_pendulum(const std::string& name, const json& effects) {
-    std::ifstream in(fs::path(CVS_SOURCE_DIR) / "cases/verification/compound_pendulum.json");
-    json text = json::parse(in);
-    text.erase("comparisons"); // its measured file is relative to the original folder
+    json text = test::committed_case_copy("verification/compound_pendulum");
     text["solver"]["end_time"] = 0.3;
     text["solver"]["output_interval"] = 0.001;
     text["outputs"].push_back(json::parse(R"({"name": "chest", "kind": "accelerometer", "segment": "PEND",
                                               "point": [4, 1, -10], "unit": "g"})"));
     if (!effects.is_null()) text["effects"] = effects;
-    const fs::path path = directory_ / (name + ".json");
-    std::ofstream(path) << text.dump(2);
-    return path;
+    return write_json(name + ".json", text);
   }
-
-  fs::path directory_;
 };
 
 TEST_F(SensorMisalignment, RotationPremultipliesTheNominalSensorAxes) {

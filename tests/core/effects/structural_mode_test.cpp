@@ -30,22 +30,12 @@ constexpr double pi = std::numbers::pi;
 // A pin pendulum with accelerometers: "sensor" and "second" on it (the mode's segment).
 Model pendulum_with_accelerometers() {
   Model model = test::pin_pendulum(3.0, 0.2, 0.4, 0.5, 0.0);
-  OutputRequest sensor;
-  sensor.name = "sensor";
-  sensor.kind = OutputRequest::Kind::accelerometer;
-  sensor.segment = 0;
+  using Kind = OutputRequest::Kind;
+  OutputRequest sensor = test::output_request("sensor", Kind::accelerometer, 0, {"x", "y", "z", "r"});
   sensor.point = Vec3(0.05, 0.0, 0.1);
-  sensor.components = {"x", "y", "z", "r"};
-  OutputRequest second = sensor;
-  second.name = "second";
+  OutputRequest second = test::output_request("second", Kind::accelerometer, 0, {"x"});
   second.point = Vec3(0.0, 0.0, -0.1);
-  second.components = {"x"};
-  OutputRequest pitch;
-  pitch.name = "pitch";
-  pitch.kind = OutputRequest::Kind::segment_orientation;
-  pitch.segment = 0;
-  pitch.components = {"pitch"};
-  model.outputs = {sensor, pitch, second};
+  model.outputs = {sensor, test::output_request("pitch", Kind::segment_orientation, 0, {"pitch"}), second};
   model.solver.method = IntegrationMethod::adams;
   model.solver.end_time = 0.2;
   model.solver.output_interval = 1e-4;
@@ -53,11 +43,7 @@ Model pendulum_with_accelerometers() {
 }
 
 EffectParameters mode(double frequency, double damping_ratio, double participation) {
-  EffectParameters parameters{};
-  parameters[0] = frequency;
-  parameters[1] = damping_ratio;
-  parameters[2] = participation;
-  return parameters;
+  return test::effect_parameters({frequency, damping_ratio, participation});
 }
 
 // The structural mode's sensor term, applied to `record` at `time`.

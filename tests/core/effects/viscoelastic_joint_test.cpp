@@ -6,6 +6,7 @@
 #include "core/kinematics.hpp"
 #include "core/simulate.hpp"
 #include "core/state.hpp"
+#include "tests/core/effects/pin_torque.hpp"
 #include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
@@ -21,26 +22,13 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-EffectParameters doubling(double rate, double static_ratio = 1.0) {
-  EffectParameters parameters{};
-  parameters[0] = rate;
-  parameters[1] = static_ratio;
-  return parameters;
-}
+EffectParameters doubling(double rate, double static_ratio = 1.0) { return test::effect_parameters({rate, static_ratio}); }
 
 // A pure rotor on a pin (CG on the axis, no gravity) with a linear spring k: w0 = sqrt(k / I).
 Model rotor(double stiffness, double inertia, double angle, double rate) {
-  Model model = test::pin_pendulum(1.0, inertia, 0.0, angle, rate);
-  model.gravity = Vec3::Zero();
+  Model model = test::pin_rotor(inertia, angle, rate);
   model.joints[0].axes[0].spring.linear = stiffness;
   return model;
-}
-
-double pin_torque(const Model& model) {
-  State state = make_state(model);
-  compute_kinematics(model, state);
-  compute_joint_torques(model, state);
-  return -state.joints[0].generalized_force[0];
 }
 
 TEST(ViscoelasticJoint, LoadingTorqueScalesByOnePlusRateOverTheDoublingRateUnloadingIsStatic) {
@@ -50,12 +38,12 @@ TEST(ViscoelasticJoint, LoadingTorqueScalesByOnePlusRateOverTheDoublingRateUnloa
     Model model = rotor(k, 0.2, angle, rate);
     enable_effect(model, {"viscoelastic_joint", "pivot", doubling(doubling_rate)});
     const bool loading = angle * rate > 0.0;
-    EXPECT_NEAR(pin_torque(model), k * angle * (1.0 + (loading ? std::abs(rate) / doubling_rate : 0.0)), 1e-12);
+    EXPECT_NEAR(test::initial_pin_torque(model), k * angle * (1.0 + (loading ? std::abs(rate) / doubling_rate : 0.0)), 1e-12);
   }
   // At the doubling rate the loading stiffness has doubled, either side.
   Model at_doubling = rotor(k, 0.2, -angle, -doubling_rate);
   enable_effect(at_doubling, {"viscoelastic_joint", "pivot", doubling(doubling_rate)});
-  EXPECT_NEAR(pin_torque(at_doubling), 2.0 * k * -angle, 1e-12);
+  EXPECT_NEAR(test::initial_pin_torque(at_doubling), 2.0 * k * -angle, 1e-12);
 }
 
 TEST(ViscoelasticJoint, EveryEulerAxisIsScaledByItsOwnRate) {
@@ -97,13 +85,7 @@ TEST(ViscoelasticJoint, NeverReturnsMoreWorkThanItTook) {
   Model model = rotor(k, 0.2, 0.0, 0.0);
   enable_effect(model, {"viscoelastic_joint", "pivot", doubling(doubling_rate)});
   State state = make_state(model);
-  const auto torque = [&](double angle, double rate) {
-    state.positions[0] = angle;
-    state.velocities[0] = rate;
-    compute_kinematics(model, state);
-    compute_joint_torques(model, state);
-    return -state.joints[0].generalized_force[0];
-  };
+  const auto torque = [&](double angle, double rate) { return test::pin_torque_at(model, state, angle, rate); };
   const int steps = 1000;
   double taken = 0.0, returned = 0.0;
   for (int n = 0; n < steps; ++n) {
@@ -127,15 +109,8 @@ struct Swing {
 // A rotor released from `amplitude` at rest, its flexure angle recorded every 0.1 ms for 6 s by Adams at 1e-10.
 Model recorded_rotor(double stiffness, double inertia, double amplitude) {
   Model model = rotor(stiffness, inertia, amplitude, 0.0);
-  OutputRequest angle;
-  angle.name = "pivot";
-  angle.kind = OutputRequest::Kind::joint_angle;
-  angle.joint = 0;
-  angle.components = {"flexure"};
-  model.outputs = {angle};
-  model.solver.method = IntegrationMethod::adams;
-  model.solver.relative_tolerance = 1e-10;
-  model.solver.absolute_tolerance = 1e-12;
+  model.outputs = {test::output_request("pivot", OutputRequest::Kind::joint_angle, 0, {"flexure"})};
+  test::use_precise_adams(model.solver);
   model.solver.output_interval = 1e-4;
   model.solver.end_time = 6.0;
   return model;

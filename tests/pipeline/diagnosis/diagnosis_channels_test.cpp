@@ -7,22 +7,18 @@
 #include "pipeline/measured/iso_mme.hpp"
 #include "pipeline/measured/measured_channel.hpp"
 #include "pipeline/signal/signal.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
@@ -30,7 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-const fs::path source_directory = CVS_SOURCE_DIR;
 constexpr double newtons_per_pound = 4.4482216152605;
 
 // A run of 0 .. end s at `interval`, with the given channels (name, unit, value(t)).
@@ -73,16 +68,8 @@ MeasuredChannel measured_channel(const std::string& name, const std::string& uni
   return channel;
 }
 
-class DiagnosisChannels : public ::testing::Test {
+class DiagnosisChannels : public test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    directory_ = fs::temp_directory_path() / ("cvs_diagnosis_channels_" + test_name + "_" + std::to_string(::getpid()));
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
   fs::path write_folder(const std::vector<MeasuredChannel>& channels, const std::string& folder = "test") {
     MeasuredDataset dataset;
     dataset.test_name = "lab_test";
@@ -91,8 +78,6 @@ class DiagnosisChannels : public ::testing::Test {
     write_iso_mme(dataset, path);
     return path;
   }
-
-  fs::path directory_;
 };
 
 const DiagnosisChannel* find(const std::vector<DiagnosisChannel>& channels, const std::string& name) {
@@ -232,7 +217,7 @@ Results torso_baseline() {
 }
 
 TEST_F(DiagnosisChannels, WithoutAMeasuredFolderTheCasesComparisonsAreUsed) {
-  const fs::path case_file = source_directory / "cases/hidden_effects/torso_rubber_spine_wall_friction.json";
+  const fs::path case_file = test::committed_case_file("hidden_effects/torso_rubber_spine_wall_friction");
   const LoadedCase loaded = load_case(case_file);
   ASSERT_EQ(loaded.comparisons.size(), 3u);
   const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, torso_baseline(), std::nullopt);
@@ -251,19 +236,13 @@ TEST_F(DiagnosisChannels, WithoutAMeasuredFolderTheCasesComparisonsAreUsed) {
 }
 
 TEST_F(DiagnosisChannels, TheComparisonsCfcWindowAndWeightOverrideTheRecordedOnes) {
-  const fs::path original = source_directory / "cases/hidden_effects/torso_rubber_spine_wall_friction.json";
-  std::ifstream stream(original);
-  json text = json::parse(stream);
-  for (auto& include : text["include"]) include = (original.parent_path() / include.get<std::string>()).lexically_normal().string();
-  for (auto& comparison : text["comparisons"])
-    comparison["measured"] = (original.parent_path() / comparison["measured"].get<std::string>()).lexically_normal().string();
+  json text = test::committed_case_with_absolute_paths("hidden_effects/torso_rubber_spine_wall_friction");
   text["comparisons"][0]["cfc"] = 60;        // honeycomb.force: recorded CFC 180
   text["comparisons"][1].erase("cfc");       // pendulum.accel.x: the recorded class
   text["comparisons"][2]["from"] = 0.05;     // chest.accel.x: a window and a weight
   text["comparisons"][2]["to"] = 0.15;
   text["comparisons"][2]["weight"] = 2.5;
-  const fs::path case_file = directory_ / "override.json";
-  std::ofstream(case_file) << text.dump(2);
+  const fs::path case_file = write_json("override.json", text);
 
   const Results baseline = torso_baseline();
   const std::vector<DiagnosisChannel> channels = diagnosis_channels(load_case(case_file), baseline, std::nullopt);

@@ -9,21 +9,18 @@
 #include "pipeline/diagnosis/diagnosis_channels.hpp"
 #include "pipeline/diagnosis/lab_sensor_model.hpp"
 #include "pipeline/diagnosis/synthesize.hpp"
+#include "tests/core/test_models.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
@@ -31,7 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-const fs::path source_directory = CVS_SOURCE_DIR;
 constexpr double in_lb = inch_in_meters * pound_in_newtons; // N-m
 
 // A uniform signal of n samples from 0 at `interval`.
@@ -73,23 +69,16 @@ double wave(double t) { return std::sin(40.0 * t); }
 // A short copy of the compound pendulum (no comparisons) in a temporary folder, synthetic
 // measurements of its pitch with a hidden pivot friction, and the diagnosis channels.
 // (The fixture is named as the suite; the fit's result is spelled cvs::EffectFit below.)
-class EffectFit : public ::testing::Test {
+class EffectFit : public test::ScratchDirectoryTest {
  public:
   void SetUp() override {
-    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    directory_ = fs::temp_directory_path() / ("cvs_effect_fit_" + test_name + "_" + std::to_string(::getpid()));
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-    std::ifstream stream(source_directory / "cases/verification/compound_pendulum.json");
-    json text = json::parse(stream);
-    text.erase("comparisons");
+    ScratchDirectoryTest::SetUp();
+    json text = test::committed_case_copy("verification/compound_pendulum");
     text["solver"]["end_time"] = 0.7;
     text["solver"]["output_interval"] = 0.001;
-    case_file_ = directory_ / "pendulum.json";
-    std::ofstream(case_file_) << text.dump(2);
+    case_file_ = write_json("pendulum.json", text);
     loaded_ = load_case(case_file_);
   }
-  void TearDown() override { fs::remove_all(directory_); }
 
   // Measured pitch with pivot friction (coulomb in-lb, viscous in-lb-s/deg) and a lab's noise.
   std::vector<DiagnosisChannel> measure(double coulomb, double viscous, double noise, double cfc, int seed = 3) {
@@ -97,17 +86,14 @@ class EffectFit : public ::testing::Test {
     if (cfc > 0.0) sensor["cfc"] = cfc;
     const json truth = {{"effects", json::array({{{"type", "pivot_friction"}, {"on", "PT"}, {"coulomb", coulomb}, {"viscous", viscous}}})},
                         {"sensor", {{"sampling_rate_hz", 1000}, {"seed", seed}, {"channels", {{"pendulum.pitch", sensor}}}}}};
-    const fs::path truth_file = directory_ / "truth.json";
-    std::ofstream(truth_file) << truth.dump(2);
-    synthesize(case_file_, truth_file, directory_ / "measured");
+    synthesize(case_file_, write_json("truth.json", truth), directory_ / "measured");
     const Results baseline = simulate(loaded_.model);
     return diagnosis_channels(loaded_, baseline, directory_ / "measured");
   }
 
   EnabledEffect friction(double coulomb_si, double viscous_si) const {
     const EffectDescriptor* descriptor = find_effect("pivot_friction");
-    EnabledEffect effect{"pivot_friction", "PT", {}};
-    for (std::size_t k = 0; k < descriptor->parameters.size(); ++k) effect.parameters[k] = descriptor->parameters[k].default_value;
+    EnabledEffect effect{"pivot_friction", "PT", test::default_parameters(*descriptor)};
     effect.parameters[0] = coulomb_si;
     effect.parameters[1] = viscous_si;
     return effect;
@@ -151,7 +137,7 @@ class EffectFit : public ::testing::Test {
   const Model& model() const { return loaded_.model; }
 
  protected:
-  fs::path directory_, case_file_;
+  fs::path case_file_;
   LoadedCase loaded_;
 };
 

@@ -6,6 +6,9 @@
 #include "core/effects/effect.hpp"
 #include "pipeline/measured/iso_mme.hpp"
 #include "pipeline/measured/measured_channel.hpp"
+#include "tests/core/test_models.hpp"
+#include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,12 +18,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
@@ -28,7 +26,7 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-const fs::path pendulum_case = fs::path(CVS_SOURCE_DIR) / "cases/verification/compound_pendulum.json";
+const fs::path pendulum_case = test::committed_case_file("verification/compound_pendulum");
 
 // The simulated compound pendulum, once for the whole suite (the cases do not change under a test).
 const Results& pendulum_results() {
@@ -43,20 +41,10 @@ std::string file_text(const fs::path& file) {
   return text.str();
 }
 
-class Synthesize : public ::testing::Test {
+class Synthesize : public test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    directory_ = fs::temp_directory_path() / ("cvs_synthesize_" + test_name + "_" + std::to_string(::getpid()));
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
   fs::path write_truth(const json& truth, const std::string& name = "hidden_truth_marker.json") {
-    const fs::path path = directory_ / name;
-    std::ofstream(path, std::ios::binary) << truth.dump(2);
-    return path;
+    return write_json(name, truth);
   }
 
   // The CaseError text of synthesizing the pendulum with `truth`, or "synthesized".
@@ -69,8 +57,6 @@ class Synthesize : public ::testing::Test {
     }
     return "synthesized";
   }
-
-  fs::path directory_;
 };
 
 // A noise-only truth: white noise on the pitch (no filter), filtered noise and an offset on the energy.
@@ -159,8 +145,7 @@ TEST_F(Synthesize, EnablesTheTruthsEffectsInTheCaseUnits) {
   constexpr double inch_pound = 0.0254 * 4.4482216152605;
   const EffectDescriptor* friction = find_effect("pivot_friction");
   ASSERT_NE(friction, nullptr);
-  EnabledEffect effect{"pivot_friction", "PT", {}};
-  for (std::size_t k = 0; k < friction->parameters.size(); ++k) effect.parameters[k] = friction->parameters[k].default_value;
+  EnabledEffect effect{"pivot_friction", "PT", test::default_parameters(*friction)};
   effect.parameters[0] = 300.0 * inch_pound;
   enable_effect(with_friction.model, effect);
   const Results expected = simulate(with_friction.model);

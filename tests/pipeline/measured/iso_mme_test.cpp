@@ -2,9 +2,10 @@
 
 #include "pipeline/measured/measured_data_error.hpp"
 #include "pipeline/measured/measured_text.hpp"
+#include "tests/test_support/error_message.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -27,12 +28,6 @@ std::string field(const std::string& key, const std::string& value) {
   return line + ":" + value + "\n";
 }
 
-void write_bytes(const fs::path& file, const std::string& bytes) {
-  fs::create_directories(file.parent_path());
-  std::ofstream stream(file, std::ios::binary);
-  stream << bytes;
-}
-
 // NaN-aware equality of two value vectors.
 void expect_same_values(const std::vector<double>& expected, const std::vector<double>& actual) {
   ASSERT_EQ(actual.size(), expected.size());
@@ -43,27 +38,18 @@ void expect_same_values(const std::vector<double>& expected, const std::vector<d
 }
 
 // Each test works in its own fresh directory under the system temporary directory.
-class IsoMmeTest : public ::testing::Test {
+class IsoMmeTest : public test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() / ("cvs_iso_mme_test_" + std::to_string(getpid()) + "_" + test->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  // A test folder "<root>/<folder>" with test name "t": the .mme, the .chn and the channel files.
+  // A test folder "<directory>/<folder>" with test name "t": the .mme, the .chn and the channel files.
   fs::path write_folder(const std::string& folder, const std::string& chn, const std::vector<std::string>& channels,
                         const std::string& mme = field("Data format edition number", "1.6")) {
-    const fs::path directory = root_ / folder;
-    write_bytes(directory / "t.mme", mme);
-    write_bytes(directory / "Channel" / "t.chn", chn);
+    write_file(folder + "/t.mme", mme);
+    write_file(folder + "/Channel/t.chn", chn);
     for (std::size_t i = 0; i < channels.size(); ++i) {
       const std::string number = std::string(i + 1 < 10 ? "00" : "0") + std::to_string(i + 1);
-      write_bytes(directory / "Channel" / ("t." + number), channels[i]);
+      write_file(folder + "/Channel/t." + number, channels[i]);
     }
-    return directory;
+    return directory_ / folder;
   }
 
   // A .chn listing `names` ("<code> / <name>").
@@ -73,15 +59,6 @@ class IsoMmeTest : public ::testing::Test {
       text += field("Name of channel 00" + std::to_string(i + 1), names[i]);
     return text;
   }
-
-  // The entries of `directory` other than the expected ones (temporary or leftover folders).
-  std::vector<std::string> siblings() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(root_)) names.push_back(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path root_;
 };
 
 MeasuredDataset three_channel_dataset() {
@@ -123,7 +100,7 @@ MeasuredDataset three_channel_dataset() {
 
 TEST_F(IsoMmeTest, RoundTripOfThreeChannels) {
   const MeasuredDataset written = three_channel_dataset();
-  const fs::path directory = root_ / "AK3T02SI";
+  const fs::path directory = directory_ / "AK3T02SI";
   write_iso_mme(written, directory);
   EXPECT_TRUE(fs::is_regular_file(directory / "AK3T02SI.mme"));
   EXPECT_TRUE(fs::is_regular_file(directory / "Channel" / "AK3T02SI.chn"));
@@ -159,7 +136,7 @@ TEST_F(IsoMmeTest, RoundTripOfThreeChannels) {
   EXPECT_EQ(read.channels[1].attributes.at("Unit"), "Nm");      // the ISO-MME spelling on disk
   EXPECT_EQ(read.channels[0].attributes.at("First global maximum value"), "42");
   EXPECT_EQ(read.channels[0].attributes.at("Time of minimum value"), format_decimal(-0.01 + 5 * 1e-4));
-  EXPECT_EQ(siblings(), std::vector<std::string>{"AK3T02SI"}); // no temporary folder left
+  EXPECT_EQ(entries(), std::vector<std::string>{"AK3T02SI"}); // no temporary folder left
 
   // Writing again replaces the folder as a whole: no stale channel file survives.
   MeasuredDataset smaller = written;
@@ -167,15 +144,15 @@ TEST_F(IsoMmeTest, RoundTripOfThreeChannels) {
   write_iso_mme(smaller, directory);
   EXPECT_FALSE(fs::exists(directory / "Channel" / "AK3T02SI.002"));
   EXPECT_EQ(read_iso_mme(directory).channels.size(), 1u);
-  EXPECT_EQ(siblings(), std::vector<std::string>{"AK3T02SI"});
+  EXPECT_EQ(entries(), std::vector<std::string>{"AK3T02SI"});
 }
 
 TEST_F(IsoMmeTest, WritesPaddedKeysAndIsoUnitSpelling) {
   MeasuredDataset dataset = three_channel_dataset();
   dataset.channels[0].unit = "m/s^2";
   dataset.channels[0].attributes.clear();
-  write_iso_mme(dataset, root_ / "out");
-  std::ifstream stream(root_ / "out" / "Channel" / "AK3T02SI.001");
+  write_iso_mme(dataset, directory_ / "out");
+  std::ifstream stream(directory_ / "out" / "Channel" / "AK3T02SI.001");
   std::string first_line;
   std::getline(stream, first_line);
   EXPECT_EQ(first_line + "\n", field("Channel code", "11HEAD0000H3ACXA"));
@@ -183,7 +160,7 @@ TEST_F(IsoMmeTest, WritesPaddedKeysAndIsoUnitSpelling) {
   std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\n" + field("Unit", "m/(s*s)")), std::string::npos);
   EXPECT_NE(text.find("\nNOVALUE\n"), std::string::npos);
-  std::ifstream chn(root_ / "out" / "Channel" / "AK3T02SI.chn");
+  std::ifstream chn(directory_ / "out" / "Channel" / "AK3T02SI.chn");
   std::string chn_text((std::istreambuf_iterator<char>(chn)), std::istreambuf_iterator<char>());
   EXPECT_NE(chn_text.find(field("Name of channel 001", "11HEAD0000H3ACXA / Head acceleration X")), std::string::npos);
 }
@@ -222,8 +199,8 @@ TEST_F(IsoMmeTest, NovalueIsMissingSampleAndIsWrittenBack) {
   EXPECT_EQ(chest.filter_class, "CFC600");
 
   MeasuredDataset dataset = read_iso_mme(directory);
-  write_iso_mme(dataset, root_ / "again");
-  expect_same_values({1.5, nan, 25.0, -3.0}, read_iso_mme(root_ / "again").channels.at(0).values);
+  write_iso_mme(dataset, directory_ / "again");
+  expect_same_values({1.5, nan, 25.0, -3.0}, read_iso_mme(directory_ / "again").channels.at(0).values);
 }
 
 TEST_F(IsoMmeTest, Iso8859FileIsReadAsUtf8) {
@@ -249,11 +226,11 @@ TEST_F(IsoMmeTest, Iso8859FileIsReadAsUtf8) {
   EXPECT_EQ(dataset.channels.at(1).attributes.at("Unit"), "\xC2\xB5m");
 
   // Written back as UTF-8, with the original spelling of the unit.
-  write_iso_mme(dataset, root_ / "utf8");
-  std::ifstream stream(root_ / "utf8" / "Channel" / "t.001", std::ios::binary);
+  write_iso_mme(dataset, directory_ / "utf8");
+  std::ifstream stream(directory_ / "utf8" / "Channel" / "t.001", std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find(field("Unit", "\xC2\xB0")), std::string::npos);
-  EXPECT_EQ(read_iso_mme(root_ / "utf8").channels.at(0).name, "Kopfwinkel \xC2\xB5-Sensor (\xC2\xB0)");
+  EXPECT_EQ(read_iso_mme(directory_ / "utf8").channels.at(0).name, "Kopfwinkel \xC2\xB5-Sensor (\xC2\xB0)");
 }
 
 TEST_F(IsoMmeTest, ExplicitTimeThroughTheReferenceChannel) {
@@ -286,8 +263,8 @@ TEST_F(IsoMmeTest, ExplicitTimeThroughTheReferenceChannel) {
   EXPECT_EQ(dataset.channels[2].name, "Head CG Y"); // from the .chn when the file has no name
 
   // Written back, the channels still refer to the time channel, not to a generated one.
-  write_iso_mme(dataset, root_ / "again");
-  const MeasuredDataset again = read_iso_mme(root_ / "again");
+  write_iso_mme(dataset, directory_ / "again");
+  const MeasuredDataset again = read_iso_mme(directory_ / "again");
   ASSERT_EQ(again.channels.size(), 3u);
   EXPECT_EQ(again.channels[1].attributes.at("Reference channel"), "explicit");
   EXPECT_EQ(again.channels[1].attributes.at("Reference channel name"), "11TIRS000000TIRP");
@@ -304,8 +281,8 @@ TEST_F(IsoMmeTest, NonUniformTimeWithoutTimeChannelGetsAGeneratedOne) {
   curve.values = {0.0, 10.0, 12.0, 3.0};
   curve.filter_class = "unknown";
   dataset.channels = {curve};
-  write_iso_mme(dataset, root_ / "digitised");
-  const MeasuredDataset read = read_iso_mme(root_ / "digitised");
+  write_iso_mme(dataset, directory_ / "digitised");
+  const MeasuredDataset read = read_iso_mme(directory_ / "digitised");
   ASSERT_EQ(read.channels.size(), 2u);
   EXPECT_EQ(read.channels[1].name, "Time reference 1");
   EXPECT_EQ(read.channels[0].time, curve.time);
@@ -318,14 +295,7 @@ TEST_F(IsoMmeTest, NonUniformTimeWithoutTimeChannelGetsAGeneratedOne) {
 
 // The message of the MeasuredDataError that reading `directory` raises.
 std::string read_error(const fs::path& directory) {
-  try {
-    read_iso_mme(directory);
-  } catch (const MeasuredDataError& error) {
-    return error.what();
-  } catch (const std::exception& error) {
-    return std::string("not a MeasuredDataError: ") + error.what();
-  }
-  return "no error";
+  return test::error_message<MeasuredDataError>([&] { read_iso_mme(directory); }, "MeasuredDataError");
 }
 
 // Lines 1-6 of a channel header; line 7 is "Number of samples" unless left out.
@@ -393,8 +363,8 @@ TEST_F(IsoMmeTest, ChannelCountMismatchInChnNamesFileLineAndField) {
 TEST_F(IsoMmeTest, WriterRejectsUnknownUnitAndLeavesNothingBehind) {
   MeasuredDataset dataset = three_channel_dataset();
   dataset.channels[2].unit = "furlong";
-  EXPECT_THROW(write_iso_mme(dataset, root_ / "bad"), std::invalid_argument);
-  EXPECT_TRUE(siblings().empty());
+  EXPECT_THROW(write_iso_mme(dataset, directory_ / "bad"), std::invalid_argument);
+  EXPECT_TRUE(entries().empty());
 }
 
 } // namespace

@@ -2,9 +2,10 @@
 
 #include "pipeline/json/case_error.hpp"
 #include "pipeline/measured/measured_data_error.hpp"
+#include "tests/test_support/error_message.hpp"
+#include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -21,41 +22,11 @@ namespace fs = std::filesystem;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // Each test works in its own fresh directory under the system temporary directory.
-class MeasuredCsvTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() / ("cvs_measured_csv_test_" + std::to_string(getpid()) + "_" + test->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path file = root_ / name;
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-  }
-
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(root_)) names.push_back(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path root_;
-};
+class MeasuredCsvTest : public test::ScratchDirectoryTest {};
 
 // The message of the error reading `file` raises (MeasuredDataError for curves).
 std::string csv_error(const fs::path& file) {
-  try {
-    read_measured_csv(file);
-  } catch (const MeasuredDataError& error) {
-    return error.what();
-  } catch (const std::exception& error) {
-    return std::string("not a MeasuredDataError: ") + error.what();
-  }
-  return "no error";
+  return test::error_message<MeasuredDataError>([&] { read_measured_csv(file); }, "MeasuredDataError");
 }
 
 TEST_F(MeasuredCsvTest, RoundTrip) {
@@ -73,7 +44,7 @@ TEST_F(MeasuredCsvTest, RoundTrip) {
   neck.unit = "N-m";
   neck.values = {10.0, 20.0, 30.0, 40.0, 50.0};
   written.channels = {head, neck};
-  const fs::path file = root_ / "run25.csv";
+  const fs::path file = directory_ / "run25.csv";
   write_measured_csv(written, file);
   EXPECT_EQ(entries(), std::vector<std::string>{"run25.csv"}); // no temporary file left
 
@@ -113,7 +84,7 @@ TEST_F(MeasuredCsvTest, RoundTrip) {
 }
 
 TEST_F(MeasuredCsvTest, MillisecondTimeColumnIsConvertedToSeconds) {
-  const fs::path file = write("ms.csv", "time [ms],a [m/(s*s)],b [deg]\n0,1,5\n0.5,2,6\n1.0,3,7\n");
+  const fs::path file = write_file("ms.csv", "time [ms],a [m/(s*s)],b [deg]\n0,1,5\n0.5,2,6\n1.0,3,7\n");
   const MeasuredDataset dataset = read_measured_csv(file);
   ASSERT_EQ(dataset.channels.size(), 2u);
   const MeasuredChannel& a = dataset.channels[0];
@@ -129,7 +100,7 @@ TEST_F(MeasuredCsvTest, MillisecondTimeColumnIsConvertedToSeconds) {
 }
 
 TEST_F(MeasuredCsvTest, CommentAndBlankLinesAreSkipped) {
-  const fs::path file = write("comments.csv",
+  const fs::path file = write_file("comments.csv",
                               "# digitised from Figure 4-3\r\n"
                               "  # by hand\r\n"
                               "\r\n"
@@ -151,42 +122,42 @@ TEST_F(MeasuredCsvTest, CommentAndBlankLinesAreSkipped) {
 }
 
 TEST_F(MeasuredCsvTest, UnitlessHeaderIsAnError) {
-  const fs::path file = write("unitless.csv", "# a comment\ntime [s],head_ax\n0,1\n");
+  const fs::path file = write_file("unitless.csv", "# a comment\ntime [s],head_ax\n0,1\n");
   EXPECT_EQ(csv_error(file),
             file.string() + ":2: column 2 \"head_ax\": expected \"<name> [<unit>]\" (the unit in brackets)");
-  const fs::path empty_unit = write("empty_unit.csv", "time [s],head_ax []\n0,1\n");
+  const fs::path empty_unit = write_file("empty_unit.csv", "time [s],head_ax []\n0,1\n");
   EXPECT_EQ(csv_error(empty_unit), empty_unit.string() + ":1: column 2 \"head_ax []\": missing unit in the brackets");
 }
 
 TEST_F(MeasuredCsvTest, UnknownUnitIsAnError) {
-  const fs::path file = write("unit.csv", "time [s],x [furlong]\n0,1\n");
+  const fs::path file = write_file("unit.csv", "time [s],x [furlong]\n0,1\n");
   const std::string message = csv_error(file);
   EXPECT_EQ(message.rfind(file.string() + ":1: column 2 \"x [furlong]\": unknown unit \"furlong\" (known units: ", 0), 0u)
       << message;
 }
 
 TEST_F(MeasuredCsvTest, FirstColumnMustBeTime) {
-  const fs::path file = write("time.csv", "t [g],x [g]\n0,1\n");
+  const fs::path file = write_file("time.csv", "t [g],x [g]\n0,1\n");
   EXPECT_EQ(csv_error(file), file.string() + ":1: column 1 \"t [g]\": expected the time column \"time [s]\" or \"time [ms]\"");
 }
 
 TEST_F(MeasuredCsvTest, BadNumberNamesLineAndColumn) {
-  const fs::path file = write("number.csv", "time [s],x [g],y [N]\n0,1,2\n0.1,1,two\n");
+  const fs::path file = write_file("number.csv", "time [s],x [g],y [N]\n0,1,2\n0.1,1,two\n");
   EXPECT_EQ(csv_error(file), file.string() + ":3: column 3 \"y [N]\": expected a number, got \"two\"");
 }
 
 TEST_F(MeasuredCsvTest, WrongCellCountNamesTheRow) {
-  const fs::path file = write("cells.csv", "time [s],x [g]\n0,1\n0.1,1,2\n");
+  const fs::path file = write_file("cells.csv", "time [s],x [g]\n0,1\n0.1,1,2\n");
   EXPECT_EQ(csv_error(file), file.string() + ":3: row: expected 2 cells, got 3");
 }
 
 TEST_F(MeasuredCsvTest, TimeMustIncrease) {
-  const fs::path file = write("order.csv", "time [ms],x [g]\n0,1\n2,1\n2,1\n");
+  const fs::path file = write_file("order.csv", "time [ms],x [g]\n0,1\n2,1\n2,1\n");
   EXPECT_EQ(csv_error(file), file.string() + ":4: column 1 \"time [ms]\": time must increase (2 follows 2)");
 }
 
 TEST_F(MeasuredCsvTest, DuplicateChannelIsAnError) {
-  const fs::path file = write("duplicate.csv", "time [s],x [g],x [N]\n0,1,2\n");
+  const fs::path file = write_file("duplicate.csv", "time [s],x [g],x [N]\n0,1,2\n");
   EXPECT_EQ(csv_error(file), file.string() + ":1: column 3 \"x [N]\": duplicate channel name");
 }
 
@@ -203,10 +174,10 @@ TEST_F(MeasuredCsvTest, WriterRejectsChannelsWithDifferentTimes) {
   b.name = "b";
   b.sampling_interval = 0.002;
   dataset.channels = {a, b};
-  EXPECT_THROW(write_measured_csv(dataset, root_ / "mixed.csv"), std::invalid_argument);
+  EXPECT_THROW(write_measured_csv(dataset, directory_ / "mixed.csv"), std::invalid_argument);
   dataset.channels = {a};
   dataset.channels[0].name = "a,b";
-  EXPECT_THROW(write_measured_csv(dataset, root_ / "mixed.csv"), std::invalid_argument);
+  EXPECT_THROW(write_measured_csv(dataset, directory_ / "mixed.csv"), std::invalid_argument);
   EXPECT_TRUE(entries().empty());
 }
 
@@ -214,18 +185,11 @@ TEST_F(MeasuredCsvTest, WriterRejectsChannelsWithDifferentTimes) {
 
 // The message of the error reading the scalar file `file` raises.
 std::string scalars_error(const fs::path& file) {
-  try {
-    read_measured_scalars(file);
-  } catch (const CaseError& error) {
-    return error.what();
-  } catch (const std::exception& error) {
-    return std::string("not a CaseError: ") + error.what();
-  }
-  return "no error";
+  return test::error_message<CaseError>([&] { read_measured_scalars(file); }, "CaseError");
 }
 
 TEST_F(MeasuredCsvTest, ScalarsAreRead) {
-  const fs::path file = write("scalars.json", R"({
+  const fs::path file = write_file("scalars.json", R"({
     "source": "CVS report, Table 4-1",
     "notes": "peak values of the pendulum runs",
     "scalars": [
@@ -249,21 +213,21 @@ TEST_F(MeasuredCsvTest, ScalarsAreRead) {
 
 TEST_F(MeasuredCsvTest, ScalarErrorsNameTheJsonPointer) {
   const std::string head = R"({"source": "report", "scalars": [{"name": "a", "value": 1, "unit": "g"}, {"name": "b", "value": 2, "unit": "g"}, )";
-  const fs::path value = write("value.json", head + R"({"name": "c", "value": "12", "unit": "g"}]})");
+  const fs::path value = write_file("value.json", head + R"({"name": "c", "value": "12", "unit": "g"}]})");
   EXPECT_EQ(scalars_error(value), value.string() + ": /scalars/2/value: expected a number");
-  const fs::path unit = write("unit.json", head + R"({"name": "c", "value": 12, "unit": "furlong"}]})");
+  const fs::path unit = write_file("unit.json", head + R"({"name": "c", "value": 12, "unit": "furlong"}]})");
   EXPECT_EQ(scalars_error(unit).rfind(unit.string() + ": /scalars/2/unit: unknown unit \"furlong\" (known units: ", 0), 0u);
-  const fs::path missing = write("missing.json", head + R"({"name": "c", "value": 12}]})");
+  const fs::path missing = write_file("missing.json", head + R"({"name": "c", "value": 12}]})");
   EXPECT_EQ(scalars_error(missing), missing.string() + ": /scalars/2: missing required field \"unit\"");
-  const fs::path negative = write("negative.json", head + R"({"name": "c", "value": 12, "unit": "g", "uncertainty": -1}]})");
+  const fs::path negative = write_file("negative.json", head + R"({"name": "c", "value": 12, "unit": "g", "uncertainty": -1}]})");
   EXPECT_EQ(scalars_error(negative), negative.string() + ": /scalars/2/uncertainty: expected a number >= 0 (or null when unknown)");
-  const fs::path duplicate = write("duplicate.json", head + R"({"name": "a", "value": 12, "unit": "g"}]})");
+  const fs::path duplicate = write_file("duplicate.json", head + R"({"name": "a", "value": 12, "unit": "g"}]})");
   EXPECT_EQ(scalars_error(duplicate), duplicate.string() + ": /scalars/2/name: duplicate scalar name \"a\"");
-  const fs::path unknown_key = write("key.json", head + R"({"name": "c", "value": 12, "unit": "g", "units": "g"}]})");
+  const fs::path unknown_key = write_file("key.json", head + R"({"name": "c", "value": 12, "unit": "g", "units": "g"}]})");
   EXPECT_EQ(scalars_error(unknown_key).rfind(unknown_key.string() + ": /scalars/2/units: unknown key", 0), 0u);
-  const fs::path no_source = write("source.json", R"({"scalars": []})");
+  const fs::path no_source = write_file("source.json", R"({"scalars": []})");
   EXPECT_EQ(scalars_error(no_source), no_source.string() + ": missing required field \"source\"");
-  const fs::path syntax = write("syntax.json", R"({"source": "x", "scalars": [)");
+  const fs::path syntax = write_file("syntax.json", R"({"source": "x", "scalars": [)");
   EXPECT_EQ(scalars_error(syntax).rfind(syntax.string() + ": invalid JSON: ", 0), 0u);
 }
 
