@@ -3,34 +3,12 @@
 // output requests and the case scalars. Every error is a CaseError naming the file and the JSON pointer.
 #pragma once
 
-#include "core/effects/effect.hpp"
-#include "core/model.hpp"
+#include "pipeline/case/loaded_case.hpp"
 #include "pipeline/json/case_error.hpp"
-#include "pipeline/case/comparison_requests.hpp"
-#include "pipeline/case/scalar_requests.hpp"
-#include "pipeline/units/units.hpp"
 
 #include <filesystem>
-#include <string>
-#include <vector>
 
 namespace cvs {
-
-struct LoadedCase {
-  Model model;
-  std::string name, description;
-  std::filesystem::path file;
-  std::vector<std::filesystem::path> files_read; // the case first, then its includes depth-first
-  std::string sha256_input; // concatenated bytes of every file read, in order, for hashing by the caller
-  std::vector<std::string> warnings;
-  std::vector<ScalarRequest> scalars;
-  std::vector<CurveComparisonRequest> comparisons;
-  std::vector<PlotRequest> plots;           // simulated curves drawn without measurements
-  std::vector<ScalarComparisonRequest> scalar_comparisons;
-  std::vector<std::string> injury_channels; // resultant accelerations in g to evaluate
-  UnitSystem units;                         // of the case file itself
-  std::vector<EnabledEffect> effects;       // the case's "effects", enabled in `model`
-};
 
 LoadedCase load_case(const std::filesystem::path& file);
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "core/effects/effect.hpp"
-#include "pipeline/case/case_loader.hpp"
+#include "pipeline/case/loaded_case.hpp"
 #include "pipeline/units/units.hpp"
 
 #include <nlohmann/json.hpp>

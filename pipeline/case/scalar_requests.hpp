@@ -1,12 +1,12 @@
 // Case scalars (README "Case format", "scalars"): single numbers taken from the result channels
 // after the run, e.g. the minimum of a flexion angle between the first contact and the end.
 // Windows and instants are seconds or the value of a scalar already in the Results (one the
-// engine wrote, such as "honeycomb.time_of_first_contact", or an earlier case scalar).
+// engine wrote, such as "honeycomb.time_of_first_contact", or an earlier case scalar). These are
+// the requests as the case writes them; pipeline/metrics/case_scalars.hpp computes them.
 #pragma once
 
-#include "core/results.hpp"
-
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cvs {
@@ -39,17 +39,5 @@ struct ScalarRequest {
 const std::vector<std::string>& scalar_statistic_names();
 ScalarRequest::Statistic scalar_statistic(const std::string& name); // throws std::invalid_argument
 const std::string& scalar_statistic_name(ScalarRequest::Statistic statistic);
-
-// Appends one Scalar per request to results.scalars, in order (so a request may use the times of
-// earlier ones). Values between samples are interpolated linearly: at the window ends and for
-// value_at. min/max look at the samples strictly inside the window plus the two interpolated end
-// values; time_of_min/time_of_max give the (first) time of that extreme, in s. A value is in its
-// channel's unit, a time in "s". Window ends outside the sampled time are clamped to it; an `at`
-// outside it is an error. Never throws for bad data: an unknown channel, a referenced scalar that
-// is missing, not finite or negative (the engine writes -1 for "never happened"), a window that
-// ends before it starts or a request named like a scalar already in the Results makes the value
-// NaN (or, for the name clash, leaves the request out) and appends a message naming the case
-// scalar to results.messages.
-void compute_scalars(const std::vector<ScalarRequest>& requests, Results& results);
 
 } // namespace cvs

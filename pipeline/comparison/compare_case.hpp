@@ -7,7 +7,7 @@
 #pragma once
 
 #include "core/results.hpp"
-#include "pipeline/case/case_loader.hpp"
+#include "pipeline/case/loaded_case.hpp"
 #include "pipeline/comparison/case_validation.hpp"
 
 namespace cvs {

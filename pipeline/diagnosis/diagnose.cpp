@@ -2,6 +2,7 @@
 
 #include "core/simulate.hpp"
 #include "pipeline/diagnosis/effect_fit.hpp"
+#include "pipeline/case/case_loader.hpp"
 #include "pipeline/case/effect_loader.hpp"
 #include "pipeline/version.hpp"
 

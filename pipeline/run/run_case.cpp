@@ -1,7 +1,8 @@
 #include "pipeline/run/run_case.hpp"
 
 #include "core/simulate.hpp"
-#include "pipeline/case/scalar_requests.hpp"
+#include "pipeline/case/case_loader.hpp"
+#include "pipeline/metrics/case_scalars.hpp"
 #include "pipeline/files/sha256.hpp"
 #include "pipeline/run/results_file.hpp"
 #include "pipeline/version.hpp"
