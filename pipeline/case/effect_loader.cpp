@@ -1,5 +1,6 @@
 #include "pipeline/case/effect_loader.hpp"
 
+#include "pipeline/case/case_fields.hpp"
 #include "pipeline/json/json_reader.hpp"
 
 #include <cmath>
@@ -51,12 +52,6 @@ std::string number_text(double value) {
   return text.str();
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string text;
-  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
 } // namespace
 
 void enable_effects(LoadedCase& loaded, const nlohmann::json& effects, const std::filesystem::path& source_file,
@@ -72,14 +67,14 @@ void enable_effects(LoadedCase& loaded, const nlohmann::json& effects, const std
     };
     if (!entry.is_object()) fail(at, "expected an object with \"type\" and \"on\"");
     if (!entry.contains("type") || !entry["type"].is_string())
-      fail(child_pointer(at, "type"), "expected one of: " + listed(types));
+      fail(child_pointer(at, "type"), "expected one of: " + joined(types));
     const EffectDescriptor* descriptor = find_effect(entry["type"].get<std::string>());
-    if (!descriptor) fail(child_pointer(at, "type"), "expected one of: " + listed(types));
+    if (!descriptor) fail(child_pointer(at, "type"), "expected one of: " + joined(types));
     std::vector<std::string> allowed{"type", "on", "notes"};
     for (const auto& parameter : descriptor->parameters) allowed.push_back(parameter.name);
     for (const auto& [key, value] : entry.items())
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        fail(child_pointer(at, key), "unknown key; " + descriptor->type + " takes: " + listed(allowed));
+        fail(child_pointer(at, key), "unknown key; " + descriptor->type + " takes: " + joined(allowed));
     EnabledEffect effect;
     effect.type = descriptor->type;
     const std::vector<std::string> names = element_names(loaded.model, descriptor->target);
@@ -87,11 +82,11 @@ void enable_effects(LoadedCase& loaded, const nlohmann::json& effects, const std
     for (const auto& name : names)
       if (!name.empty()) candidates.push_back(name);
     if (!entry.contains("on") || !entry["on"].is_string())
-      fail(child_pointer(at, "on"), "expected the name of a " + target_name(descriptor->target) + ": " + listed(candidates));
+      fail(child_pointer(at, "on"), "expected the name of a " + target_name(descriptor->target) + ": " + joined(candidates));
     effect.on = entry["on"].get<std::string>();
     const int element = find_element(loaded.model, descriptor->target, effect.on);
     if (element < 0)
-      fail(child_pointer(at, "on"), "no " + target_name(descriptor->target) + " \"" + effect.on + "\"; the case has: " + listed(candidates));
+      fail(child_pointer(at, "on"), "no " + target_name(descriptor->target) + " \"" + effect.on + "\"; the case has: " + joined(candidates));
     if (const std::string why = descriptor->check(loaded.model, element); !why.empty())
       fail(child_pointer(at, "on"), descriptor->type + " cannot attach to " + effect.on + ": " + why);
     for (std::size_t k = 0; k < descriptor->parameters.size(); ++k) {

@@ -1,0 +1,87 @@
+#include "pipeline/case/comparison_reader.hpp"
+
+#include "pipeline/case/case_fields.hpp"
+#include "pipeline/units/units.hpp"
+
+#include <string>
+#include <utility>
+
+namespace cvs {
+
+namespace {
+
+using Path = std::filesystem::path;
+
+// A measured file, relative to the case's folder; it must exist.
+Path measured_path(const JsonValue& value, const Path& case_folder) {
+  const Path path = (case_folder / value.text()).lexically_normal();
+  if (!std::filesystem::exists(path)) value.fail("no such file or folder: " + path.string());
+  return path;
+}
+
+CurveComparisonRequest read_curve_comparison(const JsonValue& item, const Path& case_folder) {
+  const JsonObject object = item.object();
+  check_keys_and_notes(object, {"channel", "measured", "measured_channel", "cfc", "from", "to", "time_zero", "weight",
+                                "against", "measured_against", "notes"});
+  CurveComparisonRequest request;
+  request.channel = object.text("channel");
+  request.measured = measured_path(object.at("measured"), case_folder);
+  request.measured_channel = object.text_or("measured_channel", request.channel);
+  if (auto cfc = object.find("cfc")) {
+    request.cfc = cfc->number();
+    if (!(request.cfc > 0.0)) cfc->fail("expected a positive channel frequency class, e.g. 60, 180, 600, 1000");
+  }
+  if (auto from = object.find("from")) request.from = from->quantity(Dimension::time);
+  if (auto to = object.find("to")) {
+    request.to = to->quantity(Dimension::time);
+    if (request.to <= request.from) to->fail("the window ends before it starts");
+  }
+  request.time_zero = object.text_or("time_zero", "");
+  request.against = object.text_or("against", "");
+  request.measured_against = object.text_or("measured_against", request.against);
+  if (auto weight = object.find("weight")) {
+    request.weight = weight->number();
+    if (!(request.weight > 0.0)) weight->fail("expected a positive weight");
+  }
+  return request;
+}
+
+PlotRequest read_plot(const JsonValue& item) {
+  const JsonObject object = item.object();
+  check_keys_and_notes(object, {"channel", "against", "notes"});
+  return {object.text("channel"), object.text_or("against", "")};
+}
+
+ScalarComparisonRequest read_scalar_comparison(const JsonValue& item, const Path& case_folder) {
+  const JsonObject object = item.object();
+  check_keys_and_notes(object, {"scalar", "measured", "measured_scalar", "weight", "notes"});
+  ScalarComparisonRequest request;
+  request.scalar = object.text("scalar");
+  request.measured = measured_path(object.at("measured"), case_folder);
+  request.measured_scalar = object.text_or("measured_scalar", request.scalar);
+  if (auto weight = object.find("weight")) request.weight = weight->number();
+  return request;
+}
+
+std::string read_injury_channel(const JsonValue& item) {
+  const JsonObject object = item.object();
+  object.allow_only({"channel", "notes"});
+  return object.text("channel");
+}
+
+} // namespace
+
+void read_comparison_requests(const JsonObject& top, const std::filesystem::path& case_folder, LoadedCase& loaded) {
+  if (auto comparisons = top.find("comparisons"))
+    for (const auto& item : comparisons->elements())
+      loaded.comparisons.push_back(read_curve_comparison(item, case_folder));
+  if (auto plots = top.find("plots"))
+    for (const auto& item : plots->elements()) loaded.plots.push_back(read_plot(item));
+  if (auto comparisons = top.find("scalar_comparisons"))
+    for (const auto& item : comparisons->elements())
+      loaded.scalar_comparisons.push_back(read_scalar_comparison(item, case_folder));
+  if (auto injury = top.find("injury"))
+    for (const auto& item : injury->elements()) loaded.injury_channels.push_back(read_injury_channel(item));
+}
+
+} // namespace cvs

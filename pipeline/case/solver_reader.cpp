@@ -1,0 +1,37 @@
+#include "pipeline/case/solver_reader.hpp"
+
+#include "pipeline/case/case_fields.hpp"
+#include "pipeline/units/units.hpp"
+
+#include <string>
+
+namespace cvs {
+
+SolverSettings read_solver(const JsonValue& value) {
+  const JsonObject object = value.object();
+  object.allow_only({"analysis", "method", "relative_tolerance", "absolute_tolerance", "initial_step", "max_step",
+                     "end_time", "output_interval"});
+  SolverSettings solver;
+  if (auto analysis = object.find("analysis"))
+    solver.analysis = analysis->choice({"dynamic", "quasi_static"}) == "quasi_static" ? Analysis::quasi_static
+                                                                                        : Analysis::dynamic;
+  if (auto method = object.find("method"))
+    solver.method = method->choice({"adams", "bdf"}) == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
+  auto positive = [&object](const std::string& key, Dimension dimension, double fallback) {
+    const auto field = object.find(key);
+    if (!field) return fallback;
+    const double quantity = field->quantity(dimension);
+    if (!(quantity > 0.0)) field->fail("expected a positive number");
+    return quantity;
+  };
+  solver.relative_tolerance = positive("relative_tolerance", Dimension::dimensionless, solver.relative_tolerance);
+  solver.absolute_tolerance = positive("absolute_tolerance", Dimension::dimensionless, solver.absolute_tolerance);
+  solver.initial_step = non_negative_or(object, "initial_step", Dimension::time, solver.initial_step);
+  solver.max_step = non_negative_or(object, "max_step", Dimension::time, solver.max_step);
+  object.at("end_time");
+  solver.end_time = positive("end_time", Dimension::time, 0.0);
+  solver.output_interval = positive("output_interval", Dimension::time, solver.output_interval);
+  return solver;
+}
+
+} // namespace cvs
