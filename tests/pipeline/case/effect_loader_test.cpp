@@ -5,6 +5,7 @@
 #include "core/effects/effect_library.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/units/units.hpp"
+#include "tests/pipeline/case/case_loader_test_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -16,7 +17,6 @@
 #include <fstream>
 #include <numbers>
 #include <string>
-#include <unistd.h>
 
 #ifndef CVS_SOURCE_DIR
 #define CVS_SOURCE_DIR "."
@@ -63,15 +63,9 @@ const std::string all_types =
     "contact_wall_friction, structural_mode, sensor_misalignment, asymmetric_joint, viscoelastic_joint, "
     "joint_hysteresis, pivot_friction, bag_fabric_stretch, bag_fabric_creep";
 
-class EffectLoader : public ::testing::Test {
+class EffectLoader : public case_test::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    directory_ = fs::temp_directory_path() / ("cvs_effect_loader_" + test_name + "_" + std::to_string(::getpid()));
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
+  EffectLoader() : ScratchFolderTest("cvs_effect_loader_") {}
 
   fs::path file() const { return directory_ / "case.json"; }
   fs::path write(json text, const json& effects) {
@@ -96,8 +90,6 @@ class EffectLoader : public ::testing::Test {
     }
     return "loaded";
   }
-
-  fs::path directory_;
 };
 
 TEST_F(EffectLoader, ErrorsNameTheFileThePointerAndTheChoices) {
