@@ -2,7 +2,7 @@
 // after the run, e.g. the minimum of a flexion angle between the first contact and the end.
 // Windows and instants are seconds or the value of a scalar already in the Results (one the
 // engine wrote, such as "honeycomb.time_of_first_contact", or an earlier case scalar). These are
-// the requests as the case writes them; pipeline/metrics/case_scalars.hpp computes them.
+// the requests as the case writes them; pipeline/run/case_scalars.hpp computes them.
 #pragma once
 
 #include <string>

@@ -444,7 +444,6 @@ std::vector<PlannedChannel> plan_channels(const MeasuredDataset& dataset, std::d
     if (!channel.time.empty() && channel.time.size() != channel.values.size())
       throw std::invalid_argument("channel \"" + channel.name + "\": " + std::to_string(channel.values.size()) + " values but " +
                                   std::to_string(channel.time.size()) + " times");
-    const std::size_t count = channel.values.size();
     if (channel.time.empty()) {
       if (!(channel.sampling_interval > 0.0) || !std::isfinite(channel.sampling_interval) || !std::isfinite(channel.first_time))
         throw std::invalid_argument("channel \"" + channel.name +

@@ -2,7 +2,7 @@
 
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
-#include "pipeline/metrics/case_scalars.hpp"
+#include "pipeline/run/case_scalars.hpp"
 #include "pipeline/files/sha256.hpp"
 #include "pipeline/run/results_file.hpp"
 #include "pipeline/version.hpp"

@@ -4,7 +4,7 @@
 #include "core/results.hpp"
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
-#include "pipeline/metrics/case_scalars.hpp"
+#include "pipeline/run/case_scalars.hpp"
 #include "tests/test_support/committed_cases.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// Computing the case scalars (pipeline/case/scalar_requests.hpp) from the results of a run.
+// Computing the case scalars (pipeline/case/scalar_requests.hpp) from the results of a run: part of
+// the run stage, since the scalars are written into the results file beside the channels.
 #pragma once
 
 #include "core/results.hpp"

@@ -1,4 +1,4 @@
-#include "pipeline/metrics/case_scalars.hpp"
+#include "pipeline/run/case_scalars.hpp"
 
 #include <algorithm>
 #include <cmath>
