@@ -25,7 +25,7 @@
 // std::runtime_error or std::filesystem::filesystem_error when the page cannot be written.
 #pragma once
 
-#include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/diagnosis/diagnosis_result.hpp"
 
 #include <filesystem>
 

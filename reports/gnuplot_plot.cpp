@@ -2,6 +2,7 @@
 
 #include "pipeline/files/atomic_file.hpp"
 #include "reports/text_escape.hpp"
+#include "reports/text_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -91,6 +92,12 @@ void append_block(std::string& data, const std::vector<Point>& points) {
   data += "\n\n"; // two blank lines end a data set (gnuplot `index`)
 }
 
+std::string plot_command(const std::vector<std::string>& clauses) {
+  std::string command = "plot ";
+  for (std::size_t k = 0; k < clauses.size(); ++k) command += (k ? ", \\\n     " : "") + clauses[k];
+  return command + "\n";
+}
+
 } // namespace gnuplot
 
 namespace {
@@ -98,6 +105,7 @@ namespace {
 using gnuplot::append_block;
 using gnuplot::decimated;
 using gnuplot::number;
+using gnuplot::plot_command;
 using gnuplot::Point;
 using gnuplot::string_literal;
 
@@ -116,23 +124,22 @@ std::string gnuplot_path(const fs::path& path, const std::string& context) {
   return string_literal(text);
 }
 
-// simulated − measured at each measured time inside the simulated time range.
-std::vector<Point> residual_of(const std::vector<Point>& measured, const std::vector<Point>& simulated) {
-  std::vector<Point> residual;
-  if (simulated.empty()) return residual;
-  std::size_t j = 0;
-  for (const auto& [t, m] : measured) {
-    if (t < simulated.front().first || t > simulated.back().first) continue;
-    while (j + 1 < simulated.size() && simulated[j + 1].first < t) ++j;
-    double s = simulated[j].second;
-    if (j + 1 < simulated.size() && simulated[j].first < t) {
-      const auto& [t0, s0] = simulated[j];
-      const auto& [t1, s1] = simulated[j + 1];
-      s = t1 > t0 ? s0 + (s1 - s0) * (t - t0) / (t1 - t0) : s1;
-    }
-    residual.emplace_back(t, s - m);
-  }
-  return residual;
+// A comparison's curves against time in ms: measured and simulated (their finite samples) and the
+// residual (every sample as the pipeline computed it).
+struct CurvesInTime {
+  std::vector<Point> measured, simulated, residual;
+};
+
+// Throws std::invalid_argument when neither curve has a finite sample.
+CurvesInTime curves_in_time(const CurveComparison& comparison) {
+  CurvesInTime curves{gnuplot::finite_points(comparison.measured, 1e3), gnuplot::finite_points(comparison.simulated, 1e3), {}};
+  if (curves.measured.empty() && curves.simulated.empty())
+    throw std::invalid_argument("plot_overlay_svg: " + sanitize_utf8(comparison.channel) +
+                                ": neither curve has a finite sample");
+  const Signal& residual = comparison.residual;
+  for (std::size_t k = 0; k < std::min(residual.time.size(), residual.values.size()); ++k)
+    curves.residual.emplace_back(residual.time[k] * 1e3, residual.values[k]);
+  return curves;
 }
 
 std::string fixed(double value, int decimals) {
@@ -140,13 +147,6 @@ std::string fixed(double value, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   return buffer;
-}
-
-void write_text(const fs::path& file, const std::string& text, const std::string& context) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(context + ": cannot write " + file.string());
 }
 
 std::string tail_of(const fs::path& log, std::size_t limit = 600) {
@@ -229,11 +229,14 @@ std::pair<double, double> x_range_of(std::initializer_list<const std::vector<Poi
   return {x_min, x_max};
 }
 
-// The plot command of the given clauses, one per line.
-std::string plot_command(const std::vector<std::string>& clauses) {
-  std::string command = "plot ";
-  for (std::size_t k = 0; k < clauses.size(); ++k) command += (k ? ", \\\n     " : "") + clauses[k];
-  return command + "\n";
+// An overlay's bottom panel between the screen heights `top` and `bottom`: the residual (data set
+// `index`) against time in ms, with its zero line.
+std::string residual_panel(int index, const char* top, const char* bottom, const std::string& unit) {
+  return std::string("set tmargin at screen ") + top + "\nset bmargin at screen " + bottom + "\n" +
+         "set format x '%g'\nset xlabel 'time (ms)'\n" + "set ylabel " +
+         string_literal("simulated \u2212 measured" + unit) + " noenhanced\n" + "plot data index " +
+         std::to_string(index) + " using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual', \\\n" +
+         "     0 with lines dt 2 lc rgb '#000000' notitle\n";
 }
 
 constexpr int time_overlay_height = 600;
@@ -247,12 +250,7 @@ constexpr int curve_plot_height = 600;
 void plot_overlay_against_svg(const CurveComparison& comparison, const fs::path& svg_file) {
   const std::vector<Point> measured = gnuplot::paired_points(comparison.measured_against, comparison.measured);
   const std::vector<Point> simulated = gnuplot::paired_points(comparison.simulated_against, comparison.simulated);
-  const std::vector<Point> measured_in_time = gnuplot::finite_points(comparison.measured, 1e3);
-  const std::vector<Point> simulated_in_time = gnuplot::finite_points(comparison.simulated, 1e3);
-  if (measured_in_time.empty() && simulated_in_time.empty())
-    throw std::invalid_argument("plot_overlay_svg: " + sanitize_utf8(comparison.channel) +
-                                ": neither curve has a finite sample");
-  const std::vector<Point> residual = residual_of(measured_in_time, simulated_in_time);
+  const auto [measured_in_time, simulated_in_time, residual] = curves_in_time(comparison);
 
   std::string data;
   append_block(data, decimated(measured));          // index 0
@@ -310,14 +308,7 @@ void plot_overlay_against_svg(const CurveComparison& comparison, const fs::path&
   if (!simulated_in_time.empty()) clauses.push_back("data index 3 using 1:2 with lines lw 1.5 lc rgb '#d62728' notitle");
   s << plot_command(clauses);
   // Bottom: the residual against time.
-  if (with_residual) {
-    s << "unset label 4\n"
-      << "set tmargin at screen 0.26\nset bmargin at screen 0.07\n"
-      << "set format x '%g'\nset xlabel 'time (ms)'\n"
-      << "set ylabel " << string_literal("simulated \u2212 measured" + unit) << " noenhanced\n"
-      << "plot data index 4 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual', \\\n"
-      << "     0 with lines dt 2 lc rgb '#000000' notitle\n";
-  }
+  if (with_residual) s << "unset label 4\n" << residual_panel(4, "0.26", "0.07", unit);
   s << "unset multiplot\n";
   gnuplot::render_svg(svg_file, data, s.str(), {abscissa_overlay_height, "cvs-overlay-", "gnuplot plot"});
 }
@@ -335,7 +326,7 @@ void render_svg(const fs::path& svg_file, const std::string& data, const std::st
   const fs::path data_file = fs::absolute(work.path() / "data.dat");
   const fs::path script_file = fs::absolute(work.path() / "plot.gp");
   const fs::path log_file = work.path() / "gnuplot.log";
-  write_text(data_file, data, context);
+  write_text_file(data_file, data, context);
   try {
     replace_file_atomically(destination, [&](const fs::path& temporary_svg) {
       std::string script = "set terminal svg enhanced standalone size 900," + std::to_string(options.height) +
@@ -346,7 +337,7 @@ void render_svg(const fs::path& svg_file, const std::string& data, const std::st
       script += "data = " + gnuplot_path(data_file, context) + "\n";
       script += script_body;
       script += "unset output\n";
-      write_text(script_file, script, context);
+      write_text_file(script_file, script, context);
 
       const int status = run_gnuplot(script_file, log_file, context);
       std::error_code ec;
@@ -376,15 +367,8 @@ int overlay_svg_height(const CurveComparison& comparison) {
 
 void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_file) {
   if (!comparison.against.empty()) return plot_overlay_against_svg(comparison, svg_file);
-  const std::vector<Point> measured = gnuplot::finite_points(comparison.measured, 1e3);
-  const std::vector<Point> simulated = gnuplot::finite_points(comparison.simulated, 1e3);
-  if (measured.empty() && simulated.empty())
-    throw std::invalid_argument("plot_overlay_svg: " + sanitize_utf8(comparison.channel) +
-                                ": neither curve has a finite sample");
-  const std::vector<Point> residual = residual_of(measured, simulated);
+  const auto [measured, simulated, residual] = curves_in_time(comparison);
 
-  double peak = 0.0;
-  for (const auto& point : measured) peak = std::max(peak, std::abs(point.second));
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   for (const auto* points : {&measured, &simulated}) {
     if (points->empty()) continue;
@@ -413,7 +397,7 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
     << "set label 2 " << string_literal(rating) << " at screen 0.5, screen 0.932 center noenhanced\n"
     << "set key at screen 0.54, screen 0.91 center top horizontal maxcols 2 noenhanced samplen 3\n"
     << "set ylabel " << string_literal(value_label) << " noenhanced\n"
-    << "inner = " << number(0.05 * peak) << "\nouter = " << number(0.5 * peak) << "\n";
+    << "inner = " << number(comparison.inner_corridor) << "\nouter = " << number(comparison.outer_corridor) << "\n";
   const bool with_residual = !residual.empty();
   if (with_residual) {
     s << "set tmargin at screen 0.82\nset bmargin at screen 0.40\n"
@@ -432,17 +416,8 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
   }
   if (!simulated.empty())
     clauses.push_back("data index 1 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated'");
-  s << "plot ";
-  for (std::size_t k = 0; k < clauses.size(); ++k) s << (k ? ", \\\n     " : "") << clauses[k];
-  s << "\n";
-  if (with_residual) {
-    s << "unset label 1\nunset label 2\nunset key\n"
-      << "set tmargin at screen 0.35\nset bmargin at screen 0.09\n"
-      << "set format x '%g'\nset xlabel 'time (ms)'\n"
-      << "set ylabel " << string_literal("simulated \u2212 measured" + unit) << " noenhanced\n"
-      << "plot data index 2 using 1:2 with lines lw 1.5 lc rgb '#d62728' title 'residual', \\\n"
-      << "     0 with lines dt 2 lc rgb '#000000' notitle\n";
-  }
+  s << plot_command(clauses);
+  if (with_residual) s << "unset label 1\nunset label 2\nunset key\n" << residual_panel(2, "0.35", "0.09", unit);
   s << "unset multiplot\n";
   gnuplot::render_svg(svg_file, data, s.str(), {time_overlay_height, "cvs-overlay-", "gnuplot plot"});
 }

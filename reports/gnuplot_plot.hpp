@@ -26,9 +26,9 @@
 namespace cvs {
 
 // Top panel: the measured curve with its ISO/TS 18571 corridors as filled bands (inner
-// ±0.05·max|measured|, outer ±0.5·max|measured|) and the simulated curve; bottom panel: the
-// residual simulated − measured at the measured sample times within the simulated time range (the
-// simulated curve linearly interpolated). Time in ms. Title: channel, unit, CFC, and the overall
+// ±0.05·max|measured|, outer ±0.5·max|measured|: comparison.inner_corridor and .outer_corridor)
+// and the simulated curve; bottom panel: comparison.residual, simulated − measured
+// (pipeline/comparison/curve_residual.hpp). Time in ms. Title: channel, unit, CFC, and the overall
 // rating with its grade and components (or "not rated" and the comparison's error). Samples that
 // are not finite are left out; a panel without data is left out.
 // Throws std::invalid_argument when neither curve has a finite sample or a path holds a control
@@ -96,6 +96,9 @@ std::vector<Point> decimated(const std::vector<Point>& points, std::size_t limit
 // Appends `points` to `data` as one data set ("x value" lines ended by two blank lines), so that
 // the n-th block appended is `data index n` in a script.
 void append_block(std::string& data, const std::vector<Point>& points);
+
+// The plot command of the given clauses, each on its own line (continued with a backslash).
+std::string plot_command(const std::vector<std::string>& clauses);
 
 struct SvgOptions {
   int height = 600;                     // pixels; the width is always 900

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <stdexcept>
 #include <system_error>
 
 namespace cvs::html_page {
@@ -90,13 +89,6 @@ std::string UniqueNames::take(std::string_view text) {
   std::string name = base;
   for (int k = 2; !used_.insert(lower(name)).second; ++k) name = base + "-" + std::to_string(k);
   return name;
-}
-
-void write_text(const fs::path& file, const std::string& text, const std::string& context) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(context + ": cannot write " + file.string());
 }
 
 namespace {

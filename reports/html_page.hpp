@@ -85,9 +85,6 @@ Plot draw(const std::filesystem::path& staging, const std::string& file, Draw&& 
   return plot;
 }
 
-// Writes `text` to `file` (truncated). Throws std::runtime_error "<context>: cannot write <file>".
-void write_text(const std::filesystem::path& file, const std::string& text, const std::string& context);
-
 // Renames each of `files` (paths relative to both directories) from `staging` into `directory`, in
 // the given order, creating their parent directories; then writes the manifest
 // directory/manifest_name atomically (`comment`, a "# ..." line, then the files, one a line); then

@@ -3,7 +3,7 @@
 //
 // Layout under report_directory:
 //   index.html               summary of every case and compared channel, worst first; scalars; cases;
-//                            links to the diagnosis pages under diagnosis_root (outside the report)
+//                            links to the diagnosis pages (outside the report)
 //   cases/<case>.html        one page per case: status, curves with overlays and metrics, simulated
 //                            curves without measurements, scalars, injury criteria, rating history,
 //                            warnings, provenance
@@ -32,6 +32,7 @@
 #pragma once
 
 #include "pipeline/comparison/case_validation.hpp"
+#include "pipeline/diagnosis/diagnosis_summary.hpp"
 #include "pipeline/validation/history_point.hpp"
 
 #include <filesystem>
@@ -48,16 +49,14 @@ namespace cvs {
 // std::filesystem::filesystem_error when the report cannot be written; the previous report then
 // stays as it was, except for the files already renamed into place.
 //
-// `diagnosis_root` (e.g. <out>/diagnosis beside <out>/report; empty: none) is searched for the
-// pages of `cvs diagnose` (reports/diagnosis_page.hpp): every directory under it, or it itself,
-// that holds both index.html and diagnosis.json (hidden directories and those more than 6 levels
-// down are skipped; a page's own subdirectories are not searched). When one is found, index.html
-// gets a "Diagnoses" section: per page its case, verdict, rating before -> after, noise floor,
-// the effects of its fix and its reason (read from diagnosis.json; an unreadable one is listed
-// with the error), linked by a path relative to report_directory (std::filesystem::relative,
-// percent-encoded). The pages themselves are neither copied nor touched.
+// `diagnoses` are the pages of `cvs diagnose` to link (find_diagnosis_summaries of e.g.
+// <out>/diagnosis beside <out>/report; empty: none). With any, index.html gets a "Diagnoses"
+// section: per page its case, verdict, rating before -> after, noise floor, the effects of its fix
+// and its reason (an unreadable diagnosis.json is listed with its error), linked by a path
+// relative to report_directory (std::filesystem::relative, percent-encoded). The pages themselves
+// are neither copied nor touched.
 void write_html_report(const std::vector<CaseValidation>& cases, const std::filesystem::path& report_directory,
                        const std::map<std::string, std::vector<HistoryPoint>>& history = {},
-                       const std::filesystem::path& diagnosis_root = {});
+                       const std::vector<DiagnosisSummary>& diagnoses = {});
 
 } // namespace cvs

@@ -1,6 +1,7 @@
 // `cvs validate`: every case of a folder validated (validate_suite), a progress line per case,
 // the report written, the summary and, with --check, the ratings that fell.
 #include "pipeline/cli/subcommand.hpp"
+#include "pipeline/diagnosis/diagnosis_summary.hpp"
 #include "pipeline/validation/validate_suite.hpp"
 #include "reports/html_report.hpp"
 
@@ -65,7 +66,7 @@ int validate_command(const std::vector<std::string>& arguments) {
   // The report, with each comparison's trend.
   const std::filesystem::path report = options.out / "report";
   // Diagnosis pages under <out>/diagnosis (cvs diagnose writes there by default) are linked.
-  write_html_report(suite.cases, report, suite.trends, options.out / "diagnosis");
+  write_html_report(suite.cases, report, suite.trends, find_diagnosis_summaries(options.out / "diagnosis"));
   std::printf("%zu cases: %zu succeeded, %zu failed; report %s\n", suite.cases.size(), suite.cases.size() - suite.failed,
               suite.failed, (report / "index.html").string().c_str());
 

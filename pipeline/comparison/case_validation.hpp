@@ -23,6 +23,9 @@ struct CurveComparison {
   double weight = 1.0;
   Signal simulated;             // on the common 10 kHz base, for plots
   Signal measured;
+  Signal residual;              // simulated − measured, for plots (pipeline/comparison/curve_residual.hpp)
+  double inner_corridor = 0.0;  // ISO/TS 18571 corridor half-widths: 0.05 and 0.5 of max|measured|
+  double outer_corridor = 0.0;
   // The abscissa of the plots when the case plots the curves against a channel instead of time
   // (its "against", e.g. the penetrator's stroke); `against` empty: time. The rating and every
   // metric are taken over time all the same.

@@ -1,4 +1,5 @@
 #include "pipeline/comparison/compare_case.hpp"
+#include "pipeline/comparison/curve_residual.hpp"
 
 #include "pipeline/signal/cfc_filter.hpp"
 #include "pipeline/measured/iso_mme.hpp"
@@ -153,6 +154,7 @@ CurveComparison compare_curve(const CurveComparisonRequest& request, const Resul
     }
     comparison.measured = window_of(test_base, request.from, request.to);
     comparison.simulated = window_of(simulated_base, request.from, request.to);
+    add_residual_and_corridors(comparison);
     if (simulated_abscissa) fill_abscissa(request, *simulated_abscissa, simulated.time, measured_data, comparison);
     comparison.score = score_curves(comparison.measured, comparison.simulated, base_interval);
   } catch (const std::exception& error) {

@@ -1,9 +1,11 @@
 #include "pipeline/diagnosis/diagnose.hpp"
 
 #include "core/simulate.hpp"
-#include "pipeline/diagnosis/effect_fit.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/case/effect_loader.hpp"
+#include "pipeline/diagnosis/diagnosis_channels.hpp"
+#include "pipeline/diagnosis/effect_fit.hpp"
+#include "pipeline/diagnosis/failure_evidence.hpp"
 #include "pipeline/version.hpp"
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <set>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace cvs {
 
@@ -53,12 +56,6 @@ std::vector<double> channel_ratings(const std::vector<DiagnosisChannel>& channel
   return ratings;
 }
 
-Signal residual_of(const Signal& measured, const Signal& simulated) {
-  Signal residual{measured.time, measured.values};
-  for (std::size_t k = 0; k < residual.values.size(); ++k) residual.values[k] = simulated.values[k] - measured.values[k];
-  return residual;
-}
-
 double window_energy(const Signal& residual, double start, double end) {
   double sum = 0.0;
   for (std::size_t k = 0; k < residual.time.size(); ++k)
@@ -67,8 +64,10 @@ double window_energy(const Signal& residual, double start, double end) {
 }
 
 // Spectrum amplitude of a residual nearest to a frequency (the largest within +-3 % of it).
-double amplitude_near(const Signal& residual, double frequency) {
-  const Spectrum spectrum = amplitude_spectrum(residual);
+// Throws when the residual's spectrum could not be taken.
+double amplitude_near(const Residual& residual, double frequency) {
+  if (!residual.spectrum_error.empty()) throw std::invalid_argument(residual.spectrum_error);
+  const Spectrum& spectrum = residual.spectrum;
   double amplitude = 0.0;
   for (std::size_t k = 0; k < spectrum.frequency.size(); ++k)
     if (std::abs(spectrum.frequency[k] - frequency) <= 0.03 * frequency) amplitude = std::max(amplitude, spectrum.amplitude[k]);
@@ -220,14 +219,16 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
       result.channels.push_back({channel.name, context.base_ratings[c], ratings[c]});
       if (std::abs(ratings[c] - context.base_ratings[c]) >= 0.01)
         result.evidence.push_back(channel.name + ": rating " + format("%.3f -> %.3f", context.base_ratings[c], ratings[c]));
-      const Signal before = residual_of(channel.measured, context.base_curves[c]);
-      const Signal after = residual_of(channel.measured, result.simulated[c]);
-      const double total = window_energy(before, before.time.front(), before.time.back());
+      const Residual before = residual_of(channel.measured, context.base_curves[c]);
+      result.residuals.push_back(residual_of(channel.measured, result.simulated[c]));
+      const Residual& after = result.residuals.back();
+      const double total = window_energy(before.curve, before.curve.time.front(), before.curve.time.back());
       const ChannelDiagnosis& evidence = (*context.baseline)[c];
       for (std::size_t w = 0; w < std::min<std::size_t>(3, evidence.windows.size()); ++w) {
         const ErrorWindow& window = evidence.windows[w];
         if (window.share_of_error < 0.05 || total <= 0.0) continue;
-        const double was = window_energy(before, window.start, window.end), now = window_energy(after, window.start, window.end);
+        const double was = window_energy(before.curve, window.start, window.end);
+        const double now = window_energy(after.curve, window.start, window.end);
         if (was > 0.0 && now < 0.5 * was)
           result.evidence.push_back(channel.name + ": window " + format("%.1f-%.1f ms", 1e3 * window.start, 1e3 * window.end) +
                                     format(" (%.0f %% of its error) mended, residual energy -%.0f %%", 100.0 * window.share_of_error,
@@ -345,24 +346,14 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
   std::vector<double> floors, spreads;
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const DiagnosisChannel& channel = channels[c];
-    ChannelDiagnosis evidence;
+    ChannelDiagnosis evidence = channel_evidence(channel.measured, simulated_on_measured_samples(channel, baseline));
     evidence.name = channel.name;
     evidence.unit = channel.unit;
     evidence.measured_source = channel.measured_source;
     evidence.cfc = channel.cfc;
-    evidence.measured = channel.measured;
-    evidence.simulated = simulated_on_measured_samples(channel, baseline);
-    evidence.rating = iso18571_rating(channel.measured.values, evidence.simulated.values);
-    evidence.windows = corridor_exceedances(channel.measured, evidence.simulated);
-    evidence.events = match_events(channel.measured, evidence.simulated);
-    // From 5 Hz up (below, the residual is the curve's own shape), or from a tenth of Nyquist for
-    // slowly sampled records (a static test at 10 Hz).
-    const Signal residual = residual_of(channel.measured, evidence.simulated);
-    const double interval = residual.time.size() > 1 ? (residual.time.back() - residual.time.front()) / (residual.time.size() - 1) : 0.0;
-    const double nyquist = interval > 0.0 ? 0.5 / interval : 0.0;
-    evidence.spectrum_peaks = residual_spectrum_peaks(residual, std::min(5.0, 0.1 * nyquist));
     // Unfiltered data count as filtered at the highest class their sampling carries (CFC 1000 at
     // 10 kHz; CFC 2 for a static test sampled at 10 Hz: cfc_filter needs CFC T < 0.24).
+    const double interval = mean_interval(channel.measured);
     const double unfiltered_class = interval > 0.0 ? std::min(1000.0, 0.2 / interval) : 1000.0;
     evidence.noise_floor = noise_floor_rating(channel.measured, channel.cfc > 0.0 ? channel.cfc : unfiltered_class, 1u + static_cast<unsigned>(c));
     floors.push_back(evidence.noise_floor.rating);
@@ -376,17 +367,7 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
   diagnosis.noise_floor_spread = weighted_rating(channels, spreads);
   diagnosis.noise_floor_tolerance = std::max(least_floor_tolerance, 3.0 * diagnosis.noise_floor_spread);
   // The impact energy where a contact's force and deflection are both measured.
-  for (const auto& force : diagnosis.channels) {
-    const std::string suffix = ".force";
-    if (force.name.size() <= suffix.size() || force.name.compare(force.name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
-    const std::string contact = force.name.substr(0, force.name.size() - suffix.size());
-    for (const auto& deflection : diagnosis.channels)
-      if (deflection.name == contact + "_crush.deflection" && deflection.measured.time.size() == force.measured.time.size()) {
-        diagnosis.measured_energy = impact_energy(force.measured, deflection.measured);
-        diagnosis.simulated_energy = impact_energy(force.simulated, deflection.simulated);
-        diagnosis.energy_channels = force.name + " / " + deflection.name;
-      }
-  }
+  diagnosis.energy = impact_energy_balance(diagnosis.channels);
 
   // 2. and 3. Which effect, at each depth.
   Model model = loaded.model;
@@ -517,23 +498,22 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
                           {"code_version", diagnosis.code_version},
                           {"verdict", diagnosis.verdict},
                           {"reason", diagnosis.reason},
-                          {"rating_before", diagnosis.rating_before},
-                          {"rating_after", diagnosis.rating_after},
-                          {"noise_floor", diagnosis.noise_floor},
-                          {"noise_floor_spread", diagnosis.noise_floor_spread},
-                          {"noise_floor_tolerance", diagnosis.noise_floor_tolerance},
-                          {"objective_before", diagnosis.objective_before},
-                          {"objective_after", diagnosis.objective_after},
-                          {"noise_objective", diagnosis.noise_objective},
                           {"channels", channels},
                           {"candidates", searches.empty() ? nlohmann::json::array() : searches.front()["candidates"]},
                           {"searches", searches},
-                          {"fix", diagnosis.fix},
-                          {"wall_seconds", diagnosis.wall_seconds}};
-  if (diagnosis.measured_energy && diagnosis.simulated_energy)
-    document["energy_balance"] = {{"channels", diagnosis.energy_channels},
-                                  {"measured", {{"absorbed", diagnosis.measured_energy->absorbed}, {"returned", diagnosis.measured_energy->returned}}},
-                                  {"simulated", {{"absorbed", diagnosis.simulated_energy->absorbed}, {"returned", diagnosis.simulated_energy->returned}}}};
+                          {"fix", diagnosis.fix}};
+  // The ratings, objectives and wall time, each under its member's name.
+  constexpr std::pair<const char*, double Diagnosis::*> numbers[] = {
+      {"rating_before", &Diagnosis::rating_before},     {"rating_after", &Diagnosis::rating_after},
+      {"noise_floor", &Diagnosis::noise_floor},         {"noise_floor_spread", &Diagnosis::noise_floor_spread},
+      {"noise_floor_tolerance", &Diagnosis::noise_floor_tolerance},
+      {"objective_before", &Diagnosis::objective_before}, {"objective_after", &Diagnosis::objective_after},
+      {"noise_objective", &Diagnosis::noise_objective}, {"wall_seconds", &Diagnosis::wall_seconds}};
+  for (const auto& [key, member] : numbers) document[key] = diagnosis.*member;
+  if (const auto& energy = diagnosis.energy)
+    document["energy_balance"] = {{"channels", energy->channels},
+                                  {"measured", {{"absorbed", energy->absorbed.measured}, {"returned", energy->returned.measured}}},
+                                  {"simulated", {{"absorbed", energy->absorbed.simulated}, {"returned", energy->returned.simulated}}}};
   return document;
 }
 

@@ -17,6 +17,8 @@ CurveScore score_curves(const Signal& test, const Signal& cae, double interval) 
   score.start = test_base.time.front();
   score.end = test_base.time.back();
   score.samples = test_base.values.size();
+  const double scored_interval = (score.end - score.start) / static_cast<double>(score.samples - 1);
+  score.phase_shift = score.iso18571.phase_shift_samples * scored_interval;
   return score;
 }
 

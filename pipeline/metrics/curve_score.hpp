@@ -19,6 +19,7 @@ struct CurveScore {
   double normalized_rms_error = 0.0;
   double start = 0.0, end = 0.0;    // s, the shared time range scored
   std::size_t samples = 0;
+  double phase_shift = 0.0;         // s, iso18571.phase_shift_samples times the scored sampling interval
 };
 
 // Resamples both curves to `interval` over their shared time range, then scores. Throws

@@ -1,5 +1,6 @@
 #include "reports/diagnosis_page.hpp"
 
+#include "pipeline/diagnosis/diagnose.hpp"
 #include "tests/reports/report_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -7,7 +8,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <numbers>
 #include <optional>
 #include <set>
 
@@ -19,37 +19,12 @@ namespace fs = std::filesystem;
 
 const std::string escaped_channel = "head.accel<x>"; // a '<' that the page must escape
 
-// A half-sine pulse of `amplitude` and `width` s from `start`, plus a ripple, at 10 kHz over
-// 0..`duration` s.
-Signal pulse(double start, double width, double amplitude, double ripple_hz = 0.0, double ripple = 0.0,
-             double duration = 0.05) {
-  Signal signal;
-  const int samples = static_cast<int>(std::lround(duration / 1e-4));
-  for (int k = 0; k <= samples; ++k) {
-    const double t = k * 1e-4;
-    const double phase = (t - start) / width;
-    double value = phase > 0.0 && phase < 1.0 ? amplitude * std::sin(std::numbers::pi * phase) : 0.0;
-    value += ripple * std::sin(2.0 * std::numbers::pi * ripple_hz * t);
-    signal.time.push_back(t);
-    signal.values.push_back(value);
-  }
-  return signal;
-}
-
+// A measured pulse and a simulated one late, high and ringing at 400 Hz, over 0..`duration` s.
 ChannelDiagnosis channel(const std::string& name, const std::string& unit, double amplitude, double duration = 0.05) {
-  ChannelDiagnosis c;
-  c.name = name;
-  c.unit = unit;
+  ChannelDiagnosis c = diagnosed_channel(name, unit, half_sine_pulse(0.005, 0.03, amplitude, duration),
+                                         half_sine_pulse(0.007, 0.03, 1.2 * amplitude, duration, 400.0, 0.05 * amplitude));
   c.measured_source = "measured/run4/run4.mme : " + name;
   c.cfc = 1000;
-  c.measured = pulse(0.005, 0.03, amplitude, 0.0, 0.0, duration);
-  c.simulated = pulse(0.007, 0.03, 1.2 * amplitude, 400.0, 0.05 * amplitude, duration); // late, high, ringing
-  c.rating = iso18571_rating(c.measured.values, c.simulated.values);
-  Signal residual = c.measured;
-  for (std::size_t k = 0; k < residual.values.size(); ++k) residual.values[k] = c.simulated.values[k] - c.measured.values[k];
-  c.windows = corridor_exceedances(c.measured, c.simulated);
-  c.events = match_events(c.measured, c.simulated);
-  c.spectrum_peaks = residual_spectrum_peaks(residual);
   c.noise_floor = {0.97, 0.01, 0.02 * amplitude, 8};
   return c;
 }
@@ -62,9 +37,8 @@ Diagnosis sample_diagnosis() {
   d.code_version = "v0.5-1-gabcdef0";
   d.channels.push_back(channel(escaped_channel, "m/s^2", 300.0));
   d.channels.push_back(channel("chest.force", "N", 2000.0));
-  d.measured_energy = ImpactEnergy{120.0, 40.0, 0.05, 0.02};
-  d.simulated_energy = ImpactEnergy{130.0, 70.0, 0.045, 0.019};
-  d.energy_channels = "chest.force / chest.deflection";
+  d.energy = energy_balance("chest.force / chest.deflection", ImpactEnergy{120.0, 40.0, 0.05, 0.02},
+                            ImpactEnergy{130.0, 70.0, 0.045, 0.019});
   d.rating_before = 0.62;
   d.noise_floor = 0.97;
   d.noise_floor_spread = 0.01;
@@ -96,6 +70,7 @@ Diagnosis sample_diagnosis() {
     for (std::size_t k = 0; k < fitted.values.size(); ++k)
       fitted.values[k] = 0.9 * c.measured.values[k] + 0.1 * c.simulated.values[k]; // close to the measured curve
     best.simulated.push_back(fitted);
+    best.residuals.push_back(residual_of(c.measured, fitted));
   }
   best.evaluations = 57;
 
@@ -229,7 +204,10 @@ TEST_F(DiagnosisPage, RewritingRemovesStalePlotsAndLeavesNoStaging) {
   Diagnosis one = diagnosis_;
   one.channels.pop_back();
   for (CandidateDiagnosis& candidate : one.searches[0].candidates)
-    if (!candidate.simulated.empty()) candidate.simulated.pop_back();
+    if (!candidate.simulated.empty()) {
+      candidate.simulated.pop_back();
+      candidate.residuals.pop_back();
+    }
   { std::ofstream(page_ / "notes.txt") << "mine"; }
   write_diagnosis_page(one, page_);
   EXPECT_EQ(files_with_extension(page_, ".svg").size(), 3u) << "the plots of chest.force are gone";
@@ -244,6 +222,7 @@ TEST_F(DiagnosisPage, LongCurvesAreDecimated) {
   Diagnosis d = diagnosis_;
   d.channels = {channel("chest.force", "N", 2000.0, 2.0)}; // 20001 samples
   d.searches[0].candidates[0].simulated = {d.channels[0].simulated};
+  d.searches[0].candidates[0].residuals = {d.channels[0].residual};
   const fs::path page = scratch_.path() / "long";
   write_diagnosis_page(d, page);
   const std::vector<fs::path> svgs = files_with_extension(page, ".svg");
@@ -261,8 +240,7 @@ TEST(DiagnosisPageEdges, UnexplainedWithoutFix) {
   d.found.clear();
   d.fix = {{"effects", nlohmann::json::array()}};
   d.rating_after = d.rating_before;
-  d.measured_energy.reset();
-  d.simulated_energy.reset();
+  d.energy.reset();
   write_diagnosis_page(d, scratch.path());
   const std::string html = read_all(scratch.path() / "index.html");
   EXPECT_NE(html.find("diagnosis: unexplained"), std::string::npos);

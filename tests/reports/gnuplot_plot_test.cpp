@@ -1,5 +1,6 @@
 #include "reports/gnuplot_plot.hpp"
 
+#include "pipeline/comparison/curve_residual.hpp"
 #include "pipeline/metrics/curve_score.hpp"
 #include "tests/reports/report_test_support.hpp"
 #include "reports/text_escape.hpp"
@@ -8,7 +9,6 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <regex>
 
 namespace cvs {
@@ -17,24 +17,14 @@ namespace {
 using namespace report_test;
 namespace fs = std::filesystem;
 
-Signal half_sine(double start, double amplitude, double end = 0.12) {
-  Signal signal;
-  for (int k = 0; k * 1e-4 <= end + 1e-12; ++k) {
-    const double t = k * 1e-4;
-    const double phase = (t - start) / 0.1;
-    signal.time.push_back(t);
-    signal.values.push_back(phase > 0.0 && phase < 1.0 ? amplitude * std::sin(std::numbers::pi * phase) : 0.0);
-  }
-  return signal;
-}
-
 CurveComparison comparison(const std::string& channel) {
   CurveComparison c;
   c.channel = channel;
   c.unit = "N";
   c.cfc = 180;
-  c.measured = half_sine(0.01, 1000.0);
-  c.simulated = half_sine(0.013, 1100.0);
+  c.measured = half_sine_pulse(0.01, 0.1, 1000.0, 0.12);
+  c.simulated = half_sine_pulse(0.013, 0.1, 1100.0, 0.12);
+  add_residual_and_corridors(c);
   c.score = score_curves(c.measured, c.simulated);
   return c;
 }
@@ -223,6 +213,7 @@ TEST(GnuplotPlot, OverlayOfAFailedComparisonSaysNotRated) {
   CurveComparison c = comparison("x");
   c.error = "the curves do not overlap";
   c.simulated = {};
+  add_residual_and_corridors(c);
   plot_overlay_svg(c, scratch.path() / "x.svg");
   const std::string text = read_all(scratch.path() / "x.svg");
   EXPECT_TRUE(is_svg(text));

@@ -1,4 +1,5 @@
 // The validation report's links to the diagnosis pages of `cvs diagnose`.
+#include "pipeline/diagnosis/diagnosis_summary.hpp"
 #include "reports/diagnosis_page.hpp"
 #include "reports/html_report.hpp"
 
@@ -16,15 +17,6 @@ namespace {
 using namespace report_test;
 namespace fs = std::filesystem;
 
-CaseValidation passed_case(const std::string& name) {
-  CaseValidation v;
-  v.case_name = name;
-  v.case_file = "cases/" + name + ".json";
-  v.code_version = "v0.5";
-  v.succeeded = true;
-  return v;
-}
-
 // A small diagnosis of one channel, enough for a page.
 Diagnosis small_diagnosis(const std::string& case_name, const std::string& verdict) {
   Diagnosis d;
@@ -35,18 +27,9 @@ Diagnosis small_diagnosis(const std::string& case_name, const std::string& verdi
   d.rating_after = verdict == "explained" ? 0.95 : 0.61;
   d.noise_floor = 0.97;
   d.noise_floor_tolerance = 0.02;
-  ChannelDiagnosis c;
-  c.name = "head.accel.x";
-  c.unit = "g";
-  for (int k = 0; k <= 200; ++k) {
-    const double t = k * 1e-4;
-    c.measured.time.push_back(t);
-    c.measured.values.push_back(std::sin(100.0 * t));
-    c.simulated.time.push_back(t);
-    c.simulated.values.push_back(1.1 * std::sin(100.0 * t));
-  }
-  c.rating = iso18571_rating(c.measured.values, c.simulated.values);
-  d.channels.push_back(c);
+  const Signal measured = half_sine_pulse(0.002, 0.015, 1.0, 0.02);
+  const Signal simulated = half_sine_pulse(0.002, 0.015, 1.1, 0.02);
+  d.channels.push_back(diagnosed_channel("head.accel.x", "g", measured, simulated));
   if (verdict == "explained") {
     d.found.push_back(EnabledEffect{"joint_stop_hardening", "neck", {}});
     d.fix = {{"effects", nlohmann::json::array({{{"type", "joint_stop_hardening"}, {"on", "neck"}, {"stiffness", 12.5}}})}};
@@ -87,7 +70,8 @@ protected:
     { std::ofstream(diagnosis_root_ / "broken" / "diagnosis.json") << "{ not json"; }
 
     report_ = out_ / "report";
-    write_html_report({passed_case("torso_pendulum"), passed_case("sled")}, report_, {}, diagnosis_root_);
+    write_html_report({passed_case("torso_pendulum"), passed_case("sled")}, report_, {},
+                      find_diagnosis_summaries(diagnosis_root_));
     index_ = read_all(report_ / "index.html");
   }
 
@@ -134,14 +118,15 @@ TEST(HtmlReportDiagnosesEdges, WithoutRootOrPagesThereIsNoSection) {
   ScratchDirectory scratch;
   write_html_report({passed_case("a")}, scratch.path() / "plain");
   EXPECT_EQ(read_all(scratch.path() / "plain" / "index.html").find("Diagnoses"), std::string::npos);
-  write_html_report({passed_case("a")}, scratch.path() / "missing", {}, scratch.path() / "no such directory");
+  write_html_report({passed_case("a")}, scratch.path() / "missing", {},
+                    find_diagnosis_summaries(scratch.path() / "no such directory"));
   EXPECT_EQ(read_all(scratch.path() / "missing" / "index.html").find("Diagnoses"), std::string::npos);
 }
 
 TEST(HtmlReportDiagnosesEdges, RootThatIsItselfAPage) {
   ScratchDirectory scratch;
   write_diagnosis_page(small_diagnosis("single", "explained"), scratch.path() / "page");
-  write_html_report({}, scratch.path() / "report", {}, scratch.path() / "page");
+  write_html_report({}, scratch.path() / "report", {}, find_diagnosis_summaries(scratch.path() / "page"));
   const std::string index = read_all(scratch.path() / "report" / "index.html");
   EXPECT_NE(index.find("<a href=\"../page/index.html\">single</a>"), std::string::npos);
 }

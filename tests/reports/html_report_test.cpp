@@ -1,5 +1,6 @@
 #include "reports/html_report.hpp"
 
+#include "pipeline/comparison/curve_residual.hpp"
 #include "pipeline/metrics/curve_score.hpp"
 #include "pipeline/metrics/injury_summary.hpp"
 #include "tests/reports/report_test_support.hpp"
@@ -7,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <regex>
 #include <set>
 
@@ -20,16 +20,7 @@ namespace fs = std::filesystem;
 const std::string failed_error = "line 3: expected '<' & '>' around \"name\"";
 
 // A half-sine pulse of `amplitude` over 100 ms from `start`, sampled at 10 kHz over 0..120 ms.
-Signal half_sine(double start, double amplitude) {
-  Signal signal;
-  for (int k = 0; k <= 1200; ++k) {
-    const double t = k * 1e-4;
-    const double phase = (t - start) / 0.1;
-    signal.time.push_back(t);
-    signal.values.push_back(phase > 0.0 && phase < 1.0 ? amplitude * std::sin(std::numbers::pi * phase) : 0.0);
-  }
-  return signal;
-}
+Signal half_sine(double start, double amplitude) { return half_sine_pulse(start, 0.1, amplitude, 0.12); }
 
 CurveComparison curve(const std::string& channel, const std::string& unit, double shift, double scale) {
   CurveComparison c;
@@ -39,26 +30,27 @@ CurveComparison curve(const std::string& channel, const std::string& unit, doubl
   c.cfc = 180;
   c.measured = half_sine(0.01, 1000.0);
   c.simulated = shift_in_time(half_sine(0.01, 1000.0 * scale), shift); // a shifted copy
+  add_residual_and_corridors(c);
   c.score = score_curves(c.measured, c.simulated);
   return c;
 }
 
+// A case that passed, with the files it came from and wrote.
+CaseValidation case_from(const std::string& name, const std::string& case_file, const std::string& results_file,
+                         const std::string& case_sha256) {
+  CaseValidation v = passed_case(name);
+  v.case_file = case_file;
+  v.results_file = results_file;
+  v.case_sha256 = case_sha256;
+  return v;
+}
+
 CaseValidation pendulum_case() {
-  CaseValidation v;
-  v.case_name = "pendulum/run 4";
-  v.case_file = "cases/pendulum/run4.json";
-  v.results_file = "out/pendulum/run4.h5";
-  v.case_sha256 = "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
-  v.code_version = "v0.4-7-gdeadbee";
-  v.succeeded = true;
+  CaseValidation v = case_from("pendulum/run 4", "cases/pendulum/run4.json", "out/pendulum/run4.h5",
+                               "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08");
   v.warnings = {"joint P: stop angle reached <1 ms after the start"};
-  v.solver.method = "bdf";
-  v.solver.relative_tolerance = 1e-6;
-  v.solver.absolute_tolerance = 1e-8;
-  v.solver.steps = 1234;
-  v.solver.rhs_evaluations = 4321;
-  v.solver.events = 3;
-  v.solver.wall_seconds = 0.25;
+  v.solver = {.method = "bdf", .relative_tolerance = 1e-6, .absolute_tolerance = 1e-8, .steps = 1234,
+              .rhs_evaluations = 4321, .events = 3, .wall_seconds = 0.25};
   v.wall_seconds = 0.4;
   v.curves.push_back(curve("honeycomb.force", "N", 0.001, 1.02));         // close: good or better
   v.curves.push_back(curve("head.acceleration.x", "m/s^2", 0.012, 1.4)); // far: worse
@@ -80,25 +72,16 @@ CaseValidation pendulum_case() {
 }
 
 CaseValidation failed_case() {
-  CaseValidation v;
-  v.case_name = "broken <case> & co";
-  v.case_file = "cases/broken.json";
-  v.code_version = "v0.4-7-gdeadbee";
+  CaseValidation v = case_from("broken <case> & co", "cases/broken.json", "", "");
   v.succeeded = false;
   v.error = failed_error;
   return v;
 }
 
 CaseValidation verification_case() {
-  CaseValidation v;
-  v.case_name = "verification_free_fall";
-  v.case_file = "cases/verification/free_fall.json";
-  v.results_file = "out/verification/free_fall.h5";
-  v.case_sha256 = "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef";
-  v.code_version = "v0.4-7-gdeadbee";
-  v.succeeded = true;
-  v.solver.method = "adams";
-  v.solver.steps = 77;
+  CaseValidation v = case_from("verification_free_fall", "cases/verification/free_fall.json", "out/verification/free_fall.h5",
+                               "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef");
+  v.solver = {.method = "adams", .steps = 77};
   return v;
 }
 

@@ -1,9 +1,12 @@
 // Shared helpers of the report tests: a scratch directory, whole-file reading, what the pages
-// link to, a comparison plotted against another channel, and a simulated curve without
-// measurements plotted against one.
+// link to, a pulse, a case that passed, a diagnosed channel, a comparison plotted against another
+// channel, and a simulated curve without measurements plotted against one.
 #pragma once
 
 #include "pipeline/comparison/case_validation.hpp"
+#include "pipeline/comparison/curve_residual.hpp"
+#include "pipeline/diagnosis/diagnosis_result.hpp"
+#include "pipeline/diagnosis/failure_evidence.hpp"
 #include "pipeline/metrics/curve_score.hpp"
 
 #include <gtest/gtest.h>
@@ -77,6 +80,43 @@ inline void expect_no_leftovers(const std::filesystem::path& directory) {
   }
 }
 
+// A half-sine pulse of `amplitude` and `width` s from `start`, plus a ripple of amplitude `ripple`
+// at `ripple_hz`, sampled at 10 kHz over 0..`duration` s.
+inline Signal half_sine_pulse(double start, double width, double amplitude, double duration, double ripple_hz = 0.0,
+                              double ripple = 0.0) {
+  Signal signal;
+  const int samples = static_cast<int>(std::lround(duration / 1e-4));
+  for (int k = 0; k <= samples; ++k) {
+    const double t = k * 1e-4;
+    const double phase = (t - start) / width;
+    double value = phase > 0.0 && phase < 1.0 ? amplitude * std::sin(std::numbers::pi * phase) : 0.0;
+    value += ripple * std::sin(2.0 * std::numbers::pi * ripple_hz * t);
+    signal.time.push_back(t);
+    signal.values.push_back(value);
+  }
+  return signal;
+}
+
+// A case that ran and passed, without comparisons.
+inline CaseValidation passed_case(const std::string& name) {
+  CaseValidation validation;
+  validation.case_name = name;
+  validation.case_file = "cases/" + name + ".json";
+  validation.code_version = "v0.4-7-gdeadbee";
+  validation.succeeded = true;
+  return validation;
+}
+
+// A channel of a diagnosis: `simulated` against `measured` on the same samples, with the evidence
+// the diagnosis derives from them (channel_evidence); no noise floor.
+inline ChannelDiagnosis diagnosed_channel(const std::string& name, const std::string& unit, const Signal& measured,
+                                          const Signal& simulated) {
+  ChannelDiagnosis channel = channel_evidence(measured, simulated);
+  channel.name = name;
+  channel.unit = unit;
+  return channel;
+}
+
 // An air-bag static test's force against the penetrator's stroke: the stroke goes out to 6 in and
 // back over 1 s (loading, then unloading), the force is higher on loading, so that against the
 // stroke the curves are loops. Rated over time, with both abscissas filled as compare_case does.
@@ -100,6 +140,7 @@ inline CurveComparison force_against_stroke() {
     comparison.measured_against.values.push_back(stroke);
     comparison.simulated_against.values.push_back(1.02 * stroke);
   }
+  add_residual_and_corridors(comparison);
   comparison.score = score_curves(comparison.measured, comparison.simulated);
   return comparison;
 }

@@ -33,6 +33,7 @@ TEST(CurveScore, DelayedPulseShowsItsShiftAndTimingError) {
   const CurveScore score = score_curves(half_sine(0.03, 1e-4), half_sine(0.033, 1e-4));
   EXPECT_NEAR(score.time_of_peak_error, 0.003, 1e-4);
   EXPECT_EQ(std::abs(score.iso18571.phase_shift_samples), 30);
+  EXPECT_NEAR(std::abs(score.phase_shift), 0.003, 1e-9) << "the shift in seconds";
   EXPECT_LT(score.iso18571.overall, 0.94);
   EXPECT_EQ(to_json(score)["iso18571"]["phase_shift_samples"].get<int>(), score.iso18571.phase_shift_samples);
 }

@@ -1,0 +1,118 @@
+// What `cvs diagnose` finds (pipeline/diagnosis/diagnose.hpp), as plain data: where each channel
+// fails, every candidate effect of every search with its fit and evidence, the verdict and the fix.
+// The diagnosis page (reports/diagnosis_page.hpp) formats these values and computes none of its own.
+#pragma once
+
+#include "core/effects/effect.hpp"
+#include "pipeline/diagnosis/corridor_windows.hpp"
+#include "pipeline/diagnosis/curve_events.hpp"
+#include "pipeline/diagnosis/noise_floor.hpp"
+#include "pipeline/diagnosis/residual_spectrum.hpp"
+#include "pipeline/metrics/iso18571.hpp"
+#include "pipeline/signal/signal.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+// simulated − measured of one channel on the measured samples, and its amplitude spectrum.
+struct Residual {
+  Signal curve;
+  Spectrum spectrum;          // amplitude_spectrum(curve); empty when it cannot be taken
+  std::string spectrum_error; // why it cannot (amplitude_spectrum's message)
+};
+
+// Where one channel fails.
+struct ChannelDiagnosis {
+  std::string name, unit, measured_source;
+  double cfc = 0.0;
+  Signal measured, simulated;  // on the measured samples (simulated: baseline, filtered)
+  Residual residual;           // of the baseline
+  double inner_corridor = 0.0; // ISO/TS 18571 inner corridor half-width, 0.05·max|measured|
+  Iso18571Rating rating{};
+  double phase_shift = NAN;    // s, rating.phase_shift_samples times the sampling interval
+  std::vector<ErrorWindow> windows;
+  std::vector<EventTiming> events;
+  std::vector<SpectrumPeak> spectrum_peaks; // of the residual
+  NoiseFloor noise_floor{};
+};
+
+struct ParameterEstimate {
+  std::string name, unit;
+  double value = 0.0, uncertainty = 0.0; // in the case's units
+  bool fitted = false, at_bound = false;
+};
+
+struct ChannelChange {
+  std::string channel;
+  double rating_before = 0.0, rating_after = 0.0;
+};
+
+struct CandidateDiagnosis {
+  std::string effect, on;
+  std::vector<ParameterEstimate> parameters;
+  double rating_before = 0.0, rating_after = 0.0;
+  double objective_before = 0.0, objective_after = 0.0;
+  double f_statistic = 0.0;
+  bool claimed = false;
+  std::vector<ChannelChange> channels;
+  std::vector<std::string> evidence;   // windows mended, spectrum peaks removed, events corrected
+  std::vector<Signal> simulated;       // per diagnosed channel, with the fitted effect
+  std::vector<Residual> residuals;     // per diagnosed channel, of `simulated`
+  int evaluations = 0;
+  std::string error;
+};
+
+// One search for a missing effect (depth 1, then with the previous finds enabled).
+struct DiagnosisSearch {
+  int depth = 1;
+  std::vector<std::string> enabled_before; // "type on" of effects already added
+  double rating_before = 0.0;
+  double objective_before = 0.0; // sum of squares of the normalised residuals
+  double noise_objective = 0.0;  // what the data's noise alone would leave
+  std::vector<CandidateDiagnosis> candidates; // best first
+  // explained (to the noise floor), partly_explained (the best is claimed, more is missing) or
+  // unexplained (nothing claimed: nothing missing, or nothing in the library mends it).
+  std::string verdict, reason;
+};
+
+// One quantity of the impact energy balance.
+struct EnergyQuantity {
+  double measured = 0.0, simulated = 0.0;
+  double difference = 0.0; // simulated − measured
+};
+
+// The impact energy balance where a contact's force and deflection are both measured
+// (pipeline/metrics/energy_balance.hpp), in the channels' force × deflection unit.
+struct EnergyBalance {
+  std::string channels; // "force channel / deflection channel"
+  EnergyQuantity absorbed, returned;
+  EnergyQuantity dissipated; // absorbed − returned
+  EnergyQuantity maximum_deflection, time_of_maximum_deflection;
+};
+
+struct Diagnosis {
+  std::string case_name;
+  std::filesystem::path case_file;
+  std::string measured_source;
+  std::string code_version;
+  std::vector<ChannelDiagnosis> channels;
+  std::optional<EnergyBalance> energy;
+  double rating_before = 0.0;
+  double noise_floor = 0.0, noise_floor_spread = 0.0, noise_floor_tolerance = 0.0;
+  std::string verdict, reason;  // explained: the finds bring the model to the noise floor
+  std::vector<DiagnosisSearch> searches;
+  std::vector<EnabledEffect> found;            // claimed effects, jointly refitted (SI)
+  nlohmann::json fix;                          // {"effects": [...]} in the case's units
+  double rating_after = 0.0;                   // with every found effect enabled
+  double objective_before = 0.0, objective_after = 0.0, noise_objective = 0.0;
+  double wall_seconds = 0.0;
+};
+
+} // namespace cvs
