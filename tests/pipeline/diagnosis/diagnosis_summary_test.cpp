@@ -1,38 +1,26 @@
 // Reading back the diagnosis pages that `cvs diagnose` left under a folder.
 #include "pipeline/diagnosis/diagnosis_summary.hpp"
 
+#include "tests/test_support/scratch_directory.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace cvs {
 namespace {
 
 namespace fs = std::filesystem;
 
-class DiagnosisSummaries : public ::testing::Test {
+class DiagnosisSummaries : public test::ScratchDirectoryTest {
 protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("cvs_diagnosis_summary_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+  // A page directory under the scratch directory with its index.html and the given diagnosis.json.
+  fs::path page(const std::string& relative, const std::string& json) const {
+    write_file(relative + "/index.html", "<html>");
+    return write_file(relative + "/diagnosis.json", json).parent_path();
   }
-  void TearDown() override { fs::remove_all(root_); }
-
-  // A page directory under the root with its index.html and the given diagnosis.json.
-  fs::path page(const fs::path& relative, const std::string& json) {
-    const fs::path directory = root_ / relative;
-    fs::create_directories(directory);
-    std::ofstream(directory / "index.html") << "<html>";
-    std::ofstream(directory / "diagnosis.json") << json;
-    return directory;
-  }
-
-  fs::path root_;
 };
 
 TEST_F(DiagnosisSummaries, ReadsEveryPageByCaseName) {
@@ -41,7 +29,7 @@ TEST_F(DiagnosisSummaries, ReadsEveryPageByCaseName) {
                     "fix": {"effects": [{"type": "joint_stop_hardening", "on": "neck"}, {"type": "t", "on": "e"}]}})");
   page("sled/run 7", R"({"verdict": "unexplained"})");
   page("broken", "{ not json");
-  const auto summaries = find_diagnosis_summaries(root_);
+  const auto summaries = find_diagnosis_summaries(directory_);
   ASSERT_EQ(summaries.size(), 3u);
   EXPECT_EQ(summaries[0].case_name, "broken");
   EXPECT_EQ(summaries[0].error, "diagnosis.json is not a JSON object");
@@ -49,7 +37,7 @@ TEST_F(DiagnosisSummaries, ReadsEveryPageByCaseName) {
   EXPECT_EQ(summaries[1].verdict, "unexplained");
   EXPECT_TRUE(std::isnan(summaries[1].rating_before));
   EXPECT_EQ(summaries[2].case_name, "torso_pendulum");
-  EXPECT_EQ(summaries[2].page, root_ / "torso");
+  EXPECT_EQ(summaries[2].page, directory_ / "torso");
   EXPECT_EQ(summaries[2].verdict, "explained");
   EXPECT_EQ(summaries[2].reason, "r");
   EXPECT_DOUBLE_EQ(summaries[2].rating_after, 0.9);
@@ -64,7 +52,7 @@ TEST_F(DiagnosisSummaries, SkipsHiddenDeepAndNestedPages) {
   page("1/2/3/4/5/6/seven_levels", R"({"case": "seven"})");
   page("outer", R"({"case": "outer"})");
   page("outer/plots/inner", R"({"case": "inner"})");
-  const auto summaries = find_diagnosis_summaries(root_);
+  const auto summaries = find_diagnosis_summaries(directory_);
   ASSERT_EQ(summaries.size(), 2u);
   EXPECT_EQ(summaries[0].case_name, "outer");
   EXPECT_EQ(summaries[1].case_name, "six");
@@ -75,7 +63,7 @@ TEST_F(DiagnosisSummaries, RootThatIsAPageOrMissing) {
   const auto summaries = find_diagnosis_summaries(single);
   ASSERT_EQ(summaries.size(), 1u);
   EXPECT_EQ(summaries[0].page, single);
-  EXPECT_TRUE(find_diagnosis_summaries(root_ / "no such directory").empty());
+  EXPECT_TRUE(find_diagnosis_summaries(directory_ / "no such directory").empty());
   EXPECT_TRUE(find_diagnosis_summaries({}).empty());
 }
 
