@@ -77,17 +77,35 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
 
 namespace {
 
-// The description of `component` in a kind's table of (component, description), `otherwise` if it is not there.
-std::string described(const std::string& component,
-                      std::initializer_list<std::pair<std::string_view, std::string_view>> descriptions,
-                      const std::string& otherwise) {
-  for (const auto& [name, description] : descriptions)
-    if (name == component) return std::string(description);
-  return otherwise;
-}
+// The named components of contact, potentiometer and air bag channels, and what each holds.
+struct ComponentDescription {
+  OutputRequest::Kind kind;
+  std::string_view component, text;
+};
+constexpr ComponentDescription component_descriptions[] = {
+    {OutputRequest::Kind::contact, "force", "normal contact force on the segment"},
+    {OutputRequest::Kind::contact, "friction", "friction force on the segment, magnitude"},
+    {OutputRequest::Kind::contact, "deflection", "deflection of the ellipsoid into the plane"},
+    {OutputRequest::Kind::potentiometers, "phi", "angle of the line from the point to the base point, about the base frame's y axis from its z axis"},
+    {OutputRequest::Kind::potentiometers, "theta", "theta_plus_phi less phi"},
+    {OutputRequest::Kind::potentiometers, "theta_plus_phi", "angle of the segment's z axis about the base frame's y axis from its z axis"},
+    {OutputRequest::Kind::airbag, "pressure", "gauge pressure of the bag's gas"},
+    {OutputRequest::Kind::airbag, "absolute_pressure", "absolute pressure of the bag's gas"},
+    {OutputRequest::Kind::airbag, "volume", "gas volume: the bag ellipsoid's less the bodies pressed into it"},
+    {OutputRequest::Kind::airbag, "volume_change", "gas volume less its value at the start"},
+    {OutputRequest::Kind::airbag, "relative_volume_change", "gas volume change over the gas volume at the start"},
+    {OutputRequest::Kind::airbag, "penetration_volume", "volume of the bodies inside the bag ellipsoid"},
+    {OutputRequest::Kind::airbag_contact, "force", "pressure force on the body: gauge pressure times contact area"},
+    {OutputRequest::Kind::airbag_contact, "area", "contact area of the body on the bag"},
+    {OutputRequest::Kind::airbag_contact, "depth", "penetration of the body into the bag"},
+    {OutputRequest::Kind::airbag_contact, "volume", "volume of the body inside the bag ellipsoid"},
+    {OutputRequest::Kind::airbag_contact, "friction", "friction force of the bag on the body, magnitude"},
+};
 
 std::string describe(const OutputRequest& request, const std::string& component) {
   using Kind = OutputRequest::Kind;
+  for (const auto& entry : component_descriptions)
+    if (entry.kind == request.kind && entry.component == component) return std::string(entry.text);
   switch (request.kind) {
     case Kind::segment_position: return "position " + component + ", reference axes";
     case Kind::segment_velocity: return "velocity " + component + " relative to the reference, reference axes";
@@ -102,36 +120,11 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::joint_force: return "force of the proximal segment on the distal one, reference axes, " + component;
     case Kind::joint_torque: return "torque on the proximal segment about the joint, reference axes, " + component;
     case Kind::energy: return component + " energy";
-    case Kind::contact:
-      return described(component,
-                       {{"force", "normal contact force on the segment"},
-                        {"friction", "friction force on the segment, magnitude"},
-                        {"deflection", "deflection of the ellipsoid into the plane"}},
-                       "contact force on the segment, reference axes, " + component);
+    case Kind::contact: return "contact force on the segment, reference axes, " + component;
     case Kind::relative_orientation: return component + " of the segment axes against a frame of another segment";
-    case Kind::potentiometers:
-      return described(component,
-                       {{"phi", "angle of the line from the point to the base point, about the base frame's y axis from its z axis"},
-                        {"theta", "theta_plus_phi less phi"},
-                        {"theta_plus_phi", "angle of the segment's z axis about the base frame's y axis from its z axis"}},
-                       "distance from the base point to the point");
-    case Kind::airbag:
-      return described(component,
-                       {{"pressure", "gauge pressure of the bag's gas"},
-                        {"absolute_pressure", "absolute pressure of the bag's gas"},
-                        {"volume", "gas volume: the bag ellipsoid's less the bodies pressed into it"},
-                        {"volume_change", "gas volume less its value at the start"},
-                        {"relative_volume_change", "gas volume change over the gas volume at the start"},
-                        {"penetration_volume", "volume of the bodies inside the bag ellipsoid"}},
-                       "translation of the bag along its travel line from the start");
-    case Kind::airbag_contact:
-      return described(component,
-                       {{"force", "pressure force on the body: gauge pressure times contact area"},
-                        {"area", "contact area of the body on the bag"},
-                        {"depth", "penetration of the body into the bag"},
-                        {"volume", "volume of the body inside the bag ellipsoid"},
-                        {"friction", "friction force of the bag on the body, magnitude"}},
-                       "pressure and friction force on the body, reference axes, " + component);
+    case Kind::potentiometers: return "distance from the base point to the point";
+    case Kind::airbag: return "translation of the bag along its travel line from the start";
+    case Kind::airbag_contact: return "pressure and friction force on the body, reference axes, " + component;
     case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
   }
   return component;

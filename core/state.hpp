@@ -22,10 +22,8 @@ namespace cvs {
 // velocity in child joint axes. Pin: angle and rate about the joint y axis. Euler: precession,
 // nutation, spin and their rates.
 struct JointLayout {
-  int position_offset = 0;
-  int position_count = 0;
-  int velocity_offset = 0;
-  int velocity_count = 0;
+  int position_offset = 0, position_count = 0; // in q
+  int velocity_offset = 0, velocity_count = 0; // in v
 };
 
 int position_count_of(JointType type);

@@ -11,4 +11,11 @@ namespace cvs {
 // fabric effect fits it within; `meaning` says which volume it gives (at once, or in the long term).
 EffectParameter fabric_compliance_parameter(const std::string& meaning);
 
+// A descriptor's `enable` that adds a fabric volume term (its volume, and how its state advances
+// over an accepted step; nullptr for a term without state) to the bag.
+template <AirbagVolumeFunction volume, AirbagStateFunction advance>
+void enable_volume_term(Model& model, int airbag, const EffectParameters& parameters) {
+  model.airbags[airbag].volume_terms.push_back({volume, advance, parameters});
+}
+
 } // namespace cvs

@@ -20,10 +20,6 @@ double advance_creep(const EffectParameters& parameters, double pressure_rise, d
   return target + (state - target) * std::exp(-interval / parameters[1]);
 }
 
-void enable(Model& model, int airbag, const EffectParameters& parameters) {
-  model.airbags[airbag].volume_terms.push_back({creep_volume, advance_creep, parameters});
-}
-
 } // namespace
 
 EffectDescriptor bag_fabric_creep_effect() {
@@ -35,7 +31,7 @@ EffectDescriptor bag_fabric_creep_effect() {
           {fabric_compliance_parameter("long-term free volume gained per unit gauge pressure"),
            {"time_constant", "time", "creep time constant", 60.0, 5.0, 3600.0, true, true}},
           attaches_to_any,
-          enable};
+          enable_volume_term<creep_volume, advance_creep>};
 }
 
 } // namespace cvs

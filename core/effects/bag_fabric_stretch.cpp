@@ -12,13 +12,9 @@ namespace cvs {
 
 namespace {
 
+// The stretch counts from the initial inflation, where the bag has its nominal axes.
 double stretch_volume(const EffectParameters& parameters, double pressure_rise, double) {
   return parameters[0] * pressure_rise;
-}
-
-void enable(Model& model, int airbag, const EffectParameters& parameters) {
-  // The stretch counts from the initial inflation, where the bag has its nominal axes.
-  model.airbags[airbag].volume_terms.push_back({stretch_volume, nullptr, parameters});
 }
 
 } // namespace
@@ -31,7 +27,7 @@ EffectDescriptor bag_fabric_stretch_effect() {
           EffectTarget::airbag,
           {fabric_compliance_parameter("free volume gained per unit gauge pressure")},
           attaches_to_any,
-          enable};
+          enable_volume_term<stretch_volume, nullptr>};
 }
 
 } // namespace cvs

@@ -14,4 +14,10 @@ std::string joint_has_spring(const Model& model, int joint);
 // Adds `torque` with `parameters` on every spring axis of `joint` (spring_axis_count of its type).
 void add_torque_on_spring_axes(Joint& joint, JointTorqueFunction torque, const EffectParameters& parameters);
 
+// A descriptor's `enable` that adds `torque` on every spring axis of the joint.
+template <JointTorqueFunction torque>
+void enable_on_spring_axes(Model& model, int joint, const EffectParameters& parameters) {
+  add_torque_on_spring_axes(model.joints[joint], torque, parameters);
+}
+
 } // namespace cvs

@@ -17,10 +17,6 @@ double unloading_loss_torque(const EffectParameters& parameters, const JointAxis
   return -parameters[0] * std::abs(parabolic_ramp(motion.rate, parameters[1])) * motion.spring_torque;
 }
 
-void enable(Model& model, int joint, const EffectParameters& parameters) {
-  add_torque_on_spring_axes(model.joints[joint], unloading_loss_torque, parameters);
-}
-
 } // namespace
 
 EffectDescriptor joint_hysteresis_effect() {
@@ -34,7 +30,7 @@ EffectDescriptor joint_hysteresis_effect() {
            {"full_rate", "angular_speed", "unloading rate at which the loss is complete", 5.0 * degree,
             0.1 * degree, 100.0 * degree, false, false}},
           joint_has_spring,
-          enable};
+          enable_on_spring_axes<unloading_loss_torque>};
 }
 
 } // namespace cvs

@@ -23,10 +23,6 @@ double rate_stiffening_torque(const EffectParameters& parameters, const JointAxi
   return static_part + motion.spring_torque * std::abs(motion.rate) / parameters[0];
 }
 
-void enable(Model& model, int joint, const EffectParameters& parameters) {
-  add_torque_on_spring_axes(model.joints[joint], rate_stiffening_torque, parameters);
-}
-
 } // namespace
 
 EffectDescriptor viscoelastic_joint_effect() {
@@ -41,7 +37,7 @@ EffectDescriptor viscoelastic_joint_effect() {
             20.0 * degree, 20000.0 * degree, true, true},
            {"static_ratio", "dimensionless", "stiffness at low rate over the case's", 1.0, 0.3, 1.0, true, false}},
           joint_has_spring,
-          enable};
+          enable_on_spring_axes<rate_stiffening_torque>};
 }
 
 } // namespace cvs

@@ -15,8 +15,7 @@ namespace cvs {
 // The HIC and the window [t1, t2] that attains it (times in s, on the channel's sample times).
 struct HeadInjuryCriterion {
   double value = 0.0;
-  double t1 = 0.0;
-  double t2 = 0.0;
+  double t1 = 0.0, t2 = 0.0; // s
 };
 
 // HIC = max over t1 < t2 with t2 - t1 <= maximum_window of (t2 - t1) * [∫a dt / (t2 - t1)]^2.5
