@@ -5,9 +5,9 @@ BUILD_DIR := build
 BUILD_TYPE := Release
 JOBS := 2
 DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
-                   nlohmann-json3-dev libnlopt-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium
+                   nlohmann-json3-dev libnlopt-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium ccache
 
-.PHONY: all build configure deps test validate bench clean
+.PHONY: all build build-tests configure deps test validate bench clean
 
 all: build
 
@@ -19,6 +19,10 @@ configure:
 
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+# What the tests need: the cvs program (the tests run it) and the test program, not the benchmarks.
+build-tests: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target cvs cvs_tests
 
 # Install only the missing packages; apt-get update only when something is missing.
 deps:
@@ -36,13 +40,14 @@ deps:
 
 # Steps run in sequence inside the recipe, so `make -j` cannot build before deps finish.
 test: deps
-	@$(MAKE) --no-print-directory build
+	@$(MAKE) --no-print-directory build-tests
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
 # The hidden-effect exercises are diagnosed first, so that the report links their pages; a
 # failing diagnosis does not stop the others or the validation, but makes the target fail.
 validate: deps
-	@$(MAKE) --no-print-directory build
+	@$(MAKE) --no-print-directory configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target cvs
 	@status=0; \
 	for case in cases/hidden_effects/*.json; do \
 	  $(BUILD_DIR)/cvs diagnose "$$case" --depth 2 -j $(JOBS) || status=1; \
