@@ -24,6 +24,16 @@ if(CVS_USE_CCACHE AND CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   message(STATUS "Compiling through ${CCACHE_PROGRAM}")
 endif()
 
+# Unity build: each target compiles its sources in batches of CVS_UNITY_BATCH_SIZE files, so the
+# templates of Eigen, nlohmann-json and GoogleTest are instantiated once per batch instead of once
+# per file (a fresh build takes a third of the time). Files therefore keep their file-local names
+# unique within a target. CVS_UNITY_BUILD=OFF compiles file by file (to check that every file
+# includes what it uses, or to rebuild one file alone after an edit).
+option(CVS_UNITY_BUILD "Compile each target's sources in batches" ON)
+set(CVS_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity batch")
+set(CMAKE_UNITY_BUILD ${CVS_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE ${CVS_UNITY_BATCH_SIZE})
+
 # ---------------------------------------------------------------------------
 # Dependencies: all from Debian packages, nothing fetched.
 # ---------------------------------------------------------------------------
@@ -185,6 +195,10 @@ if(test_sources)
   add_dependencies(cvs_tests cvs)
   target_link_libraries(cvs_tests PRIVATE cvs_reports GTest::gmock GTest::gtest_main)
   cvs_precompile(cvs_tests ${cvs_pipeline_headers} <gtest/gtest.h>)
+  # It replaces the global operator new to count allocations; compiled alone so that no other
+  # test file sees the replacement inline.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/core/no_allocation_test.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   gtest_discover_tests(cvs_tests
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)

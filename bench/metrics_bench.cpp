@@ -13,14 +13,14 @@
 
 namespace {
 
-constexpr std::size_t samples = 3001; // 0.3 s at 10 kHz
-constexpr double interval = 1e-4;
+constexpr std::size_t curve_samples = 3001; // 0.3 s at 10 kHz
+constexpr double curve_interval = 1e-4;
 
 // A chest-deceleration-like pulse (s, peak value, width in s) with some ringing on top.
 std::vector<double> crash_pulse(double centre, double peak, double width, double ringing) {
-  std::vector<double> values(samples);
-  for (std::size_t k = 0; k < samples; ++k) {
-    const double t = static_cast<double>(k) * interval;
+  std::vector<double> values(curve_samples);
+  for (std::size_t k = 0; k < curve_samples; ++k) {
+    const double t = static_cast<double>(k) * curve_interval;
     values[k] = peak * std::exp(-std::pow((t - centre) / width, 2)) +
                 ringing * std::sin(2.0 * std::numbers::pi * 430.0 * t) * std::exp(-t / 0.1);
   }
@@ -35,7 +35,7 @@ void Iso18571RatingTenKilohertz(benchmark::State& run) {
     rating = cvs::iso18571_rating(test, cae);
     benchmark::ClobberMemory();
   }
-  run.counters["samples"] = static_cast<double>(samples);
+  run.counters["curve_samples"] = static_cast<double>(curve_samples);
   run.counters["overall"] = rating.overall;
   run.counters["shift"] = rating.phase_shift_samples;
 }
@@ -44,10 +44,10 @@ BENCHMARK(Iso18571RatingTenKilohertz)->Unit(benchmark::kMillisecond);
 void Cfc1000FilterTenKilohertz(benchmark::State& run) {
   const std::vector<double> values = crash_pulse(0.080, 420.0, 0.020, 15.0);
   for (auto _ : run) {
-    std::vector<double> filtered = cvs::cfc_filter(values, interval, 1000.0);
+    std::vector<double> filtered = cvs::cfc_filter(values, curve_interval, 1000.0);
     benchmark::DoNotOptimize(filtered.data());
   }
-  run.SetItemsProcessed(run.iterations() * static_cast<long>(samples));
+  run.SetItemsProcessed(run.iterations() * static_cast<long>(curve_samples));
 }
 BENCHMARK(Cfc1000FilterTenKilohertz)->Unit(benchmark::kMicrosecond);
 

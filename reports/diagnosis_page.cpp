@@ -24,7 +24,7 @@ namespace {
 using namespace html_page;        // what the validation report and the diagnosis pages share
 using namespace diagnosis_report; // the diagnosis page's sections
 
-constexpr const char* manifest_name = ".cvs-diagnosis-manifest";
+constexpr const char* diagnosis_manifest_name = ".cvs-diagnosis-manifest";
 
 std::string dump_json(const nlohmann::json& json) {
   return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -88,7 +88,7 @@ std::string index_page(const Diagnosis& d, const std::vector<ChannelPlan>& plans
 // Publishing.
 
 // A manifest entry this writer may remove: plots/<name> with a plain name.
-bool removable(const std::string& entry) {
+bool removable_diagnosis_entry(const std::string& entry) {
   const fs::path path(entry);
   auto part = path.begin();
   if (part == path.end() || part->string() != "plots") return false;
@@ -117,8 +117,8 @@ void write_diagnosis_page(const Diagnosis& diagnosis, const fs::path& directory)
   write_text_file(staging.path() / "index.html", index_page(diagnosis, plans), "write_diagnosis_page");
   files.push_back("index.html");
 
-  html_page::publish(staging.path(), directory, files, manifest_name,
-                     "# files of the last CVS diagnosis page (write_diagnosis_page); do not edit", removable);
+  html_page::publish(staging.path(), directory, files, diagnosis_manifest_name,
+                     "# files of the last CVS diagnosis page (write_diagnosis_page); do not edit", removable_diagnosis_entry);
 
   // The plots directory, when the previous page had plots and this one has none.
   std::error_code ec;

@@ -104,7 +104,6 @@ namespace {
 
 using gnuplot::append_block;
 using gnuplot::decimated;
-using gnuplot::number;
 using gnuplot::plot_command;
 using gnuplot::Point;
 using gnuplot::string_literal;
@@ -190,7 +189,7 @@ int run_gnuplot(const fs::path& script, const fs::path& log, const std::string& 
 std::string overlay_heading(const CurveComparison& comparison) {
   std::string heading = comparison.channel.empty() ? "(unnamed channel)" : comparison.channel;
   if (!comparison.unit.empty()) heading += " [" + comparison.unit + "]";
-  if (comparison.cfc > 0) heading += ", CFC " + number(comparison.cfc);
+  if (comparison.cfc > 0) heading += ", CFC " + gnuplot::number(comparison.cfc);
   return heading;
 }
 
@@ -282,7 +281,7 @@ void plot_overlay_against_svg(const CurveComparison& comparison, const fs::path&
     << "set ylabel " << string_literal(value_label) << " noenhanced\n";
   // Top: against the abscissa.
   s << "set tmargin at screen 0.86\nset bmargin at screen 0.53\n"
-    << "set xrange [" << number(abscissa_min) << ":" << number(abscissa_max) << "]\n"
+    << "set xrange [" << gnuplot::number(abscissa_min) << ":" << gnuplot::number(abscissa_max) << "]\n"
     << "set format x '%g'\nset xlabel " << string_literal(abscissa_label) << " noenhanced\n";
   std::vector<std::string> clauses;
   if (!measured.empty())
@@ -298,7 +297,7 @@ void plot_overlay_against_svg(const CurveComparison& comparison, const fs::path&
   }
   // Middle: both curves against time, as rated.
   s << "unset label 1\nunset label 2\nunset label 3\nunset key\n"
-    << "set xrange [" << number(time_min) << ":" << number(time_max) << "]\n"
+    << "set xrange [" << gnuplot::number(time_min) << ":" << gnuplot::number(time_max) << "]\n"
     << "set tmargin at screen 0.45\nset bmargin at screen " << (with_residual ? "0.28" : "0.08") << "\n";
   if (with_residual) s << "set format x ''\nunset xlabel\n";
   else s << "set format x '%g'\nset xlabel 'time (ms)'\n";
@@ -390,14 +389,14 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
   std::ostringstream s;
   s << "set multiplot\n"
     << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
-    << "set xrange [" << number(x_min) << ":" << number(x_max) << "]\n"
+    << "set xrange [" << gnuplot::number(x_min) << ":" << gnuplot::number(x_max) << "]\n"
     << "set grid lc rgb '#d0d0d0'\n"
     << "set format y '%g'\n"
     << "set label 1 " << string_literal(heading) << " at screen 0.5, screen 0.965 center noenhanced\n"
     << "set label 2 " << string_literal(rating) << " at screen 0.5, screen 0.932 center noenhanced\n"
     << "set key at screen 0.54, screen 0.91 center top horizontal maxcols 2 noenhanced samplen 3\n"
     << "set ylabel " << string_literal(value_label) << " noenhanced\n"
-    << "inner = " << number(comparison.inner_corridor) << "\nouter = " << number(comparison.outer_corridor) << "\n";
+    << "inner = " << gnuplot::number(comparison.inner_corridor) << "\nouter = " << gnuplot::number(comparison.outer_corridor) << "\n";
   const bool with_residual = !residual.empty();
   if (with_residual) {
     s << "set tmargin at screen 0.82\nset bmargin at screen 0.40\n"
@@ -443,7 +442,7 @@ void plot_curve_svg(const CurvePlot& plot, const fs::path& svg_file) {
   std::ostringstream s;
   s << "set lmargin at screen 0.11\nset rmargin at screen 0.97\n"
     << "set tmargin at screen 0.88\nset bmargin at screen 0.10\n"
-    << "set xrange [" << number(x_min) << ":" << number(x_max) << "]\n"
+    << "set xrange [" << gnuplot::number(x_min) << ":" << gnuplot::number(x_max) << "]\n"
     << "set grid lc rgb '#d0d0d0'\n"
     << "set format x '%g'\nset format y '%g'\n"
     << "set label 1 " << string_literal(curve_plot_title(plot)) << " at screen 0.5, screen 0.965 center noenhanced\n"
@@ -478,7 +477,7 @@ void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string&
     const HistoryPoint& point = history[k];
     if (std::isfinite(point.overall)) ++finite;
     data += std::to_string(k) + " " + column(point.code_version) + " " + column(date_of(point.created_utc)) + " " +
-            number(point.overall) + "\n";
+            gnuplot::number(point.overall) + "\n";
   }
   if (finite == 0)
     throw std::invalid_argument("plot_trend_svg: " + sanitize_utf8(title) + ": no point has a finite rating");
@@ -492,8 +491,8 @@ void plot_trend_svg(const std::vector<HistoryPoint>& history, const std::string&
   std::ostringstream s;
   s << "set title " << gnuplot_lines(title, "ISO/TS 18571 overall rating by code version") << " noenhanced\n"
     << "set lmargin at screen 0.09\nset rmargin at screen 0.97\nset tmargin at screen 0.88\nset bmargin at screen 0.24\n"
-    << "set xrange [-0.5:" << number(static_cast<double>(n) - 0.5) << "]\n"
-    << "set yrange [" << number(y_min) << ":1.05]\n"
+    << "set xrange [-0.5:" << gnuplot::number(static_cast<double>(n) - 0.5) << "]\n"
+    << "set yrange [" << gnuplot::number(y_min) << ":1.05]\n"
     << "set ylabel 'overall rating R'\n"
     << "set xlabel 'code version (date)'\n"
     << "set xtics rotate by -30 left noenhanced\n"

@@ -17,10 +17,10 @@ namespace {
 
 using namespace validation_report; // the report's plan and pages
 
-constexpr const char* manifest_name = ".cvs-report-manifest";
+constexpr const char* report_manifest_name = ".cvs-report-manifest";
 
 // A manifest entry this generator may remove: relative, under cases/ or plots/, no "." or "..".
-bool removable(const std::string& entry) {
+bool removable_report_entry(const std::string& entry) {
   const fs::path path(entry);
   if (path.empty() || path.is_absolute()) return false;
   bool first = true;
@@ -61,8 +61,8 @@ void write_html_report(const std::vector<CaseValidation>& cases, const fs::path&
   write_text_file(staging.path() / "index.html", index_page(plans, diagnoses, report_directory), "write_html_report");
   files.push_back("index.html");
 
-  html_page::publish(staging.path(), report_directory, files, manifest_name,
-                     "# files of the last CVS validation report (write_html_report); do not edit", removable);
+  html_page::publish(staging.path(), report_directory, files, report_manifest_name,
+                     "# files of the last CVS validation report (write_html_report); do not edit", removable_report_entry);
 
   // Plot directories left empty.
   std::error_code ec;

@@ -37,7 +37,7 @@ std::string pin_or_ball(const Model& model, int joint) {
   return type == JointType::pin || type == JointType::ball ? "" : "only pin and ball joints have a flexure side";
 }
 
-void enable(Model& model, int joint, const EffectParameters& parameters) {
+void enable_asymmetric_joint(Model& model, int joint, const EffectParameters& parameters) {
   Joint& target = model.joints[joint];
   const bool pin = target.type == JointType::pin, reversed = target.proximal_is_child;
   const JointTorqueFunction torque = pin ? (reversed ? reversed_pin_extension_torque : pin_extension_torque)
@@ -55,7 +55,7 @@ EffectDescriptor asymmetric_joint_effect() {
           EffectTarget::joint,
           {{"extension_ratio", "dimensionless", "extension stiffness over flexion stiffness", 1.0, 0.2, 5.0, true, true}},
           pin_or_ball,
-          enable};
+          enable_asymmetric_joint};
 }
 
 } // namespace cvs

@@ -14,7 +14,7 @@ double wall_friction_force(const EffectParameters& parameters, const ContactMoti
   return parameters[0] * parabolic_ramp(motion.deflection_rate, parameters[1]);
 }
 
-void enable(Model& model, int contact, const EffectParameters& parameters) {
+void enable_wall_friction(Model& model, int contact, const EffectParameters& parameters) {
   model.contacts[contact].force_terms.push_back({wall_friction_force, parameters});
 }
 
@@ -31,7 +31,7 @@ EffectDescriptor contact_wall_friction_effect() {
            {"full_speed", "linear_speed", "deflection rate at which it reaches its full value", 2.0 * inch_in_meters,
             0.01 * inch_in_meters, 100.0 * inch_in_meters, false, false}},
           attaches_to_any,
-          enable};
+          enable_wall_friction};
 }
 
 } // namespace cvs

@@ -16,7 +16,7 @@ std::string pin_to_reference(const Model& model, int joint) {
   return target.type == JointType::pin && target.parent == reference_frame ? "" : "not a pin joint to the reference";
 }
 
-void enable(Model& model, int joint, const EffectParameters& parameters) {
+void enable_pivot_friction(Model& model, int joint, const EffectParameters& parameters) {
   model.joints[joint].torque_terms.push_back({0, bearing_torque, parameters});
 }
 
@@ -33,7 +33,7 @@ EffectDescriptor pivot_friction_effect() {
            {"full_rate", "angular_speed", "rate at which the Coulomb torque is full", 1.0 * degree, 0.01 * degree,
             100.0 * degree, false, false}},
           pin_to_reference,
-          enable};
+          enable_pivot_friction};
 }
 
 } // namespace cvs

@@ -8,7 +8,7 @@ namespace cvs {
 
 namespace {
 
-void enable(Model& model, int output, const EffectParameters& parameters) {
+void enable_misalignment(Model& model, int output, const EffectParameters& parameters) {
   OutputRequest& request = model.outputs[output];
   request.sensor_axes = ypr_matrix(parameters[0], parameters[1], parameters[2]) * request.sensor_axes;
 }
@@ -25,7 +25,7 @@ EffectDescriptor sensor_misalignment_effect() {
            {"pitch", "angle", "rotation about the sensor y axis", 0.0, -20.0 * degree, 20.0 * degree, true, false},
            {"roll", "angle", "rotation about the sensor x axis", 0.0, -20.0 * degree, 20.0 * degree, false, false}},
           attaches_to_any,
-          enable};
+          enable_misalignment};
 }
 
 } // namespace cvs

@@ -49,7 +49,7 @@ std::string has_accelerometer(const Model& model, int segment) {
   return "no accelerometer output on this segment sees the mode";
 }
 
-void enable(Model& model, int segment, const EffectParameters& parameters) {
+void enable_structural_mode(Model& model, int segment, const EffectParameters& parameters) {
   for (auto& output : model.outputs)
     if (output.kind == OutputRequest::Kind::accelerometer && output.segment == segment)
       output.sensor_terms.push_back({ring, parameters});
@@ -70,7 +70,7 @@ EffectDescriptor structural_mode_effect() {
            {"participation", "dimensionless", "modal participation: ringing amplitude per unit step of acceleration",
             0.5, 0.0, 3.0, true, false}},
           has_accelerometer,
-          enable};
+          enable_structural_mode};
 }
 
 } // namespace cvs

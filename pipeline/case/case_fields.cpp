@@ -1,13 +1,15 @@
 #include "pipeline/case/case_fields.hpp"
 
+#include <sstream>
+
 namespace cvs {
 
 std::string in_quotes(const std::string& text) { return "\"" + text + "\""; }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
 }
 
 void check_keys_and_notes(const JsonObject& object, const std::vector<std::string>& keys) {

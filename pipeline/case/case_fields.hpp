@@ -4,6 +4,7 @@
 
 #include "core/model.hpp"
 #include "pipeline/json/json_reader.hpp"
+#include "pipeline/joined_names.hpp"
 #include "pipeline/units/units.hpp"
 
 #include <string>
@@ -15,8 +16,8 @@ namespace cvs {
 inline const std::string reference_name = "reference";
 
 std::string in_quotes(const std::string& text);
-// "a, b, c".
-std::string joined(const std::vector<std::string>& names);
+// A value as an error message prints it: six significant digits ("0.0125", "1e-06").
+std::string number_text(double value);
 
 // Rejects the first key not in `keys` (which lists "notes" where notes are allowed) and checks
 // the "notes", kept for people.

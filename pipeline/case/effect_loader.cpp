@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace cvs {
@@ -43,13 +42,6 @@ std::string unit_name(const std::string& dimension, const UnitSystem& units) {
     return units.length_name + "^3/" + (units.length_name == "in" && units.force_name == "lb" ? std::string("psi")
                                         : "(" + units.force_name + "/" + units.length_name + "^2)");
   return dimension;
-}
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
 }
 
 } // namespace

@@ -46,12 +46,6 @@ double scalar_named(const Results& results, const std::string& name) {
   throw std::runtime_error("no scalar " + name + " in the results");
 }
 
-// SI value of one unit of `unit`; 1 when the name is unknown to the measured-data table.
-double si_per(const std::string& unit) {
-  const auto found = find_measured_unit(unit);
-  return found ? found->si_per_unit : 1.0;
-}
-
 // Whether the measured channel's recorded filter class is "CFC<cfc>".
 bool already_filtered_at(const MeasuredChannel& channel, double cfc) {
   if (channel.filter_class.rfind("CFC", 0) != 0) return false;
@@ -67,7 +61,7 @@ double conversion_factor(const std::string& unit, const std::string& target) {
   const auto unit_found = find_measured_unit(unit), target_found = find_measured_unit(target);
   if (unit_found && target_found && unit_found->dimension != target_found->dimension)
     throw std::runtime_error("units " + target + " and " + unit + " do not measure the same quantity");
-  return si_per(unit) / si_per(target);
+  return si_per_unit_or_one(unit) / si_per_unit_or_one(target);
 }
 
 // The abscissa the comparison is plotted against: the simulated channel at the simulated curve's
@@ -177,7 +171,7 @@ ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Re
     const auto found = std::find_if(measured.begin(), measured.end(), [&](const MeasuredScalar& m) { return m.name == request.measured_scalar; });
     if (found == measured.end()) throw std::runtime_error(request.measured.string() + ": no scalar " + request.measured_scalar);
     // The measured value in the simulated scalar's unit.
-    const double factor = si_per(found->unit) / si_per(simulated->unit);
+    const double factor = si_per_unit_or_one(found->unit) / si_per_unit_or_one(simulated->unit);
     comparison.unit = simulated->unit;
     comparison.simulated = simulated->value;
     comparison.measured = found->value * factor;
@@ -238,7 +232,7 @@ void compare_with_measurements(const LoadedCase& loaded, const Results& results,
     }
     // To g whatever the channel's unit.
     Signal curve{results.time, channel->values};
-    const double factor = si_per(channel->unit) / 9.80665;
+    const double factor = si_per_unit_or_one(channel->unit) / 9.80665;
     for (double& value : curve.values) value *= factor;
     validation.injuries.push_back({name, injury_summary(curve)});
   }

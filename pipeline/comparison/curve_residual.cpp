@@ -1,4 +1,5 @@
 #include "pipeline/comparison/curve_residual.hpp"
+#include "pipeline/metrics/iso18571.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +11,6 @@ namespace cvs {
 namespace {
 
 using Sample = std::pair<double, double>; // time, value
-
-// ISO/TS 18571 corridor half-widths as fractions of max|measured|.
-constexpr double inner_fraction = 0.05, outer_fraction = 0.5;
 
 // The samples with a finite time and value, ordered by time.
 std::vector<Sample> finite_samples(const Signal& signal) {
@@ -50,8 +48,8 @@ void add_residual_and_corridors(CurveComparison& comparison) {
   comparison.residual = residual_at_measured_times(comparison.measured, comparison.simulated);
   double peak = 0.0;
   for (const auto& sample : finite_samples(comparison.measured)) peak = std::max(peak, std::abs(sample.second));
-  comparison.inner_corridor = inner_fraction * peak;
-  comparison.outer_corridor = outer_fraction * peak;
+  comparison.inner_corridor = iso18571_inner_corridor_fraction * peak;
+  comparison.outer_corridor = iso18571_outer_corridor_fraction * peak;
 }
 
 } // namespace cvs

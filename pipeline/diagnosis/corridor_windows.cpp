@@ -1,4 +1,5 @@
 #include "pipeline/diagnosis/corridor_windows.hpp"
+#include "pipeline/signal/signal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +10,6 @@
 namespace cvs {
 namespace {
 
-// Tolerance on each step of a uniform grid, and on a time shared by both curves, as a fraction of
-// the interval (cfc_filter's room for times printed with few digits).
-constexpr double grid_tolerance = 1e-3;
 
 // A run of consecutive samples, first..last inclusive.
 struct SampleRange {
@@ -33,10 +31,10 @@ void require_same_uniform_grid(const Signal& measured, const Signal& simulated) 
     if (measured.time[0] != simulated.time[0]) throw std::invalid_argument(where + "the curves' times differ");
     return;
   }
-  const auto interval = uniform_interval(measured.time, grid_tolerance);
+  const auto interval = uniform_interval(measured.time, recorded_grid_tolerance);
   if (!interval) throw std::invalid_argument(where + "the grid is not uniform (resample first)");
   for (std::size_t i = 0; i < n; ++i)
-    if (std::abs(measured.time[i] - simulated.time[i]) > grid_tolerance * *interval)
+    if (std::abs(measured.time[i] - simulated.time[i]) > recorded_grid_tolerance * *interval)
       throw std::invalid_argument(where + "the curves' times differ (put them on a common base first)");
 }
 

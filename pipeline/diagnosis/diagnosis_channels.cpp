@@ -14,11 +14,6 @@ namespace cvs {
 
 namespace {
 
-double si_per(const std::string& unit) {
-  const auto found = find_measured_unit(unit);
-  return found ? found->si_per_unit : 1.0;
-}
-
 // "CFC180" -> 180; anything else 0.
 double filter_class_number(const std::string& filter_class) {
   if (filter_class.rfind("CFC", 0) != 0) return 0.0;
@@ -43,7 +38,7 @@ std::optional<DiagnosisChannel> pair(const MeasuredChannel& measured, const Chan
   channel.cfc = cfc_override > 0.0 ? cfc_override : filter_class_number(measured.filter_class);
   channel.weight = weight;
   const Signal curve = signal_of(measured);
-  const double factor = si_per(measured.unit) / si_per(simulated.unit);
+  const double factor = si_per_unit_or_one(measured.unit) / si_per_unit_or_one(simulated.unit);
   const double start = std::max(results.time.front(), from);
   const double end = to > from ? std::min(results.time.back(), to) : results.time.back();
   for (std::size_t k = 0; k < curve.time.size(); ++k)

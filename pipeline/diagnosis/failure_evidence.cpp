@@ -1,4 +1,5 @@
 #include "pipeline/diagnosis/failure_evidence.hpp"
+#include "pipeline/metrics/iso18571.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +9,6 @@
 namespace cvs {
 
 namespace {
-
-// ISO/TS 18571 inner corridor: ±5 % of max|measured| (a_0 = 0.05).
-constexpr double inner_fraction = 0.05;
 
 double peak_magnitude(const Signal& signal) {
   double peak = 0.0;
@@ -54,7 +52,7 @@ ChannelDiagnosis channel_evidence(const Signal& measured, const Signal& simulate
   evidence.windows = corridor_exceedances(measured, simulated);
   evidence.events = match_events(measured, simulated);
   evidence.residual = residual_of(measured, simulated);
-  evidence.inner_corridor = inner_fraction * peak_magnitude(measured);
+  evidence.inner_corridor = iso18571_inner_corridor_fraction * peak_magnitude(measured);
   // From 5 Hz up (below, the residual is the curve's own shape), or from a tenth of Nyquist for
   // slowly sampled records (a static test at 10 Hz).
   const double interval = mean_interval(measured);

@@ -2,6 +2,7 @@
 
 #include "pipeline/signal/cfc_filter.hpp"
 #include "pipeline/metrics/iso18571.hpp"
+#include "pipeline/signal/signal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,21 +16,12 @@
 namespace cvs {
 namespace {
 
-// Tolerance of a uniform grid: how far a time may lie from t_0 + i·dt, as a fraction of dt (as cfc_filter).
-constexpr double grid_tolerance = 1e-3;
 // 1/Φ⁻¹(3/4): the median absolute deviation of a Gaussian times this is its σ.
 constexpr double mad_to_sigma = 1.4826;
 // The class of the high pass (and of the truth proxy) when the data's class allows it.
 constexpr double high_pass_cfc = 180.0;
 // Frequency points of the midpoint rule for the noise power fraction ρ.
 constexpr int response_points = 8192;
-
-double median(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  if (values.size() % 2 == 1) return *middle;
-  return 0.5 * (*middle + *std::max_element(values.begin(), middle));
-}
 
 double standard_deviation(const std::vector<double>& values) {
   double mean = 0.0;
@@ -86,7 +78,7 @@ private:
 } // namespace
 
 NoiseEstimate estimate_noise(const Signal& measured, double data_cfc) {
-  const double interval = require_uniform_sampling(measured, 3, grid_tolerance, "noise estimate");
+  const double interval = require_uniform_sampling(measured, 3, recorded_grid_tolerance, "noise estimate");
   cfc_coefficients(interval, data_cfc); // throws for a class the data's sampling cannot hold
   const double high_cfc = std::min(high_pass_cfc, data_cfc / 2.0);
 
@@ -106,7 +98,7 @@ NoiseEstimate estimate_noise(const Signal& measured, double data_cfc) {
 NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned seed, int realizations) {
   if (realizations < 1) throw std::invalid_argument("noise_floor_rating: realizations must be at least 1");
   const double sigma = estimate_noise(measured, data_cfc).sigma;
-  const double interval = require_uniform_sampling(measured, 3, grid_tolerance, "noise estimate");
+  const double interval = require_uniform_sampling(measured, 3, recorded_grid_tolerance, "noise estimate");
   const std::size_t n = measured.values.size();
 
   // Proxy of the truth, and its version through the lab's filter (by linearity, cfc_filter(p + a·w)

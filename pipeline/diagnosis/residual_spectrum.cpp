@@ -1,4 +1,5 @@
 #include "pipeline/diagnosis/residual_spectrum.hpp"
+#include "pipeline/signal/signal.hpp"
 
 #include <unsupported/Eigen/FFT>
 
@@ -11,8 +12,6 @@
 namespace cvs {
 namespace {
 
-// Tolerance of a uniform grid: how far a time may lie from t_0 + i·dt, as a fraction of dt (as cfc_filter).
-constexpr double grid_tolerance = 1e-3;
 // Zero padding: the FFT length is a power of two at least this many times the signal's length.
 constexpr std::size_t padding_factor = 4;
 // A peak must exceed this many times the band's median amplitude.
@@ -27,13 +26,6 @@ std::size_t power_of_two_at_least(std::size_t minimum) {
   std::size_t length = 1;
   while (length < minimum) length *= 2;
   return length;
-}
-
-double median(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  if (values.size() % 2 == 1) return *middle;
-  return 0.5 * (*middle + *std::max_element(values.begin(), middle));
 }
 
 // Upper bound of the Hann window's leakage |W(m)| = |sin(πm)/(πm(1 − m²))| at m > 2 resolution
@@ -63,7 +55,7 @@ bool is_leakage(const Maximum& candidate, const std::vector<Maximum>& larger, do
 } // namespace
 
 Spectrum amplitude_spectrum(const Signal& signal) {
-  const double interval = require_uniform_sampling(signal, 4, grid_tolerance, "amplitude_spectrum");
+  const double interval = require_uniform_sampling(signal, 4, recorded_grid_tolerance, "amplitude_spectrum");
   const std::size_t n = signal.values.size();
 
   // Mean removed, Hann window, zero padding.

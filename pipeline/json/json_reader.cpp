@@ -1,6 +1,7 @@
 #include "pipeline/json/json_reader.hpp"
 
 #include "core/rotation.hpp"
+#include "pipeline/joined_names.hpp"
 
 #include <algorithm>
 #include <set>
@@ -18,12 +19,6 @@ std::string child_pointer(const std::string& pointer, const std::string& token) 
 }
 
 namespace {
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
 
 // Position of the parser inside nested containers, to name a duplicate key by its pointer.
 struct ParseFrame {

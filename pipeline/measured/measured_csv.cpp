@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double missing_value = std::numeric_limits<double>::quiet_NaN();
 
 // The cells of a line, split at every comma, blanks trimmed.
 std::vector<std::string> split_cells(const std::string& line) {
@@ -134,7 +134,7 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
     time.push_back(seconds);
     for (std::size_t k = 1; k < row.size(); ++k) {
       if (is_missing_cell(row[k])) {
-        values[k - 1].push_back(nan);
+        values[k - 1].push_back(missing_value);
         continue;
       }
       const auto value = parse_decimal(row[k]);
@@ -144,14 +144,14 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
   }
 
   // A uniform time (to a millionth of a step) gives the channels a sampling interval.
-  const double interval = uniform_interval(time).value_or(nan);
+  const double interval = uniform_interval(time).value_or(missing_value);
   for (std::size_t k = 1; k < columns.size(); ++k) {
     MeasuredChannel channel;
     channel.name = columns[k].name;
     if (looks_like_iso_code(channel.name)) channel.iso_code = channel.name;
     channel.unit = columns[k].unit.name;
     channel.sampling_interval = interval;
-    channel.first_time = time.empty() ? nan : time.front();
+    channel.first_time = time.empty() ? missing_value : time.front();
     channel.time = time;
     channel.values = std::move(values[k - 1]);
     channel.filter_class = "unknown";

@@ -13,8 +13,6 @@ namespace cvs {
 namespace {
 
 // ISO/TS 18571 parameters (reference implementation defaults).
-constexpr double inner_corridor_fraction = 0.05; // a_0: δi = 0.05·max|T|
-constexpr double outer_corridor_fraction = 0.5;  // b_0: δo = 0.5·max|T|
 constexpr int corridor_exponent = 2;             // kz
 constexpr double maximum_shift_fraction = 0.2;   // εp = 1 − init_min, init_min = 0.8
 constexpr double magnitude_error_limit = 0.5;    // εm, with km = 1
@@ -161,7 +159,7 @@ double corridor_rating(const std::vector<double>& test, const std::vector<double
     for (std::size_t k = 0; k < n; ++k) sum += test[k] == cae[k] ? 1.0 : 0.0;
     return sum / static_cast<double>(n);
   }
-  const double inner = inner_corridor_fraction * test_norm, outer = outer_corridor_fraction * test_norm;
+  const double inner = iso18571_inner_corridor_fraction * test_norm, outer = iso18571_outer_corridor_fraction * test_norm;
   for (std::size_t k = 0; k < n; ++k) {
     const double difference = std::abs(cae[k] - test[k]);
     if (difference < inner)

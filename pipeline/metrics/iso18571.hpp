@@ -11,6 +11,10 @@
 
 namespace cvs {
 
+// ISO/TS 18571 corridor half-widths as fractions of max|measured|: a_0 (inner) and b_0 (outer).
+inline constexpr double iso18571_inner_corridor_fraction = 0.05;
+inline constexpr double iso18571_outer_corridor_fraction = 0.5;
+
 struct Iso18571Rating {
   double corridor;  // Z, of the unshifted curves
   double phase;     // EP

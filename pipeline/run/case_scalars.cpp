@@ -1,10 +1,10 @@
 #include "pipeline/run/case_scalars.hpp"
+#include "pipeline/case/case_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 namespace cvs {
 
@@ -13,12 +13,6 @@ namespace {
 constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
 
 std::string quoted(const std::string& text) { return "\"" + text + "\""; }
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 std::string time_text(const ScalarTime& time, const char* fallback) {
   switch (time.kind) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cvs {
 namespace {
@@ -23,6 +24,13 @@ void check_signal(const Signal& signal) {
 }
 
 } // namespace
+
+double median(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  if (values.size() % 2 == 1) return *middle;
+  return 0.5 * (*middle + *std::max_element(values.begin(), middle));
+}
 
 std::optional<double> uniform_interval(const std::vector<double>& time, double tolerance) {
   if (time.size() < 2) return std::nullopt;

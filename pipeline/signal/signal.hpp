@@ -17,6 +17,14 @@ struct Signal {
   std::vector<double> values;
 };
 
+// Tolerance of a recorded time base, as a fraction of dt: room for times printed with few digits.
+// The CFC filter, the noise floor, the residual spectrum and the corridor windows accept it.
+constexpr double recorded_grid_tolerance = 1e-3;
+
+// The median of `values`: the middle value, or the mean of the two middle ones for an even count.
+// `values` must not be empty.
+double median(std::vector<double> values);
+
 // The sampling interval of a uniform time base: dt = (t_last − t_first)/(n − 1) when there are at
 // least two times, dt is positive and finite, and every t_i lies within tolerance·dt of
 // t_first + i·dt; nullopt otherwise. The project's one uniform-grid check.

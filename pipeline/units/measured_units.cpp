@@ -100,6 +100,11 @@ std::optional<MeasuredUnit> find_measured_unit(std::string_view spelling) {
   return std::nullopt;
 }
 
+double si_per_unit_or_one(std::string_view spelling) {
+  const auto found = find_measured_unit(spelling);
+  return found ? found->si_per_unit : 1.0;
+}
+
 std::optional<MeasuredUnit> measured_unit_named(std::string_view name) {
   for (const auto& entry : unit_table())
     if (name == entry.name) return unit_of(entry);

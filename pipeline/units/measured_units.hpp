@@ -24,6 +24,9 @@ struct MeasuredUnit {
 // nullopt if the spelling is unknown.
 std::optional<MeasuredUnit> find_measured_unit(std::string_view spelling);
 
+// The SI value of one unit of `spelling`; 1 when the spelling is unknown (values taken as SI).
+double si_per_unit_or_one(std::string_view spelling);
+
 // The project unit named `name` (a project name, not a spelling); nullopt if there is none.
 std::optional<MeasuredUnit> measured_unit_named(std::string_view name);
 

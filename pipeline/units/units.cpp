@@ -1,6 +1,7 @@
 #include "pipeline/units/units.hpp"
 
 #include "core/rotation.hpp"
+#include "pipeline/joined_names.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -39,12 +40,6 @@ const char* base_dimension_name(Dimension dimension) {
     case Dimension::angle: return "angle";
     default: return "derived";
   }
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
 }
 
 // Units a result channel may be written in, SI first.

@@ -21,7 +21,7 @@ namespace cvs {
 namespace {
 
 constexpr double inch = 0.0254;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 PlacedEllipsoid placed(const Vec3& semi_axes, const Vec3& center = Vec3::Zero(), const Mat3& axes = Mat3::Identity()) {
   PlacedEllipsoid e;

@@ -4,6 +4,7 @@
 #include "core/model.hpp"
 #include "core/results.hpp"
 #include "tests/core/test_models.hpp"
+#include "tests/test_support/result_channels.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -68,12 +69,6 @@ inline Model bag_on_floor(double bag_weight, double stroke) {
                    output("top", Kind::airbag_contact, {"force", "area", "depth", "z"}, 1)};
   finalize_model(model);
   return model;
-}
-
-inline const std::vector<double>& channel(const Results& results, const std::string& name) {
-  const Channel* found = results.find_channel(name);
-  if (!found) throw std::runtime_error("no channel " + name);
-  return found->values;
 }
 
 } // namespace cvs::test

@@ -1,5 +1,7 @@
 #include "core/force_deflection_history.hpp"
 
+#include "tests/core/test_models.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,12 +14,6 @@ namespace cvs {
 namespace {
 
 using Unloading = ForceDeflectionHistory::Unloading;
-
-// Report Appendix B, function 1 "HONEYCOMB FORCE T8" (in, lb as plain numbers), D0 = 0.
-ForceFunction honeycomb() {
-  return table_function({0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 5.0},
-                        {0.0, 50, 190, 340, 530, 750, 930, 1000, 1000, 990, 950, 960, 960});
-}
 
 // Work done by the contact force along a move from a to b with the history held fixed (what
 // the integrator sees within one step), by Simpson's rule on a fine grid.
@@ -39,7 +35,7 @@ void load(ForceDeflectionHistory& h, const ForceFunction& f, const ForceFunction
 }
 
 TEST(ForceDeflectionHistory, DefaultRIsOneAndUnloadingFollowsTheLoadingCurve) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   ForceDeflectionHistory h;
   load(h, f, nullptr, nullptr, 0.8);
   accept_step(h, f, nullptr, nullptr, 0.55);
@@ -53,7 +49,7 @@ TEST(ForceDeflectionHistory, DefaultRIsOneAndUnloadingFollowsTheLoadingCurve) {
 TEST(ForceDeflectionHistory, NewMaximumSetsTheQuadraticFromTheFormulas) {
   // At d = 1.0: Y2 = 950, AREA = 625.5. R = 0.3, G = 0.5: d_G = 0.5, delta = 0.5 and
   // E = 187.65 lies in [Y2 delta / 3, Y2 delta / 2] = [158.33, 237.5]: energy matched.
-  const ForceFunction f = honeycomb(), r = constant_function(0.3), g = constant_function(0.5);
+  const ForceFunction f = test::honeycomb_t8(), r = constant_function(0.3), g = constant_function(0.5);
   ForceDeflectionHistory h;
   load(h, f, &r, &g, 1.0);
   EXPECT_EQ(h.unloading, Unloading::energy_matched);
@@ -70,7 +66,7 @@ TEST(ForceDeflectionHistory, NewMaximumSetsTheQuadraticFromTheFormulas) {
 }
 
 TEST(ForceDeflectionHistory, LoadUnloadLoopReturnsRTimesArea) {
-  const ForceFunction f = honeycomb(), r = constant_function(0.3), g = constant_function(0.5);
+  const ForceFunction f = test::honeycomb_t8(), r = constant_function(0.3), g = constant_function(0.5);
   ForceDeflectionHistory h;
   double absorbed = 0.0, returned = 0.0;
   // Load in 100 accepted steps, recording the work along each step with the history of its start.
@@ -93,7 +89,7 @@ TEST(ForceDeflectionHistory, LoadUnloadLoopReturnsRTimesArea) {
 }
 
 TEST(ForceDeflectionHistory, InconsistentRAndGFallBackAndReportTheObtainedR) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   {
     // G = 0, R = 0.01 at d = 1: E = 6.255 < Y2 delta / 3 = 316.7: zero-slope quadratic.
     const ForceFunction r = constant_function(0.01), g = constant_function(0.0);
@@ -165,7 +161,7 @@ TEST(ForceDeflectionHistory, ReportHeadNeckROf001ConstrainsGToANarrowBand) {
   // honeycomb function and d_max are not given; use the Appendix B honeycomb table.
   // With D0 = 0 the formulas give 1 - G1 = 3 R q and 1 - G2 = 2 R q, q = AREA / (Y2 d_max):
   // so (1 - G1) / (1 - G2) = 3/2 for any table, and the report's 0.027 / 0.018 is exactly 3/2.
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   const double r = 0.01;
 
   // At a chosen d_max (1.0 in): scan G and check every branch.
@@ -227,7 +223,7 @@ TEST(ForceDeflectionHistory, ReportHeadNeckROf001ConstrainsGToANarrowBand) {
 TEST(ForceDeflectionHistory, AppendixBDeckRAndGAlwaysFallBackToZeroSlope) {
   // Appendix B's honeycomb contact has R = 0.010 and G = 0.954. Since q = AREA / (Y2 d) < 1,
   // G1 = 1 - 3 R q > 0.97 > 0.954 at every deflection: the zero-slope quadratic, R raised.
-  const ForceFunction f = honeycomb(), r = constant_function(0.01), g = constant_function(0.954);
+  const ForceFunction f = test::honeycomb_t8(), r = constant_function(0.01), g = constant_function(0.954);
   for (int i = 1; i <= 500; ++i) {
     const double d = 0.01 * i;
     ForceDeflectionHistory h;
@@ -242,7 +238,7 @@ TEST(ForceDeflectionHistory, AppendixBDeckRAndGAlwaysFallBackToZeroSlope) {
 
 TEST(ForceDeflectionHistory, ReloadingCubicJoinsTheQuadraticAndTheLoadingCurve) {
   // Maximum at 0.95 (F = 970, slope -400, between table points), unload to 0.7.
-  const ForceFunction f = honeycomb(), r = constant_function(0.3), g = constant_function(0.5);
+  const ForceFunction f = test::honeycomb_t8(), r = constant_function(0.3), g = constant_function(0.5);
   ForceDeflectionHistory h;
   load(h, f, &r, &g, 0.95, 95);
   ASSERT_EQ(h.unloading, Unloading::energy_matched);
@@ -305,7 +301,7 @@ TEST(ForceDeflectionHistory, ReloadingCubicBelowZeroBecomesAStraightLine) {
 }
 
 TEST(ForceDeflectionHistory, UnloadingBelowDgAndRisingThroughIt) {
-  const ForceFunction f = honeycomb(), r = constant_function(0.3), g = constant_function(0.5);
+  const ForceFunction f = test::honeycomb_t8(), r = constant_function(0.3), g = constant_function(0.5);
   ForceDeflectionHistory h;
   accept_step(h, f, &r, &g, 0.01);
   EXPECT_TRUE(h.rose_through_d_g); // first contact: d rises through d_G = 0
@@ -323,7 +319,7 @@ TEST(ForceDeflectionHistory, UnloadingBelowDgAndRisingThroughIt) {
 }
 
 TEST(ForceDeflectionHistory, RandomWalkKeepsTheForceContinuousAndNonNegative) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   struct Case {
     double r, g;
   };

@@ -1,18 +1,13 @@
 #include "core/force_function.hpp"
 
+#include "tests/core/test_models.hpp"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
 namespace cvs {
 namespace {
-
-// Report Appendix B, function 1 "HONEYCOMB FORCE T8": D0 = 0, D1 = -5 (a table to 5.0), in
-// inches and lb, used here as plain numbers.
-ForceFunction honeycomb() {
-  return table_function({0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 5.0},
-                        {0.0, 50, 190, 340, 530, 750, 930, 1000, 1000, 990, 950, 960, 960});
-}
 
 // Trapezoid rule on a fine grid, to check the exact integrals independently.
 double numeric_integral(const ForceFunction& f, double a, double b, int n = 200000) {
@@ -25,7 +20,7 @@ double numeric_integral(const ForceFunction& f, double a, double b, int n = 2000
 }
 
 TEST(ForceFunction, HoneycombTableInterpolatesLinearly) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   EXPECT_EQ(f.start, 0.0);
   EXPECT_DOUBLE_EQ(evaluate(f, 0.0), 0.0);
   EXPECT_DOUBLE_EQ(evaluate(f, 0.7), 1000.0);
@@ -37,7 +32,7 @@ TEST(ForceFunction, HoneycombTableInterpolatesLinearly) {
 }
 
 TEST(ForceFunction, TableExtrapolatesTheFirstSegmentDownwardAndHoldsTheLastValue) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   EXPECT_NEAR(evaluate(f, -0.1), -50.0, 1e-12); // first segment, slope 500
   EXPECT_NEAR(evaluate(f, -1.0), -500.0, 1e-12);
   EXPECT_DOUBLE_EQ(evaluate(f, 5.0), 960.0);
@@ -46,7 +41,7 @@ TEST(ForceFunction, TableExtrapolatesTheFirstSegmentDownwardAndHoldsTheLastValue
 }
 
 TEST(ForceFunction, TableSlopeIsTheSegmentEndingAtAPoint) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   EXPECT_NEAR(slope(f, 0.15), 1400.0, 1e-9);
   EXPECT_NEAR(slope(f, 0.1), 500.0, 1e-9);  // at a point: the segment ending there
   EXPECT_NEAR(slope(f, -2.0), 500.0, 1e-9); // extrapolated first segment
@@ -56,7 +51,7 @@ TEST(ForceFunction, TableSlopeIsTheSegmentEndingAtAPoint) {
 }
 
 TEST(ForceFunction, TableIntegralIsExact) {
-  const ForceFunction f = honeycomb();
+  const ForceFunction f = test::honeycomb_t8();
   // Trapezoids of the table: 2.5 + 12 + 26.5 + 43.5 + 64 + 84 + 96.5 + 100 + 99.5 + 97 = 625.5.
   EXPECT_NEAR(integral(f, 0.0, 1.0), 625.5, 1e-10);
   EXPECT_NEAR(integral(f, 0.0, 1.1), 721.0, 1e-10);

@@ -21,7 +21,7 @@ using test::channel;
 using test::ambient;
 using test::bag_radius;
 using test::initial_gauge;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 TEST(QuasiStatic, PrescribedDisplacementIsLinearBetweenTableTimesAndConstantBeyond) {
   const PrescribedMotion motion{0, Vec3::UnitZ(), {1.0, 3.0, 4.0}, {0.0, 0.2, -0.1}};

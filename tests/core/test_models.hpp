@@ -111,6 +111,13 @@ inline Segment sphere_segment(const std::string& name, double mass, double radiu
   return sphere;
 }
 
+// Report Appendix B, function 1 "HONEYCOMB FORCE T8": D0 = 0, D1 = -5 (a table to 5.0), in inches
+// and lb, used here as plain numbers.
+inline ForceFunction honeycomb_t8() {
+  return table_function({0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 5.0},
+                        {0.0, 50, 190, 340, 530, 750, 930, 1000, 1000, 990, 950, 960, 960});
+}
+
 // A contact force linear in the deflection, k d.
 inline ForceFunction linear_force_deflection(double stiffness) {
   std::array<double, 6> coefficients{};

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 const std::string failed_error = "line 3: expected '<' & '>' around \"name\"";
 
 // A half-sine pulse of `amplitude` over 100 ms from `start`, sampled at 10 kHz over 0..120 ms.
-Signal half_sine(double start, double amplitude) { return half_sine_pulse(start, 0.1, amplitude, 0.12); }
+Signal pulse_at(double start, double amplitude) { return half_sine_pulse(start, 0.1, amplitude, 0.12); }
 
 CurveComparison curve(const std::string& channel, const std::string& unit, double shift, double scale) {
   CurveComparison c;
@@ -28,8 +28,8 @@ CurveComparison curve(const std::string& channel, const std::string& unit, doubl
   c.measured_source = "measured/run4.csv:" + channel;
   c.unit = unit;
   c.cfc = 180;
-  c.measured = half_sine(0.01, 1000.0);
-  c.simulated = shift_in_time(half_sine(0.01, 1000.0 * scale), shift); // a shifted copy
+  c.measured = pulse_at(0.01, 1000.0);
+  c.simulated = shift_in_time(pulse_at(0.01, 1000.0 * scale), shift); // a shifted copy
   add_residual_and_corridors(c);
   c.score = score_curves(c.measured, c.simulated);
   return c;
@@ -45,7 +45,7 @@ CaseValidation case_from(const std::string& name, const std::string& case_file, 
   return v;
 }
 
-CaseValidation pendulum_case() {
+CaseValidation pendulum_validation() {
   CaseValidation v = case_from("pendulum/run 4", "cases/pendulum/run4.json", "out/pendulum/run4.h5",
                                "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08");
   v.warnings = {"joint P: stop angle reached <1 ms after the start"};
@@ -65,7 +65,7 @@ CaseValidation pendulum_case() {
   v.scalars.push_back(scalar);
   InjuryEvaluation injury;
   injury.channel = "head.acceleration.resultant";
-  Signal pulse = half_sine(0.01, 80.0);
+  Signal pulse = pulse_at(0.01, 80.0);
   injury.summary = injury_summary(pulse);
   v.injuries.push_back(injury);
   return v;
@@ -107,7 +107,7 @@ void expect_no_network_references(const std::string& text, const fs::path& file)
 class HtmlReport : public ::testing::Test {
 protected:
   void SetUp() override {
-    cases_ = {pendulum_case(), failed_case(), verification_case()};
+    cases_ = {pendulum_validation(), failed_case(), verification_case()};
     report_ = scratch_.path() / "report";
     write_html_report(cases_, report_, pendulum_history());
     index_ = read_all(report_ / "index.html");

@@ -6,6 +6,7 @@
 #include "pipeline/case/case_loader.hpp"
 #include "tests/test_support/committed_cases.hpp"
 #include "tests/test_support/scratch_directory.hpp"
+#include "tests/test_support/result_channels.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -22,11 +23,7 @@ namespace fs = std::filesystem;
 const fs::path cases = test::source_directory / "cases/airbag_static";
 constexpr double ambient_psi = 14.696, bag_weight_lb = 0.5;
 
-const std::vector<double>& channel(const Results& results, const std::string& name) {
-  const Channel* found = results.find_channel(name);
-  if (!found) throw std::runtime_error("no channel " + name);
-  return found->values;
-}
+using test::channel;
 
 double sample_at(const Results& results, const std::string& name, double time) {
   for (std::size_t k = 0; k < results.time.size(); ++k)

@@ -73,20 +73,20 @@ TEST(ReportSection422, RubberSpineFullDropStrikesTheHoneycombAtMinus2Point6Degre
   EXPECT_LT(free_pitch.front(), -53.9);
 }
 
-struct Rebound {
+struct ReboundPeak {
   double peak = 0.0; // lb
   double time = 0.0; // s
 };
 
 // The first rebound: after the first crush unloads (the force below 5 % of its peak), the
 // largest force before it unloads again.
-Rebound first_rebound(const Results& results) {
+ReboundPeak first_rebound(const Results& results) {
   const auto& force = test::channel_values(results, "honeycomb.force");
   const double crush = *std::max_element(force.begin(), force.end());
   std::size_t k = static_cast<std::size_t>(std::max_element(force.begin(), force.end()) - force.begin());
   while (k < force.size() && force[k] > 0.05 * crush) ++k;
   while (k < force.size() && force[k] <= 0.05 * crush) ++k;
-  Rebound rebound;
+  ReboundPeak rebound;
   for (; k < force.size() && force[k] > 0.05 * crush; ++k)
     if (force[k] > rebound.peak) rebound = {force[k], results.time[k]};
   return rebound;
@@ -97,7 +97,7 @@ TEST(ReportSection422, HoneycombRebounds) {
   // 700 lb against about 300 lb measured; Figure 4-10: runs 24 and 25 with the 100 lb friction
   // panel bring the first rebound peak towards the measured one.
   const char* runs[] = {"16", "17", "24", "25"};
-  Rebound rebounds[4];
+  ReboundPeak rebounds[4];
   for (int r = 0; r < 4; ++r) {
     const Results results = test::run_committed_case(std::string("torso_pendulum/rubber_spine_run") + runs[r]);
     rebounds[r] = first_rebound(results);

@@ -1,5 +1,5 @@
 // bag_fabric_stretch: the bag's free volume grows by C (p - p0); the pressure rise under a
-// penetrator falls, to first order, by the gas's compliance V/p_abs over the sum C + V/p_abs.
+// penetrator falls, to first order, by the gas's compliance_parameters V/p_abs over the sum C + V/p_abs.
 #include "core/effects/effect_library.hpp"
 
 #include "core/simulate.hpp"
@@ -21,14 +21,14 @@ using test::channel;
 using test::initial_gauge;
 
 const double nominal_volume = 4.0 / 3.0 * std::numbers::pi * std::pow(bag_radius, 3);
-// The isothermal gas's own compliance -dV/dp = V / p_abs at the start, m^3/Pa.
+// The isothermal gas's own compliance_parameters -dV/dp = V / p_abs at the start, m^3/Pa.
 const double gas_compliance = nominal_volume / (ambient + initial_gauge);
 
-EffectParameters compliance(double value) { return test::effect_parameters({value}); }
+EffectParameters compliance_parameters(double value) { return test::effect_parameters({value}); }
 
 TEST(BagFabricStretch, FreeVolumeGrowsByTheComplianceTimesThePressureRise) {
   Model model = bag_on_floor(5.0, 0.1);
-  enable_effect(model, {"bag_fabric_stretch", "bag", compliance(gas_compliance)});
+  enable_effect(model, {"bag_fabric_stretch", "bag", compliance_parameters(gas_compliance)});
   const Results results = simulate(model);
   const auto& pressure = channel(results, "bag.pressure");
   for (std::size_t k = 0; k < results.time.size(); ++k) {
@@ -41,7 +41,7 @@ TEST(BagFabricStretch, FreeVolumeGrowsByTheComplianceTimesThePressureRise) {
 TEST(BagFabricStretch, PressureRiseFallsByTheGasComplianceOverTheSumToFirstOrder) {
   // A small stroke: dp = dV_pen / (V/p_abs + C); C = V/p_abs halves the rise.
   Model rigid = bag_on_floor(5.0, 0.01), stretched = rigid;
-  enable_effect(stretched, {"bag_fabric_stretch", "bag", compliance(gas_compliance)});
+  enable_effect(stretched, {"bag_fabric_stretch", "bag", compliance_parameters(gas_compliance)});
   const Results a = simulate(rigid), b = simulate(stretched);
   const double rise_rigid = channel(a, "bag.pressure").back() - channel(a, "bag.pressure").front();
   const double rise_stretched = channel(b, "bag.pressure").back() - channel(b, "bag.pressure").front();

@@ -14,7 +14,7 @@
 namespace cvs {
 namespace {
 
-constexpr double radius = 0.05, mass = 2.0;
+constexpr double ball_radius = 0.05, ball_mass = 2.0;
 constexpr double stiffness = 2e5;   // N/m, linear force-deflection, R = 1
 constexpr double wall_force = 100.0; // N
 constexpr double full_speed = 1e-3;  // m/s, tiny against the 3 m/s impact (bounds 0.01 to 100 in/s)
@@ -23,7 +23,7 @@ constexpr double impact_speed = 3.0; // m/s
 // A sphere on a free joint, no gravity, touching a floor z = 0 (normal up, -z) and moving into it
 // at v0; a linear elastic contact k d with the wall friction enabled on it.
 Model sphere_into_floor(double force, double speed) {
-  Model model = test::sphere_over_floor("wall_friction", mass, radius, Vec3(0, 0, -radius), Vec3(0, 0, impact_speed),
+  Model model = test::sphere_over_floor("wall_friction", ball_mass, ball_radius, Vec3(0, 0, -ball_radius), Vec3(0, 0, impact_speed),
                                         test::linear_force_deflection(stiffness));
   model.gravity = Vec3::Zero();
   model.outputs = {test::output_request("ball.velocity", OutputRequest::Kind::segment_velocity, 0, {"z"}),
@@ -45,21 +45,21 @@ TEST(ContactWallFriction, MaximumDeflectionAndReboundSpeedFollowTheFrictionWork)
   const Results results = simulate(model);
   const auto& deflection = results.find_channel("floor.deflection")->values;
   const double measured_deflection = *std::max_element(deflection.begin(), deflection.end());
-  const double kinetic = 0.5 * mass * impact_speed * impact_speed;
+  const double kinetic = 0.5 * ball_mass * impact_speed * impact_speed;
   const double expected_deflection =
       (-wall_force + std::sqrt(wall_force * wall_force + 2.0 * stiffness * kinetic)) / stiffness;
   EXPECT_NEAR(measured_deflection, expected_deflection, 1e-3 * expected_deflection);
   RecordProperty("deflection_relative_error", ::testing::PrintToString(measured_deflection / expected_deflection - 1.0));
   // Without the friction it would be v0 sqrt(m/k) = 9.49 mm, here 9.00 mm.
-  EXPECT_LT(measured_deflection, 0.96 * impact_speed * std::sqrt(mass / stiffness));
+  EXPECT_LT(measured_deflection, 0.96 * impact_speed * std::sqrt(ball_mass / stiffness));
 
   const double rebound = -results.find_channel("ball.velocity.z")->values.back(); // moving up: -z
-  const double expected_rebound = std::sqrt(stiffness / mass) * (expected_deflection - wall_force / stiffness);
+  const double expected_rebound = std::sqrt(stiffness / ball_mass) * (expected_deflection - wall_force / stiffness);
   EXPECT_NEAR(rebound, expected_rebound, 1e-3 * expected_rebound);
   RecordProperty("rebound_relative_error", ::testing::PrintToString(rebound / expected_rebound - 1.0));
   // 2.688 m/s; 1/2 k d^2 - F d alone (ignoring the no-pull clamp) would give 2.683 m/s.
   EXPECT_GT(std::abs(rebound - std::sqrt(2.0 * (0.5 * stiffness * expected_deflection * expected_deflection -
-                                               wall_force * expected_deflection) / mass)),
+                                               wall_force * expected_deflection) / ball_mass)),
             1e-3 * expected_rebound);
 }
 
@@ -114,7 +114,7 @@ TEST(ContactWallFriction, ZeroForceLeavesTheElasticBounce) {
   // F = 0: the elastic contact returns the impact speed, d = v0 sqrt(m/k).
   const Results results = simulate(sphere_into_floor(0.0, full_speed));
   const auto& deflection = results.find_channel("floor.deflection")->values;
-  const double expected = impact_speed * std::sqrt(mass / stiffness);
+  const double expected = impact_speed * std::sqrt(ball_mass / stiffness);
   EXPECT_NEAR(*std::max_element(deflection.begin(), deflection.end()), expected, 1e-3 * expected);
   EXPECT_NEAR(-results.find_channel("ball.velocity.z")->values.back(), impact_speed, 1e-4 * impact_speed);
 }

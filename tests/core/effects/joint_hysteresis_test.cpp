@@ -19,7 +19,7 @@
 namespace cvs {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 EffectParameters hysteresis(double loss, double full_rate) { return test::effect_parameters({loss, full_rate}); }
 

@@ -29,7 +29,7 @@ namespace cvs {
 namespace {
 
 using json = nlohmann::json;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 constexpr double inch_pound = 0.0254 * 4.4482216152605;
 
 class PivotFriction : public test::ScratchDirectoryTest {

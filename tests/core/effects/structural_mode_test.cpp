@@ -25,7 +25,7 @@
 namespace cvs {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // A pin pendulum with accelerometers: "sensor" and "second" on it (the mode's segment).
 Model pendulum_with_accelerometers() {

@@ -20,7 +20,7 @@
 namespace cvs {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 EffectParameters doubling(double rate, double static_ratio = 1.0) { return test::effect_parameters({rate, static_ratio}); }
 

@@ -30,7 +30,7 @@ double stroke(double t) {
 // The bag's force in pounds, stiffer on loading than on unloading.
 double force(double t) { return 40.0 * stroke(t) + 30.0 * std::sin(2.0 * std::numbers::pi * t); }
 
-Results static_test_results() {
+Results airbag_static_results() {
   Results results;
   results.case_name = "airbag_static";
   Channel force_channel{"penetrator.force", "lb", "", "", {}};
@@ -64,7 +64,7 @@ fs::path write_measured(const fs::path& directory, const std::string& stroke_col
   return file;
 }
 
-CurveComparisonRequest force_against_stroke(const fs::path& measured) {
+CurveComparisonRequest force_against_stroke_request(const fs::path& measured) {
   CurveComparisonRequest request;
   request.channel = "penetrator.force";
   request.measured = measured;
@@ -105,10 +105,10 @@ void expect_unfiltered_abscissa(const Signal& abscissa, const Signal& curve, Exp
 TEST(CompareCaseAgainst, TheMeasuredAbscissaComesFromTheMeasuredSourceInTheSimulatedUnit) {
   ScratchDirectory scratch;
   const fs::path measured = write_measured(scratch.path(), "penetrator.stroke", 1.1);
-  CurveComparisonRequest over_time = force_against_stroke(measured);
+  CurveComparisonRequest over_time = force_against_stroke_request(measured);
   over_time.against.clear();
   over_time.measured_against.clear();
-  const CaseValidation validation = compared({force_against_stroke(measured), over_time}, static_test_results());
+  const CaseValidation validation = compared({force_against_stroke_request(measured), over_time}, airbag_static_results());
   ASSERT_EQ(validation.curves.size(), 2u);
   const CurveComparison& curve = validation.curves[0];
   ASSERT_EQ(curve.error, "");
@@ -136,7 +136,7 @@ TEST(CompareCaseAgainst, TheMeasuredAbscissaComesFromTheMeasuredSourceInTheSimul
 TEST(CompareCaseAgainst, WithoutAMeasuredAbscissaTheSimulatedOneStandsIn) {
   ScratchDirectory scratch;
   const fs::path measured = write_measured(scratch.path(), "", 1.0);
-  const CaseValidation validation = compared({force_against_stroke(measured)}, static_test_results());
+  const CaseValidation validation = compared({force_against_stroke_request(measured)}, airbag_static_results());
   ASSERT_EQ(validation.curves.size(), 1u);
   const CurveComparison& curve = validation.curves[0];
   ASSERT_EQ(curve.error, "");
@@ -152,10 +152,10 @@ TEST(CompareCaseAgainst, WithoutAMeasuredAbscissaTheSimulatedOneStandsIn) {
 TEST(CompareCaseAgainst, AMeasuredAbscissaOfAnotherNameFollowsTheSimulatedTimeZero) {
   ScratchDirectory scratch;
   const fs::path measured = write_measured(scratch.path(), "lvdt", 0.9);
-  CurveComparisonRequest request = force_against_stroke(measured);
+  CurveComparisonRequest request = force_against_stroke_request(measured);
   request.measured_against = "lvdt";
   request.time_zero = "penetrator.time_of_first_contact"; // 0.1 s
-  const CaseValidation validation = compared({request}, static_test_results());
+  const CaseValidation validation = compared({request}, airbag_static_results());
   ASSERT_EQ(validation.curves.size(), 1u);
   const CurveComparison& curve = validation.curves[0];
   ASSERT_EQ(curve.error, "");
@@ -170,9 +170,9 @@ TEST(CompareCaseAgainst, AMeasuredAbscissaOfAnotherNameFollowsTheSimulatedTimeZe
 TEST(CompareCaseAgainst, AnAbscissaMissingFromTheResultsIsAnErrorNamingIt) {
   ScratchDirectory scratch;
   const fs::path measured = write_measured(scratch.path(), "penetrator.stroke", 1.0);
-  CurveComparisonRequest request = force_against_stroke(measured);
+  CurveComparisonRequest request = force_against_stroke_request(measured);
   request.against = "penetrator.displacement";
-  const CaseValidation validation = compared({request}, static_test_results());
+  const CaseValidation validation = compared({request}, airbag_static_results());
   ASSERT_EQ(validation.curves.size(), 1u);
   const CurveComparison& curve = validation.curves[0];
   EXPECT_NE(curve.error.find("no channel penetrator.displacement"), std::string::npos) << curve.error;
@@ -189,7 +189,7 @@ TEST(CompareCaseAgainst, AMeasuredAbscissaOfAnotherQuantityIsAnError) {
     out << "time [s],penetrator.force [lb],penetrator.stroke [lb]\n";
     for (int k = 0; k < sample_count; ++k) out << k * sample_interval << ",1,2\n";
   }
-  const CaseValidation validation = compared({force_against_stroke(file)}, static_test_results());
+  const CaseValidation validation = compared({force_against_stroke_request(file)}, airbag_static_results());
   ASSERT_EQ(validation.curves.size(), 1u);
   EXPECT_NE(validation.curves[0].error.find("units in and lb do not measure the same quantity"), std::string::npos)
       << validation.curves[0].error;

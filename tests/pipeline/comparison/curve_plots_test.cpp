@@ -18,14 +18,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int sample_count = 1001; // 0 to 1 s every ms
+constexpr int plot_sample_count = 1001; // 0 to 1 s every ms
 
 // A static test's results: the stroke out to 6 in and back, the force stiffer on loading.
-Results static_test_results() {
+Results stroke_and_force_results() {
   Results results;
   Channel force{"penetrator.force", "lb", "", "", {}};
   Channel stroke{"penetrator.stroke", "in", "", "", {}};
-  for (int k = 0; k < sample_count; ++k) {
+  for (int k = 0; k < plot_sample_count; ++k) {
     const double t = k * 1e-3;
     const double s = 6.0 * std::sin(std::numbers::pi * t);
     results.time.push_back(t);
@@ -45,7 +45,7 @@ CaseValidation plotted(const std::vector<PlotRequest>& requests, const Results& 
 }
 
 TEST(CurvePlots, ComparingACaseFillsEachPlotFromTheResults) {
-  const Results results = static_test_results();
+  const Results results = stroke_and_force_results();
   const CaseValidation validation =
       plotted({{"penetrator.force", "penetrator.stroke"}, {"penetrator.stroke", ""}}, results);
   ASSERT_EQ(validation.plots.size(), 2u);
@@ -74,7 +74,7 @@ TEST(CurvePlots, AMissingChannelOrAbscissaIsThatPlotsErrorNamingIt) {
   const CaseValidation validation = plotted({{"bag.pressure", "penetrator.stroke"},
                                              {"penetrator.force", "penetrator.displacement"},
                                              {"penetrator.force", "penetrator.stroke"}},
-                                            static_test_results());
+                                            stroke_and_force_results());
   ASSERT_EQ(validation.plots.size(), 3u);
 
   const CurvePlot& no_channel = validation.plots[0];
@@ -91,7 +91,7 @@ TEST(CurvePlots, AMissingChannelOrAbscissaIsThatPlotsErrorNamingIt) {
   EXPECT_TRUE(no_abscissa.abscissa.time.empty());
 
   EXPECT_EQ(validation.plots[2].error, "") << "the other plots go on";
-  EXPECT_EQ(validation.plots[2].curve.time.size(), static_cast<std::size_t>(sample_count));
+  EXPECT_EQ(validation.plots[2].curve.time.size(), static_cast<std::size_t>(plot_sample_count));
 }
 
 TEST(CurvePlots, AStaticAirbagCasePlotsItsLoopsAgainstTheStroke) {

@@ -15,15 +15,15 @@ namespace {
 using namespace signal_test;
 
 // A 100 ms half-sine pulse of height 1 starting at 10 ms, over 0.2 s.
-double half_sine(double t) { return (t > 0.01 && t < 0.11) ? std::sin(std::numbers::pi * (t - 0.01) / 0.1) : 0.0; }
+double unit_half_sine(double t) { return (t > 0.01 && t < 0.11) ? std::sin(std::numbers::pi * (t - 0.01) / 0.1) : 0.0; }
 
 // A Gaussian bump of height h and standard deviation s centred at c.
 double bump(double t, double h, double c, double s) { return h * std::exp(-0.5 * std::pow((t - c) / s, 2)); }
 
 // The bump is above the corridor 0.05 where h·exp(−½((t−c)/s)²) > 0.05: |t − c| < s·√(2 ln(h/0.05)).
 TEST(CorridorWindows, OneBumpGivesOneWindowAtTheBumpHoldingAlmostAllTheError) {
-  const Signal measured = sampled(0.2, half_sine);
-  const Signal simulated = sampled(0.2, [](double t) { return half_sine(t) + bump(t, 0.2, 0.06, 0.002); });
+  const Signal measured = sampled(0.2, unit_half_sine);
+  const Signal simulated = sampled(0.2, [](double t) { return unit_half_sine(t) + bump(t, 0.2, 0.06, 0.002); });
   const auto windows = corridor_exceedances(measured, simulated);
   ASSERT_EQ(windows.size(), 1u);
   const double half_width = 0.002 * std::sqrt(2.0 * std::log(0.2 / 0.05));
@@ -40,14 +40,14 @@ TEST(CorridorWindows, OneBumpGivesOneWindowAtTheBumpHoldingAlmostAllTheError) {
 }
 
 TEST(CorridorWindows, EqualCurvesHaveNoWindow) {
-  const Signal measured = sampled(0.2, half_sine);
+  const Signal measured = sampled(0.2, unit_half_sine);
   EXPECT_TRUE(corridor_exceedances(measured, measured).empty());
 }
 
 // A residual of constant 0.04 stays inside the 0.05 corridor; raising inner_fraction widens it.
 TEST(CorridorWindows, AResidualInsideTheInnerCorridorIsNoWindow) {
-  const Signal measured = sampled(0.2, half_sine);
-  const Signal simulated = sampled(0.2, [](double t) { return half_sine(t) + 0.04; });
+  const Signal measured = sampled(0.2, unit_half_sine);
+  const Signal simulated = sampled(0.2, [](double t) { return unit_half_sine(t) + 0.04; });
   EXPECT_TRUE(corridor_exceedances(measured, simulated).empty());
   EXPECT_EQ(corridor_exceedances(measured, simulated, 0.03).size(), 1u);
 }
@@ -55,8 +55,8 @@ TEST(CorridorWindows, AResidualInsideTheInnerCorridorIsNoWindow) {
 // Two bumps: the larger one holds h1²/(h1² + h2²) of the error and comes first; a negative bump
 // gives a negative peak residual.
 TEST(CorridorWindows, WindowsAreSortedByTheirShareOfTheSquaredError) {
-  const Signal measured = sampled(0.2, half_sine);
-  const Signal simulated = sampled(0.2, [](double t) { return half_sine(t) + bump(t, 0.1, 0.04, 0.002) + bump(t, -0.3, 0.09, 0.002); });
+  const Signal measured = sampled(0.2, unit_half_sine);
+  const Signal simulated = sampled(0.2, [](double t) { return unit_half_sine(t) + bump(t, 0.1, 0.04, 0.002) + bump(t, -0.3, 0.09, 0.002); });
   const auto windows = corridor_exceedances(measured, simulated);
   ASSERT_EQ(windows.size(), 2u);
   EXPECT_NEAR(windows[0].peak_residual, -0.3, 1e-12);
@@ -73,10 +73,10 @@ TEST(CorridorWindows, WindowsAreSortedByTheirShareOfTheSquaredError) {
 // Two square bumps of 49 and 45 samples (0.0501–0.0549 s and 0.0555–0.0599 s), 0.6 ms apart,
 // merge with the default 1 ms gap and stay apart with a 0.2 ms gap.
 TEST(CorridorWindows, WindowsCloserThanTheMergeGapMerge) {
-  const Signal measured = sampled(0.2, half_sine);
+  const Signal measured = sampled(0.2, unit_half_sine);
   const auto square = [](double t, double from, double to) { return (t > from && t < to) ? 0.2 : 0.0; };
   const Signal simulated =
-      sampled(0.2, [&](double t) { return half_sine(t) + square(t, 0.05005, 0.05495) + square(t, 0.05545, 0.05995); });
+      sampled(0.2, [&](double t) { return unit_half_sine(t) + square(t, 0.05005, 0.05495) + square(t, 0.05545, 0.05995); });
   const auto merged = corridor_exceedances(measured, simulated);
   ASSERT_EQ(merged.size(), 1u);
   EXPECT_NEAR(merged[0].start, 0.0501, 1e-9);
@@ -91,7 +91,7 @@ TEST(CorridorWindows, WindowsCloserThanTheMergeGapMerge) {
 }
 
 TEST(CorridorWindows, RejectsCurvesNotOnTheSameUniformGrid) {
-  const Signal measured = sampled(0.2, half_sine);
+  const Signal measured = sampled(0.2, unit_half_sine);
   EXPECT_THROW(corridor_exceedances(measured, without_last_sample(measured)), std::invalid_argument);
   EXPECT_THROW(corridor_exceedances(Signal{}, Signal{}), std::invalid_argument);
   EXPECT_THROW(corridor_exceedances(measured, with_time_offset(measured, 0.5 * interval)), std::invalid_argument);

@@ -19,7 +19,7 @@ using namespace signal_test;
 constexpr std::size_t default_samples = 2001; // 0.2 s, unless a test asks for more
 
 // A half-sine pulse of 100 (say m/s²) and `duration` s from 20 ms, over `samples` samples (0.2 s by default).
-std::vector<double> half_sine_pulse(double duration, std::size_t samples = default_samples) {
+std::vector<double> half_sine_values(double duration, std::size_t samples = default_samples) {
   std::vector<double> values(samples, 0.0);
   for (std::size_t k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * interval - 0.02;
@@ -46,7 +46,7 @@ LabData lab_data(double duration, double white_sigma, double data_cfc, std::size
   std::vector<double> noise = white_noise(samples, 42);
   for (double& value : noise) value *= white_sigma;
   const std::vector<double> filtered_noise = cfc_filter(noise, interval, data_cfc);
-  const std::vector<double> filtered_pulse = cfc_filter(half_sine_pulse(duration, samples), interval, data_cfc);
+  const std::vector<double> filtered_pulse = cfc_filter(half_sine_values(duration, samples), interval, data_cfc);
   std::vector<double> data(samples);
   for (std::size_t k = 0; k < samples; ++k) data[k] = filtered_pulse[k] + filtered_noise[k];
   return {on_time_base(data), standard_deviation(filtered_noise)};
@@ -73,7 +73,7 @@ TEST(NoiseFloor, RecoversTheSigmaOfNoiseFilteredAtLowerClasses) {
 
 // Without noise only the pulse's corners leak through the high pass, and the median ignores them.
 TEST(NoiseFloor, ANoiseFreePulseHasANearZeroSigma) {
-  const Signal clean = on_time_base(cfc_filter(half_sine_pulse(0.06), interval, 1000.0));
+  const Signal clean = on_time_base(cfc_filter(half_sine_values(0.06), interval, 1000.0));
   EXPECT_LT(estimate_noise(clean, 1000.0).sigma, 1e-3);
 }
 

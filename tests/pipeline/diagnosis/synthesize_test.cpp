@@ -26,11 +26,11 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-const fs::path pendulum_case = test::committed_case_file("verification/compound_pendulum");
+const fs::path compound_pendulum_file = test::committed_case_file("verification/compound_pendulum");
 
 // The simulated compound pendulum, once for the whole suite (the cases do not change under a test).
 const Results& pendulum_results() {
-  static const Results results = simulate(load_case(pendulum_case).model);
+  static const Results results = simulate(load_case(compound_pendulum_file).model);
   return results;
 }
 
@@ -51,7 +51,7 @@ class Synthesize : public test::ScratchDirectoryTest {
   std::string error_of(const json& truth) {
     const fs::path truth_file = write_truth(truth);
     try {
-      synthesize(pendulum_case, truth_file, directory_ / "out");
+      synthesize(compound_pendulum_file, truth_file, directory_ / "out");
     } catch (const CaseError& error) {
       return error.what();
     }
@@ -72,7 +72,7 @@ json noise_only_truth() {
 TEST_F(Synthesize, WritesAnIsoMmeFolderThatReadsBackAsTheSimulationPlusNoise) {
   const fs::path truth_file = write_truth(noise_only_truth());
   const fs::path out = directory_ / "test";
-  const SynthesisResult result = synthesize(pendulum_case, truth_file, out);
+  const SynthesisResult result = synthesize(compound_pendulum_file, truth_file, out);
   EXPECT_EQ(result.directory, out);
   const Results& simulated = pendulum_results();
   ASSERT_NE(simulated.find_channel("energy.total"), nullptr) << "the case's energy channel is named otherwise";
@@ -136,12 +136,12 @@ TEST_F(Synthesize, EnablesTheTruthsEffectsInTheCaseUnits) {
   json truth = json::parse(R"({"effects": [{"type": "pivot_friction", "on": "PT", "coulomb": 300}],
                                "sensor": {"channels": {"pendulum.pitch": {}}}})");
   const fs::path out = directory_ / "test";
-  synthesize(pendulum_case, write_truth(truth), out);
+  synthesize(compound_pendulum_file, write_truth(truth), out);
   const MeasuredDataset dataset = read_iso_mme(out);
   ASSERT_EQ(dataset.channels.size(), 1u);
   const std::vector<double>& measured = dataset.channels[0].values;
 
-  LoadedCase with_friction = load_case(pendulum_case);
+  LoadedCase with_friction = load_case(compound_pendulum_file);
   constexpr double inch_pound = 0.0254 * 4.4482216152605;
   const EffectDescriptor* friction = find_effect("pivot_friction");
   ASSERT_NE(friction, nullptr);
@@ -173,7 +173,7 @@ TEST_F(Synthesize, WrittenDataDoesNotRevealTheTruth) {
   truth["notes"] = "secret_note_marker";
   const fs::path truth_file = write_truth(truth);
   const fs::path out = directory_ / "test";
-  synthesize(pendulum_case, truth_file, out);
+  synthesize(compound_pendulum_file, truth_file, out);
   std::size_t files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     if (!entry.is_regular_file()) continue;
@@ -188,16 +188,16 @@ TEST_F(Synthesize, WrittenDataDoesNotRevealTheTruth) {
 TEST_F(Synthesize, SameTruthGivesTheSameDataAndReplacesTheFolder) {
   const fs::path truth_file = write_truth(noise_only_truth());
   const fs::path out = directory_ / "test";
-  synthesize(pendulum_case, truth_file, out);
+  synthesize(compound_pendulum_file, truth_file, out);
   const std::string first = file_text(out / "Channel" / "compound_pendulum.001");
   std::ofstream(out / "stray.txt") << "left from before";
-  synthesize(pendulum_case, truth_file, out);
+  synthesize(compound_pendulum_file, truth_file, out);
   EXPECT_EQ(file_text(out / "Channel" / "compound_pendulum.001"), first);
   EXPECT_FALSE(fs::exists(out / "stray.txt"));
   // Another seed, other noise.
   json reseeded = noise_only_truth();
   reseeded["sensor"]["seed"] = 8;
-  synthesize(pendulum_case, write_truth(reseeded, "other.json"), out);
+  synthesize(compound_pendulum_file, write_truth(reseeded, "other.json"), out);
   EXPECT_NE(file_text(out / "Channel" / "compound_pendulum.001"), first);
 }
 
@@ -205,7 +205,7 @@ TEST_F(Synthesize, AChannelTheCaseLacksIsAnErrorNamingTheFileAndPointer) {
   json truth = noise_only_truth();
   truth["sensor"]["channels"]["pendulum/yaw"] = {{"noise", 1.0}};
   const std::string truth_file = (directory_ / "hidden_truth_marker.json").string();
-  EXPECT_EQ(error_of(truth), truth_file + ": /sensor/channels/pendulum~1yaw: the case " + pendulum_case.string() +
+  EXPECT_EQ(error_of(truth), truth_file + ": /sensor/channels/pendulum~1yaw: the case " + compound_pendulum_file.string() +
                                  " has no channel \"pendulum/yaw\"");
   EXPECT_FALSE(fs::exists(directory_ / "out"));
 }
@@ -231,9 +231,9 @@ TEST_F(Synthesize, BadTruthFilesAreRejectedNamingTheFileAndPointer) {
   // Not JSON, and no file at all.
   const fs::path broken = directory_ / "broken.json";
   std::ofstream(broken) << "{\"sensor\": ";
-  EXPECT_THROW(synthesize(pendulum_case, broken, directory_ / "out"), CaseError);
+  EXPECT_THROW(synthesize(compound_pendulum_file, broken, directory_ / "out"), CaseError);
   try {
-    synthesize(pendulum_case, directory_ / "missing.json", directory_ / "out");
+    synthesize(compound_pendulum_file, directory_ / "missing.json", directory_ / "out");
     FAIL() << "no error";
   } catch (const CaseError& error) {
     EXPECT_EQ(std::string(error.what()), (directory_ / "missing.json").string() + ": cannot read file");

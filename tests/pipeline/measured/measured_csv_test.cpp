@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double missing_sample = std::numeric_limits<double>::quiet_NaN();
 
 // Each test works in its own fresh directory under the system temporary directory.
 class MeasuredCsvTest : public test::ScratchDirectoryTest {};
@@ -38,7 +38,7 @@ TEST_F(MeasuredCsvTest, RoundTrip) {
   head.unit = "g";
   head.first_time = -0.001;
   head.sampling_interval = 0.0005;
-  head.values = {0.0, 1.5, nan, -2.25, 1e-9};
+  head.values = {0.0, 1.5, missing_sample, -2.25, 1e-9};
   MeasuredChannel neck = head;
   neck.name = "11NECKUP00H3MOYB";
   neck.unit = "N-m";

@@ -12,7 +12,7 @@ namespace cvs {
 namespace {
 
 // Whole periods of sin(ωt − phase), so the energy and cross integrals are exact.
-std::vector<double> sine(std::size_t n, double periods, double phase, double amplitude = 1.0) {
+std::vector<double> sine_samples(std::size_t n, double periods, double phase, double amplitude = 1.0) {
   std::vector<double> values(n);
   for (std::size_t k = 0; k < n; ++k)
     values[k] = amplitude * std::sin(2.0 * std::numbers::pi * periods * static_cast<double>(k) / static_cast<double>(n - 1) - phase);
@@ -49,7 +49,7 @@ TEST(CurveMetrics, PeakValueAndTimeOfPeakErrors) {
 }
 
 TEST(CurveMetrics, SpragueGeersIdenticalIsZero) {
-  const std::vector<double> curve = sine(2001, 3.0, 0.4, 12.0);
+  const std::vector<double> curve = sine_samples(2001, 3.0, 0.4, 12.0);
   const SpragueGeersErrors e = sprague_geers(curve, curve);
   EXPECT_NEAR(e.magnitude, 0.0, 1e-12);
   EXPECT_NEAR(e.phase, 0.0, 1e-7); // acos near 1 amplifies rounding: acos(1 − ε) ≈ √(2ε)
@@ -72,17 +72,17 @@ TEST(CurveMetrics, SpragueGeersScaledByOnePointTwo) {
 // sin(ωt) against sin(ωt − φ) over whole periods: I_mc/√(I_mm·I_cc) = cos φ, so P = φ/π, M = 0.
 TEST(CurveMetrics, SpragueGeersShiftedSine) {
   for (double phase : {0.3, 1.0, std::numbers::pi / 2.0, 2.5}) {
-    const SpragueGeersErrors e = sprague_geers(sine(4001, 5.0, 0.0), sine(4001, 5.0, phase));
+    const SpragueGeersErrors e = sprague_geers(sine_samples(4001, 5.0, 0.0), sine_samples(4001, 5.0, phase));
     EXPECT_NEAR(e.phase, phase / std::numbers::pi, 1e-9) << "phase " << phase;
     EXPECT_NEAR(e.magnitude, 0.0, 1e-9) << "phase " << phase;
     EXPECT_NEAR(e.comprehensive, std::hypot(e.magnitude, e.phase), 1e-15);
   }
   // Opposite sign: P = 1.
-  EXPECT_NEAR(sprague_geers(sine(1001, 2.0, 0.0), sine(1001, 2.0, std::numbers::pi)).phase, 1.0, 1e-7);
+  EXPECT_NEAR(sprague_geers(sine_samples(1001, 2.0, 0.0), sine_samples(1001, 2.0, std::numbers::pi)).phase, 1.0, 1e-7);
 }
 
 TEST(CurveMetrics, SpragueGeersZeroCurves) {
-  const std::vector<double> zero(100, 0.0), curve = sine(100, 1.0, 0.0);
+  const std::vector<double> zero(100, 0.0), curve = sine_samples(100, 1.0, 0.0);
   const SpragueGeersErrors both = sprague_geers(zero, zero);
   EXPECT_EQ(both.magnitude, 0.0);
   EXPECT_EQ(both.phase, 0.0);
@@ -93,9 +93,9 @@ TEST(CurveMetrics, SpragueGeersZeroCurves) {
   EXPECT_THROW(sprague_geers(curve, std::vector<double>(99, 0.0)), std::invalid_argument);
 }
 
-// An offset of 0.1 on a unit sine (peak-to-peak range 2): RMS 0.1, NRMSE 0.05.
+// An offset of 0.1 on a unit sine_samples (peak-to-peak range 2): RMS 0.1, NRMSE 0.05.
 TEST(CurveMetrics, NormalizedRmsError) {
-  const std::vector<double> test = sine(2001, 4.0, 0.0);
+  const std::vector<double> test = sine_samples(2001, 4.0, 0.0);
   std::vector<double> cae = test;
   for (double& v : cae) v += 0.1;
   EXPECT_NEAR(normalized_rms_error(test, cae), 0.05, 1e-6);

@@ -10,7 +10,7 @@ namespace cvs {
 namespace {
 
 // A half-sine pulse of height 80 over 20 ms starting at `start`, sampled every `interval`.
-Signal half_sine(double start, double interval, double end = 0.1) {
+Signal half_sine_signal(double start, double interval, double end = 0.1) {
   Signal signal;
   for (double t = 0.0; t <= end + 1e-12; t += interval) {
     signal.time.push_back(t);
@@ -22,7 +22,7 @@ Signal half_sine(double start, double interval, double end = 0.1) {
 
 TEST(CurveScore, IdenticalCurvesOnDifferentSamplingScoreExcellent) {
   // The same pulse sampled at 20 kHz and at 5 kHz: the common 10 kHz base makes them agree.
-  const CurveScore score = score_curves(half_sine(0.03, 5e-5), half_sine(0.03, 2e-4));
+  const CurveScore score = score_curves(half_sine_signal(0.03, 5e-5), half_sine_signal(0.03, 2e-4));
   EXPECT_GT(score.iso18571.overall, 0.99);
   EXPECT_EQ(score.iso18571.grade, "excellent");
   EXPECT_NEAR(score.peak_error, 0.0, 1e-3);
@@ -30,7 +30,7 @@ TEST(CurveScore, IdenticalCurvesOnDifferentSamplingScoreExcellent) {
 }
 
 TEST(CurveScore, DelayedPulseShowsItsShiftAndTimingError) {
-  const CurveScore score = score_curves(half_sine(0.03, 1e-4), half_sine(0.033, 1e-4));
+  const CurveScore score = score_curves(half_sine_signal(0.03, 1e-4), half_sine_signal(0.033, 1e-4));
   EXPECT_NEAR(score.time_of_peak_error, 0.003, 1e-4);
   EXPECT_EQ(std::abs(score.iso18571.phase_shift_samples), 30);
   EXPECT_NEAR(std::abs(score.phase_shift), 0.003, 1e-9) << "the shift in seconds";

@@ -15,15 +15,15 @@ namespace {
 using namespace signal_test;
 
 // A load–unload cycle: d = d_max·sin(πt/T) over [0, T], T = 40 ms, d_max = 0.05 m; maximum at T/2.
-constexpr double cycle = 0.04, d_max = 0.05, stiffness = 2.0e4; // N/m
+constexpr double cycle = 0.04, d_max = 0.05, contact_stiffness = 2.0e4; // N/m
 double deflection_at(double t) { return d_max * std::sin(std::numbers::pi * t / cycle); }
 
 // F = k·d both ways: ∫ F dd = k·d_max²/2 = 25 J in, and the same out.
 TEST(EnergyBalance, LinearSpringReturnsWhatItAbsorbs) {
   const Signal deflection = sampled(cycle, deflection_at);
-  const Signal force = sampled(cycle, [](double t) { return stiffness * deflection_at(t); });
+  const Signal force = sampled(cycle, [](double t) { return contact_stiffness * deflection_at(t); });
   const ImpactEnergy energy = impact_energy(force, deflection);
-  const double expected = stiffness * d_max * d_max / 2.0;
+  const double expected = contact_stiffness * d_max * d_max / 2.0;
   EXPECT_NEAR(energy.absorbed, expected, 1e-3 * expected);
   EXPECT_NEAR(energy.returned, expected, 1e-3 * expected);
   EXPECT_NEAR(energy.maximum_deflection, d_max, 1e-9);
@@ -33,9 +33,9 @@ TEST(EnergyBalance, LinearSpringReturnsWhatItAbsorbs) {
 // Loading along F = k·d, unloading along F = k·d/2: half the energy comes back.
 TEST(EnergyBalance, UnloadingAtHalfTheForceReturnsHalf) {
   const Signal deflection = sampled(cycle, deflection_at);
-  const Signal force = sampled(cycle, [](double t) { return stiffness * deflection_at(t) * (t <= cycle / 2.0 ? 1.0 : 0.5); });
+  const Signal force = sampled(cycle, [](double t) { return contact_stiffness * deflection_at(t) * (t <= cycle / 2.0 ? 1.0 : 0.5); });
   const ImpactEnergy energy = impact_energy(force, deflection);
-  const double expected = stiffness * d_max * d_max / 2.0;
+  const double expected = contact_stiffness * d_max * d_max / 2.0;
   EXPECT_NEAR(energy.absorbed, expected, 1e-3 * expected);
   EXPECT_NEAR(energy.returned, expected / 2.0, 1e-3 * expected);
 }

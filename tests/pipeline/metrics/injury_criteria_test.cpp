@@ -15,7 +15,7 @@
 namespace cvs {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // Samples of `shape` at t_k = start + k * interval, k = 0 .. count - 1.
 template <class Shape>
@@ -26,7 +26,7 @@ std::vector<double> sampled(Shape shape, double start, double interval, std::siz
 }
 
 // a(t) = A sin(pi t / T) on [0, T], 0 elsewhere.
-auto half_sine(double amplitude, double duration) {
+auto half_sine_acceleration(double amplitude, double duration) {
   return [=](double t) { return t <= 0.0 || t >= duration ? 0.0 : amplitude * std::sin(pi * t / duration); };
 }
 
@@ -97,7 +97,7 @@ double half_sine_grid_window_hic(double amplitude, double duration, double inter
 TEST(HeadInjuryCriterion, HalfSineMatchesTheClosedFormOfItsSymmetricWindow) {
   const double amplitude = 100.0, duration = 0.010, interval = 1e-5, lead = 0.005;
   // 5 ms of zeros, the 10 ms half-sine (samples 500 .. 1500), 5 ms of zeros, from t = -5 ms.
-  const std::vector<double> a = sampled(half_sine(amplitude, duration), -lead, interval, 2001);
+  const std::vector<double> a = sampled(half_sine_acceleration(amplitude, duration), -lead, interval, 2001);
   for (const double window : {0.002, 0.004, 0.006, 0.015, 0.036}) {
     const double x = half_sine_best_x(amplitude, duration, window);
     const double continuous = half_sine_window_hic(amplitude, duration, x);
@@ -138,7 +138,7 @@ TEST(HeadInjuryCriterion, HalfSineRatioForWindowsOfAtLeastThePulseDuration) {
   EXPECT_NEAR(half_sine_best_x(1.0, 1.0, 1.0), x, 1e-7);  // a flat maximum: x to about sqrt(eps)
 
   const double amplitude = 60.0, duration = 0.012, interval = 1e-5;
-  const std::vector<double> a = sampled(half_sine(amplitude, duration), 0.0, interval, 1201);
+  const std::vector<double> a = sampled(half_sine_acceleration(amplitude, duration), 0.0, interval, 1201);
   const double sampled_ratio = ratio * (1.0 - 2.5 * std::pow(pi * interval / duration, 2) / 12.0);  // trapezoid
   for (const double window : {duration, 0.015, 0.036}) {
     const HeadInjuryCriterion hic = head_injury_criterion(a, interval, 0.0, window);
@@ -177,7 +177,7 @@ std::vector<double> random_pulse(std::mt19937_64& random, std::size_t count, dou
   for (int p = pulses(random); p > 0; --p) {
     const double peak = amplitude(random), width = duration(random);
     const double begin = unit(random) * length - 0.5 * width;
-    for (std::size_t k = 0; k < count; ++k) a[k] += half_sine(peak, width)(static_cast<double>(k) * interval - begin);
+    for (std::size_t k = 0; k < count; ++k) a[k] += half_sine_acceleration(peak, width)(static_cast<double>(k) * interval - begin);
   }
   for (double& sample : a) sample += noise(random);
   return a;
@@ -263,7 +263,7 @@ TEST(SeverityIndex, HalfSineMatchesGammaFunctionClosedForm) {
   // ∫_0^T (A sin(pi t / T))^2.5 dt = A^2.5 T Γ(1.75) / (√pi Γ(2.25)).
   const double amplitude = 100.0, duration = 0.010, interval = 1e-5;
   const double expected = std::pow(amplitude, 2.5) * duration * std::tgamma(1.75) / (std::sqrt(pi) * std::tgamma(2.25));
-  const std::vector<double> a = sampled(half_sine(amplitude, duration), -0.002, interval, 1401);
+  const std::vector<double> a = sampled(half_sine_acceleration(amplitude, duration), -0.002, interval, 1401);
   EXPECT_NEAR(severity_index(a, interval) / expected, 1.0, 1e-7);
   // Negative samples count as 0 g.
   std::vector<double> negative = a;
@@ -312,7 +312,7 @@ TEST(ThreeMillisecondClip, HalfSineMatchesAmplitudeTimesCosine) {
   // Width of A sin(pi t / T) at level L is T - (2T/pi) asin(L/A); = D at L = A cos(pi D / (2T)).
   const double amplitude = 100.0, duration = 0.010, interval = 5e-5, clip = 0.003;
   const double expected = amplitude * std::cos(pi * clip / (2.0 * duration));
-  const std::vector<double> a = sampled(half_sine(amplitude, duration), 0.0, interval, 201);
+  const std::vector<double> a = sampled(half_sine_acceleration(amplitude, duration), 0.0, interval, 201);
   // Single peak: the window of 61 samples centred on the peak has its ends exactly at T/2 +- 1.5 ms.
   EXPECT_NEAR(three_ms_clip_single(a, interval), expected, 1e-12 * amplitude);
   // Cumulative: the chords of a concave arc lie under it, so the interpolant's time above L is at most
@@ -320,7 +320,7 @@ TEST(ThreeMillisecondClip, HalfSineMatchesAmplitudeTimesCosine) {
   EXPECT_NEAR(three_ms_clip(a, interval), expected, 1e-9 * amplitude);
   EXPECT_NEAR(three_ms_clip(a, interval, 0.001), amplitude * std::cos(pi * 0.001 / (2.0 * duration)), 1e-9 * amplitude);
   // Off the grid (T/2 not on a sample), the cumulative form is within the chord error A (pi dt/T)^2 / 8.
-  const std::vector<double> shifted = sampled(half_sine(amplitude, duration), -0.3 * interval, interval, 202);
+  const std::vector<double> shifted = sampled(half_sine_acceleration(amplitude, duration), -0.3 * interval, interval, 202);
   EXPECT_NEAR(three_ms_clip(shifted, interval), expected, amplitude * std::pow(pi * interval / duration, 2) / 8.0);
   EXPECT_LE(three_ms_clip(shifted, interval), expected + 1e-9);
 }

@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A results set with everything the layout holds.
-Results sample_results() {
+Results results_to_write() {
   Results results;
   results.case_name = "compound_pendulum";
   results.time = {0.0, 0.001, 0.002, 0.003};
@@ -110,7 +110,7 @@ class ResultsFileTest : public ::testing::Test {
 
 TEST_F(ResultsFileTest, RoundTripKeepsEverythingInOrder) {
   const fs::path file = directory_ / "pendulum.h5";
-  const Results written = sample_results();
+  const Results written = results_to_write();
   write_results_file(written, sample_metadata(), file);
 
   ResultsMetadata metadata;
@@ -133,7 +133,7 @@ TEST_F(ResultsFileTest, EmptyResultsRoundTrip) {
 
 TEST_F(ResultsFileTest, EmptyMetadataFieldsGetDefaults) {
   const fs::path file = directory_ / "defaults.h5";
-  write_results_file(sample_results(), {}, file);
+  write_results_file(results_to_write(), {}, file);
   ResultsMetadata metadata;
   read_results_file(file, &metadata);
   EXPECT_EQ(metadata.case_name, "compound_pendulum");
@@ -145,15 +145,15 @@ TEST_F(ResultsFileTest, EmptyMetadataFieldsGetDefaults) {
 
 TEST_F(ResultsFileTest, CreatesParentDirectories) {
   const fs::path file = directory_ / "out" / "results" / "case.h5";
-  write_results_file(sample_results(), sample_metadata(), file);
+  write_results_file(results_to_write(), sample_metadata(), file);
   EXPECT_TRUE(fs::is_regular_file(file));
   EXPECT_TRUE(temporary_files().empty());
 }
 
 TEST_F(ResultsFileTest, OverwritesAnExistingFile) {
   const fs::path file = directory_ / "case.h5";
-  write_results_file(sample_results(), sample_metadata(), file);
-  Results second = sample_results();
+  write_results_file(results_to_write(), sample_metadata(), file);
+  Results second = results_to_write();
   second.messages = {"rerun"};
   write_results_file(second, sample_metadata(), file);
   EXPECT_EQ(read_results_file(file).messages, std::vector<std::string>{"rerun"});
@@ -164,7 +164,7 @@ TEST_F(ResultsFileTest, TargetIsADirectoryThrowsAndLeavesNoTemporaryFile) {
   const fs::path target = directory_ / "taken.h5";
   fs::create_directory(target);
   try {
-    write_results_file(sample_results(), sample_metadata(), target);
+    write_results_file(results_to_write(), sample_metadata(), target);
     FAIL() << "expected std::runtime_error";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find(target.string()), std::string::npos) << error.what();
@@ -176,7 +176,7 @@ TEST_F(ResultsFileTest, TargetIsADirectoryThrowsAndLeavesNoTemporaryFile) {
 TEST_F(ResultsFileTest, ParentIsARegularFileThrows) {
   const fs::path blocker = directory_ / "blocker";
   std::ofstream(blocker) << "not a directory";
-  EXPECT_THROW(write_results_file(sample_results(), sample_metadata(), blocker / "case.h5"), std::runtime_error);
+  EXPECT_THROW(write_results_file(results_to_write(), sample_metadata(), blocker / "case.h5"), std::runtime_error);
   EXPECT_TRUE(temporary_files().empty());
 }
 
@@ -185,7 +185,7 @@ TEST_F(ResultsFileTest, UnwritableDirectoryThrows) {
   const fs::path locked = directory_ / "locked";
   fs::create_directory(locked);
   fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
-  EXPECT_THROW(write_results_file(sample_results(), sample_metadata(), locked / "case.h5"), std::runtime_error);
+  EXPECT_THROW(write_results_file(results_to_write(), sample_metadata(), locked / "case.h5"), std::runtime_error);
   fs::permissions(locked, fs::perms::owner_all);
   EXPECT_TRUE(temporary_files().empty());
 }
@@ -193,10 +193,10 @@ TEST_F(ResultsFileTest, UnwritableDirectoryThrows) {
 // A failure halfway through writing must leave the previous good file as it was.
 TEST_F(ResultsFileTest, FailedWriteDoesNotClobberTheExistingFile) {
   const fs::path file = directory_ / "case.h5";
-  const Results good = sample_results();
+  const Results good = results_to_write();
   write_results_file(good, sample_metadata(), file);
 
-  Results bad = sample_results();
+  Results bad = results_to_write();
   bad.channels.push_back({"has/slash", "m", "", "", {1.0, 2.0, 3.0, 4.0}});
   try {
     write_results_file(bad, sample_metadata(), file);
@@ -211,7 +211,7 @@ TEST_F(ResultsFileTest, FailedWriteDoesNotClobberTheExistingFile) {
 }
 
 TEST_F(ResultsFileTest, ChannelLengthMustMatchTime) {
-  Results results = sample_results();
+  Results results = results_to_write();
   results.channels[1].values.pop_back();
   const fs::path file = directory_ / "case.h5";
   EXPECT_THROW(write_results_file(results, sample_metadata(), file), std::runtime_error);
@@ -220,7 +220,7 @@ TEST_F(ResultsFileTest, ChannelLengthMustMatchTime) {
 }
 
 TEST_F(ResultsFileTest, DuplicateChannelNamesThrow) {
-  Results results = sample_results();
+  Results results = results_to_write();
   results.channels.push_back(results.channels.front());
   EXPECT_THROW(write_results_file(results, sample_metadata(), directory_ / "case.h5"), std::runtime_error);
   EXPECT_TRUE(temporary_files().empty());
@@ -252,7 +252,7 @@ TEST_F(ResultsFileTest, ReadingAFileWithoutTheLayoutNamesWhatIsMissing) {
 // The reader also accepts fixed-length string attributes, as other tools often write them.
 TEST_F(ResultsFileTest, ReaderAcceptsFixedLengthStringAttributes) {
   const fs::path file = directory_ / "fixed.h5";
-  write_results_file(sample_results(), sample_metadata(), file);
+  write_results_file(results_to_write(), sample_metadata(), file);
 
   const hid_t handle = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(handle, 0);
