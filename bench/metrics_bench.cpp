@@ -35,7 +35,7 @@ void Iso18571RatingTenKilohertz(benchmark::State& run) {
     rating = cvs::iso18571_rating(test, cae);
     benchmark::ClobberMemory();
   }
-  run.counters["curve_samples"] = static_cast<double>(curve_samples);
+  run.counters["samples"] = static_cast<double>(curve_samples);
   run.counters["overall"] = rating.overall;
   run.counters["shift"] = rating.phase_shift_samples;
 }

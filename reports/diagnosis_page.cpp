@@ -30,18 +30,29 @@ std::string dump_json(const nlohmann::json& json) {
   return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+// A fix exists only for an explained verdict: claims short of the floor are leads.
 bool has_fix(const Diagnosis& d) {
-  if (!d.found.empty()) return true;
-  if (!d.fix.is_object()) return false;
+  if (d.verdict != "explained" || !d.fix.is_object()) return false;
   const auto effects = d.fix.find("effects");
   return effects != d.fix.end() && effects->is_array() && !effects->empty();
 }
 
 std::string fix_section(const Diagnosis& d) {
   std::string html = "<h2>The fix</h2>\n";
+  if (d.verdict == "nothing_missing") {
+    html += "<p>Nothing to fix: the model's residual is already the measurement noise's, so no candidate was fitted.</p>\n";
+    return html;
+  }
   if (!has_fix(d)) {
-    html += "<p>No effect was claimed, so there is no fix to paste: the missing physics is not among the candidates "
-            "of the effect library, or these data cannot tell them apart.</p>\n";
+    html += "<p>There is no fix to paste: nothing in the effect library brings the model to the noise floor. The "
+            "cause may be a wrong model value (a mass, a stiffness, a force level), physics outside the library, or "
+            "effects these data cannot tell apart.</p>\n";
+    if (d.leads.is_array() && !d.leads.empty()) {
+      html += "<p>Leads, not a fix: the claims below mend part of the residual (the rating goes " +
+              html_escape(rating_change(d.rating_before, d.rating_after)) +
+              ") but leave more than the noise's. Do not paste them without a reason beyond these data.</p>\n";
+      html += "<pre class=\"lead\">" + html_escape(dump_json(d.leads)) + "</pre>\n";
+    }
     return html;
   }
   html += "<p>Paste these entries into the case's <code>\"effects\"</code> (or add this <code>\"effects\"</code> "

@@ -35,9 +35,11 @@ td.parameters { min-width: 16em; }
 details summary { cursor: pointer; color: #1f5fa8; }
 img.plot { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
 pre.fix { background: #f5f7fa; border: 1px solid #c8d2e0; padding: 0.8em 1em; overflow-x: auto; }
+pre.lead { background: #fbf7ee; border: 1px dashed #c68a00; padding: 0.8em 1em; overflow-x: auto; }
 )";
 
-bool explained(const std::string& verdict) { return verdict == "explained"; }
+// The verdicts that leave nothing to do but paste the fix (or nothing).
+bool explained(const std::string& verdict) { return verdict == "explained" || verdict == "nothing_missing"; }
 
 } // namespace
 

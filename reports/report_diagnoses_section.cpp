@@ -71,7 +71,7 @@ std::string diagnoses_section(const std::vector<DiagnosisSummary>& summaries, co
       continue;
     }
     const std::string verdict_class =
-        s.verdict == "explained" ? "status-passed" : s.verdict == "unexplained" ? "notice" : "";
+        s.verdict == "explained" || s.verdict == "nothing_missing" ? "status-passed" : s.verdict == "unexplained" ? "notice" : "";
     html += "<td><span class=\"" + verdict_class + "\">" + html_escape(or_dash(s.verdict)) + "</span></td>" +
             td_num(rating(s.rating_before) + " \u2192 " + rating(s.rating_after)) +
             td_num(rating(s.noise_floor) + " \u00b1 " + rating(s.noise_floor_tolerance)) +

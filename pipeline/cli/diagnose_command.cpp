@@ -1,7 +1,9 @@
 // `cvs diagnose`: where a case fails against its measured curves and which effect is missing;
 // writes <out>/diagnosis.json and <out>/index.html (default out/diagnosis/<case name>).
 #include "pipeline/cli/subcommand.hpp"
+#include "pipeline/case/case_loader.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/diagnosis/diagnosis_reuse.hpp"
 #include "reports/diagnosis_page.hpp"
 
 #include <cstdio>
@@ -16,6 +18,7 @@ namespace {
 // Exit code: 0 done, 2 bad input or a failure.
 int diagnose_command(const std::vector<std::string>& arguments) {
   std::string case_file, out;
+  bool force = false;
   DiagnosisOptions options;
   try {
     for (std::size_t i = 0; i < arguments.size(); ++i) {
@@ -28,11 +31,12 @@ int diagnose_command(const std::vector<std::string>& arguments) {
       else if (argument == "--depth") options.depth = std::stoi(value());
       else if (argument == "--out") out = value();
       else if (argument == "-j") options.threads = std::stoi(value());
+      else if (argument == "--force") force = true;
       else if (!argument.empty() && argument[0] == '-') throw std::invalid_argument("unknown option " + argument);
       else if (case_file.empty()) case_file = argument;
       else throw std::invalid_argument("one case only");
     }
-    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N]");
+    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--force]");
     if (options.depth < 1 || options.depth > 3) throw std::invalid_argument("--depth takes 1, 2 or 3");
     if (options.threads < 1) throw std::invalid_argument("-j takes a positive number");
   } catch (const std::exception& error) {
@@ -40,8 +44,20 @@ int diagnose_command(const std::vector<std::string>& arguments) {
     return 2;
   }
   try {
+    const LoadedCase loaded = load_case(case_file);
+    const std::filesystem::path directory = out.empty() ? std::filesystem::path("out") / "diagnosis" / loaded.name : std::filesystem::path(out);
+    // The same case, data, options and program: the page already says it all.
+    if (!force) {
+      if (const auto stored = reusable_diagnosis(directory, diagnosis_input_hash(loaded, options))) {
+        const auto text = [&](const char* key) { return stored->value(key, std::string()); };
+        std::printf("%s: reused %s (case, measured data, options and program unchanged; --force reruns)\n",
+                    loaded.name.c_str(), (directory / "index.html").string().c_str());
+        std::printf("verdict: %s: %s\n", text("verdict").c_str(), text("reason").c_str());
+        if (text("verdict") == "explained") std::printf("fix: %s\n", stored->value("fix", nlohmann::json::object()).dump().c_str());
+        return 0;
+      }
+    }
     const Diagnosis diagnosis = diagnose(case_file, options);
-    const std::filesystem::path directory = out.empty() ? std::filesystem::path("out") / "diagnosis" / diagnosis.case_name : std::filesystem::path(out);
     write_diagnosis_page(diagnosis, directory);
     std::printf("%s: rating %.3f, noise floor %.3f +- %.3f\n", diagnosis.case_name.c_str(), diagnosis.rating_before,
                 diagnosis.noise_floor, diagnosis.noise_floor_tolerance);
@@ -58,7 +74,10 @@ int diagnose_command(const std::vector<std::string>& arguments) {
         std::printf("\n");
       }
     }
+    std::printf("verdict: %s: %s\n", diagnosis.verdict.c_str(), diagnosis.reason.c_str());
+    // A fix only when it reaches the noise floor; partial claims are printed as leads, not to paste.
     if (!diagnosis.found.empty()) std::printf("fix: %s\n", diagnosis.fix.dump().c_str());
+    if (!diagnosis.leads.empty()) std::printf("leads (not a fix): %s\n", diagnosis.leads.dump().c_str());
     std::printf("wrote %s (%.1f s)\n", (directory / "index.html").string().c_str(), diagnosis.wall_seconds);
     return 0;
   } catch (const std::exception& error) {
@@ -69,14 +88,17 @@ int diagnose_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N]
+const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--force]
                                         where the case fails against its measured curves (the
                                         case's comparisons, or every channel of the ISO-MME folder
                                         DIR), which effect of the library is missing (each fitted,
                                         ranked by the rating it reaches, claimed only at the noise
-                                        floor), the fix; writes DIR (default out/diagnosis/<case>)
+                                        floor), the fix (only when it reaches the floor; else
+                                        leads); writes DIR (default out/diagnosis/<case>)
                                         /diagnosis.json and index.html, linked from the report of
-                                        a later cvs validate --out out
+                                        a later cvs validate --out out; reuses that page when the
+                                        case, data, options and program are unchanged (--force
+                                        reruns)
 )", diagnose_command};
 
 } // namespace cvs

@@ -4,6 +4,7 @@
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/case/effect_loader.hpp"
 #include "pipeline/diagnosis/diagnosis_channels.hpp"
+#include "pipeline/diagnosis/diagnosis_reuse.hpp"
 #include "pipeline/diagnosis/effect_fit.hpp"
 #include "pipeline/diagnosis/failure_evidence.hpp"
 #include "pipeline/version.hpp"
@@ -254,6 +255,17 @@ DiagnosisSearch search(const SearchContext& context, const Model& base_model, co
   found.depth = depth;
   for (const auto& name : enabled) found.enabled_before.push_back(name);
   found.rating_before = weighted_rating(*context.channels, context.base_ratings);
+  found.objective_before = context.base_objective;
+  found.noise_objective = context.noise_objective;
+  const double noise_limit = noise_objective_factor * context.noise_objective;
+  // Nothing to explain: the residual is the noise's, so no candidate is fitted.
+  if (context.base_objective <= noise_limit) {
+    found.verdict = "nothing_missing";
+    found.reason = format("the model already rates %.3f (noise floor %.3f) and its residual is %.2f times the noise's: "
+                          "nothing is missing that these data can show",
+                          found.rating_before, noise_floor, context.base_objective / std::max(context.noise_objective, 1e-300));
+    return found;
+  }
   const std::vector<Candidate> candidates = candidate_effects(base_model, *context.channels, enabled);
   std::vector<CandidateDiagnosis> results(candidates.size());
   std::atomic<std::size_t> next{0};
@@ -270,16 +282,6 @@ DiagnosisSearch search(const SearchContext& context, const Model& base_model, co
   });
   found.candidates = std::move(results);
   const double threshold = noise_floor - tolerance;
-  found.objective_before = context.base_objective;
-  found.noise_objective = context.noise_objective;
-  const double noise_limit = noise_objective_factor * context.noise_objective;
-  if (context.base_objective <= noise_limit) {
-    found.verdict = "unexplained";
-    found.reason = format("the model already rates %.3f (noise floor %.3f) and its residual is %.2f times the noise's: "
-                          "nothing is missing that these data can show",
-                          found.rating_before, noise_floor, context.base_objective / std::max(context.noise_objective, 1e-300));
-    return found;
-  }
   if (!found.candidates.empty() && found.candidates.front().error.empty()) {
     CandidateDiagnosis& best = found.candidates.front();
     const double ratio = best.objective_after / std::max(context.noise_objective, 1e-300);
@@ -338,6 +340,7 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
   diagnosis.case_name = loaded.name;
   diagnosis.case_file = case_file;
   diagnosis.code_version = code_version();
+  diagnosis.input_hash = diagnosis_input_hash(loaded, options);
   diagnosis.measured_source = options.measured ? options.measured->string() : "the case's comparisons";
   const Results baseline = simulate(loaded.model);
   const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, options.measured);
@@ -371,13 +374,14 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
 
   // 2. and 3. Which effect, at each depth.
   Model model = loaded.model;
+  std::vector<EnabledEffect> claims; // tentative until they reach the noise floor together
   std::set<std::string> enabled;
   for (const auto& effect : loaded.effects) enabled.insert(effect.type + " " + effect.on);
   for (int depth = 1; depth <= std::max(1, options.depth); ++depth) {
     const SearchContext context = context_for(model, channels, diagnosis.channels, loaded.units, options.max_evaluations);
     DiagnosisSearch found = search(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                    diagnosis.noise_floor_tolerance);
-    const bool claimed = found.verdict != "unexplained";
+    const bool claimed = found.verdict == "explained" || found.verdict == "partly_explained";
     const bool complete = found.verdict == "explained";
     if (claimed) {
       const CandidateDiagnosis& best = found.candidates.front();
@@ -385,7 +389,7 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
       const EffectDescriptor* descriptor = find_effect(best.effect);
       for (std::size_t k = 0; k < best.parameters.size(); ++k)
         effect.parameters[k] = best.parameters[k].value * effect_parameter_factor(descriptor->parameters[k], loaded.units);
-      diagnosis.found.push_back(effect);
+      claims.push_back(effect);
       enable_effect(model, effect);
       enabled.insert(effect.type + " " + effect.on);
     }
@@ -393,35 +397,49 @@ Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOption
     if (!claimed || complete) break;
   }
   // Refit the finds together when there are several.
-  if (diagnosis.found.size() > 1) {
-    const EffectFit joint = fit_effects(loaded.model, channels, diagnosis.found, {}, 2 * options.max_evaluations);
-    if (joint.error.empty()) diagnosis.found = joint.effects;
+  if (claims.size() > 1) {
+    const EffectFit joint = fit_effects(loaded.model, channels, claims, {}, 2 * options.max_evaluations);
+    if (joint.error.empty()) claims = joint.effects;
   }
-  nlohmann::json fragments = nlohmann::json::array();
-  for (const auto& effect : diagnosis.found) fragments.push_back(effect_to_json(effect, loaded.units));
-  diagnosis.fix = {{"effects", fragments}};
-  // The verdict: do the finds, together, bring the model to the noise floor?
+  // The verdict: do the claims, together, bring the model to the noise floor? Only then are they
+  // the fix; otherwise they are leads, and the fix stays empty.
   const DiagnosisSearch& last = diagnosis.searches.back();
   diagnosis.noise_objective = last.noise_objective;
   diagnosis.objective_before = diagnosis.searches.front().objective_before;
-  if (!diagnosis.found.empty()) {
+  diagnosis.objective_after = diagnosis.objective_before;
+  diagnosis.rating_after = diagnosis.rating_before;
+  if (diagnosis.searches.front().verdict == "nothing_missing") {
+    diagnosis.verdict = "nothing_missing";
+    diagnosis.reason = diagnosis.searches.front().reason;
+  } else if (!claims.empty()) {
     std::vector<Signal> curves;
-    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, run_with_effects(loaded.model, diagnosis.found), &curves));
+    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, run_with_effects(loaded.model, claims), &curves));
     diagnosis.rating_after = weighted_rating(channels, channel_ratings(channels, curves));
     const bool at_floor = diagnosis.rating_after >= diagnosis.noise_floor - diagnosis.noise_floor_tolerance &&
                           diagnosis.objective_after <= noise_objective_factor * diagnosis.noise_objective;
     std::string names;
-    for (const auto& effect : diagnosis.found) names += (names.empty() ? "" : " and ") + effect.type + " on " + effect.on;
-    diagnosis.verdict = at_floor ? "explained" : "unexplained";
-    diagnosis.reason = names + format(" lift the rating from %.3f to %.3f", diagnosis.rating_before, diagnosis.rating_after) +
-                       format(at_floor ? ", at the noise floor (%.3f)" : ", short of the noise floor (%.3f)", diagnosis.noise_floor) +
-                       (at_floor ? "" : last.verdict == "partly_explained" ? ": search deeper (--depth)" : ": the rest is not in the library");
+    for (const auto& effect : claims) names += (names.empty() ? "" : " and ") + effect.type + " on " + effect.on;
+    diagnosis.reason = names + format(claims.size() == 1 ? " lifts the rating from %.3f to %.3f" : " lift the rating from %.3f to %.3f",
+                                      diagnosis.rating_before, diagnosis.rating_after);
+    if (at_floor) {
+      diagnosis.verdict = "explained";
+      diagnosis.reason += format(", at the noise floor (%.3f)", diagnosis.noise_floor);
+      diagnosis.found = std::move(claims);
+    } else {
+      diagnosis.verdict = "unexplained";
+      diagnosis.reason += format(" but leave %.2f times the noise's residual, short of the noise floor (%.3f): ",
+                                 diagnosis.objective_after / std::max(diagnosis.noise_objective, 1e-300), diagnosis.noise_floor) +
+                          (last.verdict == "partly_explained" ? "search deeper (--depth); " : "") +
+                          "they are leads, not a fix (a wrong model value, or an effect outside the library)";
+      for (const auto& effect : claims) diagnosis.leads.push_back(effect_to_json(effect, loaded.units));
+    }
   } else {
-    diagnosis.objective_after = diagnosis.objective_before;
-    diagnosis.rating_after = diagnosis.rating_before;
     diagnosis.verdict = "unexplained";
     diagnosis.reason = last.reason;
   }
+  nlohmann::json fragments = nlohmann::json::array();
+  for (const auto& effect : diagnosis.found) fragments.push_back(effect_to_json(effect, loaded.units));
+  diagnosis.fix = {{"effects", fragments}};
   diagnosis.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return diagnosis;
 }
@@ -496,12 +514,14 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
                           {"case_file", diagnosis.case_file.string()},
                           {"measured", diagnosis.measured_source},
                           {"code_version", diagnosis.code_version},
+                          {"input_hash", diagnosis.input_hash},
                           {"verdict", diagnosis.verdict},
                           {"reason", diagnosis.reason},
                           {"channels", channels},
                           {"candidates", searches.empty() ? nlohmann::json::array() : searches.front()["candidates"]},
                           {"searches", searches},
                           {"fix", diagnosis.fix}};
+  document["leads"] = diagnosis.leads;
   // The ratings, objectives and wall time, each under its member's name.
   constexpr std::pair<const char*, double Diagnosis::*> numbers[] = {
       {"rating_before", &Diagnosis::rating_before},     {"rating_after", &Diagnosis::rating_after},

@@ -5,15 +5,18 @@
 //    the inner corridor (ranked by their share of the error), event timing simulated vs measured,
 //    the residual's spectrum peaks, an impact energy balance where force and deflection are both
 //    measured, and the noise floor (the rating a perfect model would reach on these data).
-// 2. Which effect: every candidate (effect x element it can attach to, touching the compared
-//    channels) is fitted (pipeline/effect_fit) in parallel and ranked by the rating it reaches.
-//    The best candidate is claimed only when its fall of the residual is significant (F test) and
-//    mends at least half of what the residual holds beyond the noise; the verdict is "explained"
-//    when the claimed effects together bring the rating to the noise floor and the residual to
-//    the noise's (twice the sum of squares the estimated noise gives), else "unexplained", never
-//    a forced guess. A baseline whose residual is already the noise's has nothing to explain.
-// 3. The fix: the "effects" entries of the claimed effects with their fitted values; depth 2
-//    repeats the search with the first one enabled, then refits both together.
+// 2. Which effect: a baseline whose residual is already the noise's (at most twice the sum of
+//    squares the estimated noise gives) has nothing missing, and nothing is fitted. Otherwise every
+//    candidate (effect x element it can attach to, touching the compared channels) is fitted
+//    (pipeline/effect_fit) in parallel and ranked by the rating it reaches. The best candidate is
+//    claimed only when its fall of the residual is significant (F test) and mends at least half of
+//    what the residual holds beyond the noise; depth 2 repeats the search with the first claim
+//    enabled, then refits the claims together.
+// 3. The verdict and the fix: "explained" when the claims together bring the rating to the noise
+//    floor and the residual to the noise's; they are then the fix (the "effects" entries with their
+//    fitted values). Otherwise "unexplained": the claims are only leads and the fix is empty, never
+//    a forced guess (a wrong model value or physics outside the library mends part of a residual
+//    too). "nothing_missing" when step 2 found nothing to explain.
 #pragma once
 
 #include "pipeline/diagnosis/diagnosis_result.hpp"

@@ -77,8 +77,9 @@ struct DiagnosisSearch {
   double objective_before = 0.0; // sum of squares of the normalised residuals
   double noise_objective = 0.0;  // what the data's noise alone would leave
   std::vector<CandidateDiagnosis> candidates; // best first
-  // explained (to the noise floor), partly_explained (the best is claimed, more is missing) or
-  // unexplained (nothing claimed: nothing missing, or nothing in the library mends it).
+  // explained (to the noise floor), partly_explained (the best is claimed, more is missing),
+  // nothing_missing (the residual is the noise's: no candidate fitted) or unexplained (nothing
+  // claimed: nothing in the library mends it).
   std::string verdict, reason;
 };
 
@@ -102,15 +103,21 @@ struct Diagnosis {
   std::filesystem::path case_file;
   std::string measured_source;
   std::string code_version;
+  std::string input_hash; // pipeline/diagnosis/diagnosis_reuse.hpp: the same inputs give the same key
   std::vector<ChannelDiagnosis> channels;
   std::optional<EnergyBalance> energy;
   double rating_before = 0.0;
   double noise_floor = 0.0, noise_floor_spread = 0.0, noise_floor_tolerance = 0.0;
-  std::string verdict, reason;  // explained: the finds bring the model to the noise floor
+  // explained: the claimed effects, together, bring the model to the noise floor (they are the
+  // fix); nothing_missing: the model's residual is already the noise's (nothing was fitted);
+  // unexplained: nothing reaches the floor (a wrong model value, or physics outside the library):
+  // the fix is empty and the best partial claims are leads.
+  std::string verdict, reason;
   std::vector<DiagnosisSearch> searches;
-  std::vector<EnabledEffect> found;            // claimed effects, jointly refitted (SI)
-  nlohmann::json fix;                          // {"effects": [...]} in the case's units
-  double rating_after = 0.0;                   // with every found effect enabled
+  std::vector<EnabledEffect> found;            // the fix's effects, jointly refitted (SI); only when explained
+  nlohmann::json fix;                          // {"effects": [...]} in the case's units; empty unless explained
+  nlohmann::json leads = nlohmann::json::array(); // "effects" entries of the claims short of the floor (case units)
+  double rating_after = 0.0;                   // with the fix enabled (unexplained: with the leads)
   double objective_before = 0.0, objective_after = 0.0, noise_objective = 0.0;
   double wall_seconds = 0.0;
 };

@@ -48,7 +48,9 @@ DiagnosisSummary read_summary(const fs::path& page, const fs::path& root) {
   summary.rating_after = json_number(document, "rating_after");
   summary.noise_floor = json_number(document, "noise_floor");
   summary.noise_floor_tolerance = json_number(document, "noise_floor_tolerance");
-  if (const auto fix = document.find("fix"); fix != document.end() && fix->is_object()) {
+  // The fix's effects, which only an explained verdict has.
+  const auto fix = document.find("fix");
+  if (summary.verdict == "explained" && fix != document.end() && fix->is_object()) {
     if (const auto effects = fix->find("effects"); effects != fix->end() && effects->is_array())
       for (const nlohmann::json& effect : *effects)
         if (effect.is_object())

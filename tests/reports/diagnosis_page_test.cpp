@@ -254,6 +254,48 @@ TEST(DiagnosisPageEdges, UnexplainedWithoutFix) {
   EXPECT_EQ(attribute_values(html, "src").size(), 6u);
 }
 
+TEST(DiagnosisPageEdges, UnexplainedShowsItsPartialClaimsAsLeadsNeverAsAFix) {
+  ScratchDirectory scratch;
+  Diagnosis d = sample_diagnosis();
+  d.verdict = "unexplained";
+  d.reason = "joint_stop_hardening on neck lifts the rating from 0.610 to 0.800 but leaves 40 times the noise's residual";
+  d.found.clear();
+  d.fix = {{"effects", nlohmann::json::array()}};
+  d.leads = nlohmann::json::array({{{"type", "joint_stop_hardening"}, {"on", "neck"}, {"onset", 12.5}}});
+  write_diagnosis_page(d, scratch.path());
+  const std::string html = read_all(scratch.path() / "index.html");
+  EXPECT_NE(html.find("no fix to paste"), std::string::npos);
+  EXPECT_NE(html.find("Leads, not a fix"), std::string::npos);
+  EXPECT_NE(html.find("<pre class=\"lead\">"), std::string::npos);
+  EXPECT_NE(html.find("joint_stop_hardening"), std::string::npos);
+  EXPECT_EQ(html.find("<pre class=\"fix\">"), std::string::npos);
+  EXPECT_EQ(html.find("Paste these entries"), std::string::npos);
+}
+
+TEST(DiagnosisPageEdges, AFixWithoutAnExplainedVerdictIsNotOfferedForPasting) {
+  ScratchDirectory scratch;
+  Diagnosis d = sample_diagnosis(); // found and fix set
+  d.verdict = "unexplained";
+  write_diagnosis_page(d, scratch.path());
+  const std::string html = read_all(scratch.path() / "index.html");
+  EXPECT_EQ(html.find("Paste these entries"), std::string::npos);
+  EXPECT_EQ(html.find("<pre class=\"fix\">"), std::string::npos);
+}
+
+TEST(DiagnosisPageEdges, NothingMissingSaysThereIsNothingToFix) {
+  ScratchDirectory scratch;
+  Diagnosis d = sample_diagnosis();
+  d.verdict = d.searches[0].verdict = "nothing_missing";
+  d.searches[0].candidates.clear();
+  d.found.clear();
+  d.fix = {{"effects", nlohmann::json::array()}};
+  write_diagnosis_page(d, scratch.path());
+  const std::string html = read_all(scratch.path() / "index.html");
+  EXPECT_NE(html.find("verdict verdict-explained"), std::string::npos);
+  EXPECT_NE(html.find("Nothing to fix"), std::string::npos);
+  EXPECT_EQ(html.find("<pre class=\"fix\">"), std::string::npos);
+}
+
 TEST(DiagnosisPageEdges, PlotThatGnuplotCannotDrawShowsTheError) {
   ScratchDirectory scratch;
   const char* old_path = std::getenv("PATH");

@@ -5,6 +5,7 @@
 // must reach the noise floor; on the noise-only control nothing may be claimed.
 #include "pipeline/validation/correlation_history.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/diagnosis/synthesize.hpp"
 #include "pipeline/validation/validate_case.hpp"
 #include "tests/test_support/committed_cases.hpp"
 #include "tests/test_support/scratch_directory.hpp"
@@ -85,18 +86,53 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                                          HiddenEffectCase{"airbag_config2_057psi_creep", 1}),
                          name_of);
 
-TEST(HiddenEffectsControl, NoiseOnlyDataClaimsNoEffect) {
+TEST(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
   ASSERT_TRUE(truth_of("torso_rubber_spine_noise_only")["effects"].empty());
   DiagnosisOptions options;
   options.depth = 2;
   const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/torso_rubber_spine_noise_only"), options);
-  EXPECT_EQ(diagnosis.verdict, "unexplained");
+  EXPECT_EQ(diagnosis.verdict, "nothing_missing") << diagnosis.reason;
   EXPECT_TRUE(diagnosis.found.empty());
   EXPECT_TRUE(diagnosis.fix["effects"].empty());
-  for (const auto& search : diagnosis.searches)
-    for (const auto& candidate : search.candidates) EXPECT_FALSE(candidate.claimed) << candidate.effect << " on " << candidate.on;
+  EXPECT_TRUE(diagnosis.leads.empty());
+  ASSERT_EQ(diagnosis.searches.size(), 1u);
+  EXPECT_TRUE(diagnosis.searches[0].candidates.empty()) << "nothing to explain: no candidate is fitted";
   // The residual is the noise's: the model is at the floor.
   EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
+}
+
+// The commonest error of a real model is a wrong value, not a missing mechanism. Data made from the
+// committed case with a heavier head (weight and inertia 15 % up, the same lab noise) are partly
+// mended by several effects of the library, but none reaches the noise floor: the verdict is
+// unexplained, the fix is empty, and the partial claims are only leads.
+class HiddenModelError : public test::ScratchDirectoryTest {};
+
+TEST_F(HiddenModelError, AHeavierHeadIsNotFixedWithAnEffect) {
+  const fs::path model_file = test::source_directory / "cases/models/head_neck_pendulum.json";
+  const nlohmann::json model = test::read_json(model_file);
+  nlohmann::json head;
+  for (const nlohmann::json& segment : model["segments"])
+    if (segment["name"] == "HEAD") head = {{"name", "HEAD"}, {"weight", segment["weight"]}, {"inertia", segment["inertia"]}};
+  ASSERT_FALSE(head.is_null());
+  head["weight"] = 1.15 * head["weight"].get<double>();
+  for (auto& moment : head["inertia"]) moment = 1.15 * moment.get<double>();
+  nlohmann::json variant = test::read_json(test::committed_case_file("hidden_effects/head_neck_pendulum_mode"));
+  variant["include"] = {model_file.string()};
+  variant.erase("comparisons");
+  variant["segments"] = {head};
+  nlohmann::json truth = truth_of("head_neck_pendulum_mode");
+  truth.erase("effects");
+  synthesize(write_json("heavy_head.json", variant), write_json("truth.json", truth), directory_ / "data");
+
+  DiagnosisOptions options;
+  options.depth = 2;
+  options.measured = directory_ / "data";
+  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/head_neck_pendulum_mode"), options);
+  EXPECT_EQ(diagnosis.verdict, "unexplained") << diagnosis.reason;
+  EXPECT_TRUE(diagnosis.found.empty());
+  EXPECT_TRUE(diagnosis.fix["effects"].empty()) << diagnosis.fix.dump();
+  EXPECT_GT(diagnosis.objective_after, 2.0 * diagnosis.noise_objective) << "with the leads it stays above the noise";
+  EXPECT_TRUE(to_json(diagnosis)["fix"]["effects"].empty());
 }
 
 // Pasting the fix into the case and validating again records the rise in the history.

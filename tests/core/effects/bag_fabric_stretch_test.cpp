@@ -1,5 +1,5 @@
 // bag_fabric_stretch: the bag's free volume grows by C (p - p0); the pressure rise under a
-// penetrator falls, to first order, by the gas's compliance_parameters V/p_abs over the sum C + V/p_abs.
+// penetrator falls, to first order, by the gas's compliance V/p_abs over the sum C + V/p_abs.
 #include "core/effects/effect_library.hpp"
 
 #include "core/simulate.hpp"
@@ -21,7 +21,7 @@ using test::channel;
 using test::initial_gauge;
 
 const double nominal_volume = 4.0 / 3.0 * std::numbers::pi * std::pow(bag_radius, 3);
-// The isothermal gas's own compliance_parameters -dV/dp = V / p_abs at the start, m^3/Pa.
+// The isothermal gas's own compliance -dV/dp = V / p_abs at the start, m^3/Pa.
 const double gas_compliance = nominal_volume / (ambient + initial_gauge);
 
 EffectParameters compliance_parameters(double value) { return test::effect_parameters({value}); }

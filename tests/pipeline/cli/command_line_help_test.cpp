@@ -1,32 +1,16 @@
 // The built `cvs` program: every subcommand answers --help and -h with its own usage and exits 0
 // (doing nothing else), `cvs --help`, `cvs -h` and `cvs help` print the whole usage, and a bad
 // command line exits 2 with the usage on standard error.
+#include "tests/test_support/run_cvs.hpp"
+
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output; // standard output and standard error
-};
-
-// Runs `cvs <arguments>` from the working directory of the tests.
-Outcome run_cvs(const std::string& arguments) {
-  const std::string command = std::string("'") + CVS_BINARY + "' " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return outcome;
-  std::array<char, 4096> buffer;
-  for (std::size_t read; (read = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) outcome.output.append(buffer.data(), read);
-  const int status = ::pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
+using cvs::test::run_cvs;
+using Outcome = cvs::test::CommandOutcome;
 
 const char* const subcommands[] = {"run",    "validate",  "history",    "show",     "score",  "filter",
                                    "injury", "reference", "synthesize", "diagnose", "version"};

@@ -27,7 +27,7 @@ TEST_F(DiagnosisSummaries, ReadsEveryPageByCaseName) {
   page("torso", R"({"case": "torso_pendulum", "verdict": "explained", "reason": "r", "rating_before": 0.5,
                     "rating_after": 0.9, "noise_floor": 0.95, "noise_floor_tolerance": 0.02,
                     "fix": {"effects": [{"type": "joint_stop_hardening", "on": "neck"}, {"type": "t", "on": "e"}]}})");
-  page("sled/run 7", R"({"verdict": "unexplained"})");
+  page("sled/run 7", R"({"verdict": "unexplained", "fix": {"effects": [{"type": "joint_stop_hardening", "on": "neck"}]}})");
   page("broken", "{ not json");
   const auto summaries = find_diagnosis_summaries(directory_);
   ASSERT_EQ(summaries.size(), 3u);
@@ -36,6 +36,7 @@ TEST_F(DiagnosisSummaries, ReadsEveryPageByCaseName) {
   EXPECT_EQ(summaries[1].case_name, "sled/run 7") << "without a case, the directory under the root";
   EXPECT_EQ(summaries[1].verdict, "unexplained");
   EXPECT_TRUE(std::isnan(summaries[1].rating_before));
+  EXPECT_EQ(summaries[1].effects, "") << "an unexplained page's fix (from an older version) is not listed";
   EXPECT_EQ(summaries[2].case_name, "torso_pendulum");
   EXPECT_EQ(summaries[2].page, directory_ / "torso");
   EXPECT_EQ(summaries[2].verdict, "explained");

@@ -93,7 +93,7 @@ TEST(CurveMetrics, SpragueGeersZeroCurves) {
   EXPECT_THROW(sprague_geers(curve, std::vector<double>(99, 0.0)), std::invalid_argument);
 }
 
-// An offset of 0.1 on a unit sine_samples (peak-to-peak range 2): RMS 0.1, NRMSE 0.05.
+// An offset of 0.1 on a unit sine (peak-to-peak range 2): RMS 0.1, NRMSE 0.05.
 TEST(CurveMetrics, NormalizedRmsError) {
   const std::vector<double> test = sine_samples(2001, 4.0, 0.0);
   std::vector<double> cae = test;
