@@ -76,7 +76,7 @@ else()
 endif()
 
 # ---------------------------------------------------------------------------
-# code_version(): `git describe` of the source tree, regenerated on every build.
+# code_version(): `git describe` of the source tree ("-dirty" for edited code), regenerated on every build.
 # The script only rewrites the source when the text changes, so nothing rebuilds needlessly.
 # ---------------------------------------------------------------------------
 set(generated_dir ${CMAKE_BINARY_DIR}/generated)
@@ -88,18 +88,30 @@ set(version "unknown")
 find_package(Git QUIET)
 if(GIT_FOUND)
   execute_process(
-    COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} describe --always --dirty --tags
+    COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} describe --always --tags
     RESULT_VARIABLE describe_result
     OUTPUT_VARIABLE describe_output
     OUTPUT_STRIP_TRAILING_WHITESPACE
     ERROR_QUIET)
   if(describe_result EQUAL 0 AND NOT describe_output STREQUAL "")
     set(version "${describe_output}")
+    # "-dirty" when a tracked file differs from the commit, except the correlation history that
+    # `cvs validate` itself appends to (data, not code: it must not change the program).
+    execute_process(
+      COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} status --porcelain --untracked-files=no -- .
+              ":(exclude)reports/correlation_history.tsv"
+      RESULT_VARIABLE status_result
+      OUTPUT_VARIABLE status_output
+      OUTPUT_STRIP_TRAILING_WHITESPACE
+      ERROR_QUIET)
+    if(status_result EQUAL 0 AND NOT status_output STREQUAL "")
+      set(version "${version}-dirty")
+    endif()
   endif()
 endif()
 string(REPLACE "\\" "\\\\" version "${version}")
 string(REPLACE "\"" "\\\"" version "${version}")
-set(text "// Generated at build time from `git describe --always --dirty --tags`; do not edit.
+set(text "// Generated at build time from `git describe --always --tags` and `git status`; do not edit.
 #include \"pipeline/version.hpp\"
 
 namespace cvs {

@@ -3,8 +3,9 @@
 
 namespace cvs {
 
-// `git describe --always --dirty --tags` of the source tree at build time, or "unknown" when
-// the tree is not a git checkout with a commit. Defined in a source generated on every build.
+// `git describe --always --tags` of the source tree at build time, with "-dirty" when a tracked
+// file other than reports/correlation_history.tsv (which `cvs validate` appends to) differs from
+// the commit; "unknown" when the tree is not a git checkout with a commit. Defined in a source generated on every build.
 const char* code_version();
 
 } // namespace cvs
