@@ -57,7 +57,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
         return 0;
       }
     }
-    const Diagnosis diagnosis = diagnose(case_file, options);
+    const Diagnosis diagnosis = diagnose(loaded, options);
     write_diagnosis_page(diagnosis, directory);
     std::printf("%s: rating %.3f, noise floor %.3f +- %.3f\n", diagnosis.case_name.c_str(), diagnosis.rating_before,
                 diagnosis.noise_floor, diagnosis.noise_floor_tolerance);

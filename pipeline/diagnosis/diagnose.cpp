@@ -334,11 +334,14 @@ SearchContext context_for(const Model& model, const std::vector<DiagnosisChannel
 } // namespace
 
 Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOptions& options) {
+  return diagnose(load_case(case_file), options);
+}
+
+Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Diagnosis diagnosis;
-  const LoadedCase loaded = load_case(case_file);
   diagnosis.case_name = loaded.name;
-  diagnosis.case_file = case_file;
+  diagnosis.case_file = loaded.file;
   diagnosis.code_version = code_version();
   diagnosis.input_hash = diagnosis_input_hash(loaded, options);
   diagnosis.measured_source = options.measured ? options.measured->string() : "the case's comparisons";

@@ -19,6 +19,7 @@
 //    too). "nothing_missing" when step 2 found nothing to explain.
 #pragma once
 
+#include "pipeline/case/loaded_case.hpp"
 #include "pipeline/diagnosis/diagnosis_result.hpp"
 
 #include <nlohmann/json.hpp>
@@ -37,6 +38,8 @@ struct DiagnosisOptions {
 
 // The diagnosis of one case (pipeline/diagnosis/diagnosis_result.hpp holds what it finds).
 Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOptions& options);
+// The same for a case already loaded (the command line loads it once, for the reuse key too).
+Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options);
 
 // The diagnosis as diagnosis.json holds it.
 nlohmann::json to_json(const Diagnosis& diagnosis);

@@ -116,9 +116,8 @@ TEST_F(HiddenModelError, AHeavierHeadIsNotFixedWithAnEffect) {
   ASSERT_FALSE(head.is_null());
   head["weight"] = 1.15 * head["weight"].get<double>();
   for (auto& moment : head["inertia"]) moment = 1.15 * moment.get<double>();
-  nlohmann::json variant = test::read_json(test::committed_case_file("hidden_effects/head_neck_pendulum_mode"));
+  nlohmann::json variant = test::committed_case_copy("hidden_effects/head_neck_pendulum_mode");
   variant["include"] = {model_file.string()};
-  variant.erase("comparisons");
   variant["segments"] = {head};
   nlohmann::json truth = truth_of("head_neck_pendulum_mode");
   truth.erase("effects");

@@ -1,5 +1,6 @@
 // Loading whole cases: the units, their conversion to SI, the error messages, the Part 572 model.
 #include "tests/pipeline/case/case_loader_test_support.hpp"
+#include "tests/test_support/committed_cases.hpp"
 
 #include "core/rotation.hpp"
 #include "pipeline/units/units.hpp"
@@ -242,7 +243,7 @@ TEST_F(CaseLoaderTest, InitialStateErrors) {
 // ---- The Part 572 model -----------------------------------------------------------------------
 
 TEST_F(CaseLoaderTest, Part572ModelLoads) {
-  const fs::path model_file = fs::path(CVS_SOURCE_DIR) / "cases/models/part572_50th.json";
+  const fs::path model_file = test::source_directory / "cases/models/part572_50th.json";
   json text = {{"name", "part572"},
                {"units", {{"length", "in"}, {"force", "lb"}, {"time", "s"}, {"angle", "deg"}}},
                {"include", {fs::absolute(model_file).string()}}};

@@ -15,10 +15,6 @@
 #include <unistd.h>
 #include <utility>
 
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
-
 namespace cvs::case_test {
 
 using json = nlohmann::json;

@@ -6,6 +6,7 @@
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/units/units.hpp"
 #include "tests/pipeline/case/case_loader_test_support.hpp"
+#include "tests/test_support/committed_cases.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -17,10 +18,6 @@
 #include <fstream>
 #include <numbers>
 #include <string>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
@@ -284,9 +281,7 @@ TEST_F(EffectLoader, EveryParameterHasAUnitInTheReportsUnits) {
 
 TEST_F(EffectLoader, TheVerificationCaseTakesEffectsWithoutChangingItsModelOtherwise) {
   // cases/verification/compound_pendulum.json, copied with its measured comparison dropped.
-  std::ifstream in(fs::path(CVS_SOURCE_DIR) / "cases/verification/compound_pendulum.json");
-  json text = json::parse(in);
-  text.erase("comparisons");
+  json text = test::committed_case_copy("verification/compound_pendulum");
   const LoadedCase plain = load_case(write(text, json()));
   EXPECT_TRUE(plain.effects.empty());
   EXPECT_TRUE(plain.model.joints[0].torque_terms.empty());

@@ -2,6 +2,7 @@
 
 #include "pipeline/run/results_file.hpp"
 #include "pipeline/run/run_case.hpp"
+#include "tests/test_support/committed_cases.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +16,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-
-#ifndef CVS_SOURCE_DIR
-#define CVS_SOURCE_DIR "."
-#endif
 
 namespace cvs {
 namespace {
@@ -255,10 +252,8 @@ TEST(ScalarRequests, RunCaseWritesTheCaseScalars) {
   const fs::path directory = fs::temp_directory_path() / ("cvs_scalar_requests_" + std::to_string(::getpid()));
   fs::remove_all(directory);
   fs::create_directories(directory);
-  std::ifstream source(fs::path(CVS_SOURCE_DIR) / "cases/verification/compound_pendulum.json");
-  nlohmann::json text = nlohmann::json::parse(source);
+  nlohmann::json text = test::committed_case_copy("verification/compound_pendulum");
   text["solver"]["output_interval"] = 0.001;
-  text.erase("comparisons"); // its reference curve is found relative to the case's own folder
   text["scalars"] = nlohmann::json::parse(R"([
     {"name": "t_vertical", "channel": "energy.kinetic", "statistic": "time_of_max"},
     {"name": "pitch_at_vertical", "channel": "pendulum.pitch", "statistic": "value_at", "at": "t_vertical",
