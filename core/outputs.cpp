@@ -152,7 +152,7 @@ Mat3 relative_attitude(const State& state, const OutputRequest& request) {
 } // namespace
 
 OutputRecorder::OutputRecorder(const Model& model, Results& results)
-    : results_(results), sensor_records_(model.outputs.size()) {
+    : results_(results), sensor_record_of_request_(model.outputs.size(), -1) {
   for (int r = 0; r < static_cast<int>(model.outputs.size()); ++r) {
     const OutputRequest& request = model.outputs[r];
     const JointType joint_type = request.joint >= 0 ? model.joints[request.joint].type : JointType::ball;
@@ -180,6 +180,15 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results)
       if (request.motion >= 0)
         channel.source = "segment " + model.segments[model.prescribed_motions[request.motion].segment].name;
       sources_.push_back({r, static_cast<int>(found - names.begin()), static_cast<int>(results.channels.size())});
+      if (request.kind == OutputRequest::Kind::accelerometer) {
+        if (sensor_record_of_request_[r] < 0) {
+          sensor_record_of_request_[r] = static_cast<int>(results.sensor_records.size());
+          results.sensor_records.push_back({r, {}, {}, {}});
+        }
+        SensorRecord& record = results.sensor_records[sensor_record_of_request_[r]];
+        record.channels.push_back(static_cast<int>(results.channels.size()));
+        record.components.push_back(static_cast<int>(found - names.begin()));
+      }
       results.channels.push_back(std::move(channel));
     }
   }
@@ -190,8 +199,10 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
   results_.time.push_back(time);
   for (std::size_t r = 0; r < model.outputs.size(); ++r) {
     const OutputRequest& request = model.outputs[r];
-    if (request.kind == Kind::accelerometer && !request.sensor_terms.empty())
-      sensor_records_[r].push_back(request.sensor_axes * point_acceleration(state, request.segment, request.point));
+    if (const int index = sensor_record_of_request_[r]; index >= 0) {
+      const Vec3 acceleration = point_acceleration(state, request.segment, request.point);
+      results_.sensor_records[index].rigid_acceleration.push_back({acceleration.x(), acceleration.y(), acceleration.z()});
+    }
   }
   Energies energies;
   bool energies_ready = false;
@@ -308,18 +319,21 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
   }
 }
 
-void OutputRecorder::finish(const Model& model) {
-  for (std::size_t r = 0; r < model.outputs.size(); ++r) {
-    const OutputRequest& request = model.outputs[r];
-    std::vector<Vec3>& record = sensor_records_[r];
-    if (record.empty()) continue;
-    for (const SensorTerm& term : request.sensor_terms) term.apply(term.parameters, results_.time, record);
-    // Rewrite the request's channels from the modified record (x, y, z, r as requested).
-    for (const Source& source : sources_) {
-      if (source.request != static_cast<int>(r)) continue;
-      std::vector<double>& values = results_.channels[source.channel].values;
-      for (std::size_t k = 0; k < record.size() && k < values.size(); ++k)
-        values[k] = component_of(record[k], source.component) * request.scale;
+void OutputRecorder::finish(const Model& model) { apply_sensor_terms(model, results_); }
+
+void apply_sensor_terms(const Model& model, Results& results) {
+  std::vector<Vec3> record;
+  for (const SensorRecord& sensor : results.sensor_records) {
+    const OutputRequest& request = model.outputs.at(sensor.request);
+    record.assign(sensor.rigid_acceleration.size(), Vec3::Zero());
+    for (std::size_t k = 0; k < record.size(); ++k)
+      record[k] = request.sensor_axes *
+                  Vec3(sensor.rigid_acceleration[k][0], sensor.rigid_acceleration[k][1], sensor.rigid_acceleration[k][2]);
+    for (const SensorTerm& term : request.sensor_terms) term.apply(term.parameters, results.time, record);
+    for (std::size_t i = 0; i < sensor.channels.size(); ++i) {
+      Channel& channel = results.channels[sensor.channels[i]];
+      for (std::size_t k = 0; k < record.size() && k < channel.values.size(); ++k)
+        channel.values[k] = component_of(record[k], sensor.components[i]) * request.scale;
     }
   }
 }

@@ -48,9 +48,14 @@ private:
   };
   Results& results_;
   std::vector<Source> sources_;
-  // Accelerometers with sensor terms: their acceleration in sensor axes, m/s^2, per sample.
-  std::vector<std::vector<Vec3>> sensor_records_; // one per request (empty when unused)
+  std::vector<int> sensor_record_of_request_; // index into Results::sensor_records, or -1
 };
+
+// Rewrites the accelerometer channels of `results` from their rigid-body records with the sensor
+// axes and terms `model` has now: a sensor effect enabled after the run acts as if it had been
+// there (the dynamics do not depend on sensors). `model` is the run's model, its output requests
+// the same but for their sensor axes and terms.
+void apply_sensor_terms(const Model& model, Results& results);
 
 // The component names of an output kind, in order (used by the loader to check requests).
 const std::vector<std::string>& output_components(OutputRequest::Kind kind, JointType joint_type = JointType::ball);

@@ -2,6 +2,7 @@
 // statistics. Written to HDF5 by pipeline/results_file.
 #pragma once
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,6 +35,17 @@ struct SolverStatistics {
   double wall_seconds = 0.0;
 };
 
+// One accelerometer's rigid-body reading before its sensor axes and terms (effects) act: the
+// acceleration of its point in segment axes, m/s^2, per sample, and the channels it feeds. Kept so
+// that sensor effects can act again on the same run (core/outputs.hpp apply_sensor_terms); not
+// written to files.
+struct SensorRecord {
+  int request = 0;                 // index into Model::outputs
+  std::vector<int> channels;       // indices into Results::channels
+  std::vector<int> components;     // per channel: 0 x, 1 y, 2 z, 3 resultant
+  std::vector<std::array<double, 3>> rigid_acceleration; // segment axes
+};
+
 struct Results {
   std::string case_name;
   std::vector<double> time;  // s
@@ -41,6 +53,7 @@ struct Results {
   std::vector<Scalar> scalars;
   SolverStatistics solver;
   std::vector<std::string> messages; // warnings the run produced (e.g. inconsistent input)
+  std::vector<SensorRecord> sensor_records; // one per accelerometer request
 
   const Channel* find_channel(const std::string& name) const {
     for (const auto& channel : channels)

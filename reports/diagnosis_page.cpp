@@ -30,11 +30,12 @@ std::string dump_json(const nlohmann::json& json) {
   return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-// A fix exists only for an explained verdict: claims short of the floor are leads.
+// A fix exists only for an explained or parameter verdict: claims short of the floor are leads.
 bool has_fix(const Diagnosis& d) {
-  if (d.verdict != "explained" || !d.fix.is_object()) return false;
-  const auto effects = d.fix.find("effects");
-  return effects != d.fix.end() && effects->is_array() && !effects->empty();
+  if (!verdict_offers_fix(d.verdict) || !d.fix.is_object()) return false;
+  for (const char* key : {"effects", "parameters"})
+    if (const auto entries = d.fix.find(key); entries != d.fix.end() && entries->is_array() && !entries->empty()) return true;
+  return false;
 }
 
 std::string fix_section(const Diagnosis& d) {
@@ -44,9 +45,10 @@ std::string fix_section(const Diagnosis& d) {
     return html;
   }
   if (!has_fix(d)) {
-    html += "<p>There is no fix to paste: nothing in the effect library brings the model to the noise floor. The "
-            "cause may be a wrong model value (a mass, a stiffness, a force level), physics outside the library, or "
-            "effects these data cannot tell apart.</p>\n";
+    html += "<p>There is no fix to paste: nothing in the effect library, and no correction of a model value (a "
+            "segment's weight, a joint's stiffness, a contact's force level, the initial velocity, the record's time "
+            "origin), brings the model to the noise floor. The cause is physics outside the library, or several "
+            "errors these data cannot tell apart.</p>\n";
     if (d.leads.is_array() && !d.leads.empty()) {
       html += "<p>Leads, not a fix: the claims below mend part of the residual (the rating goes " +
               html_escape(rating_change(d.rating_before, d.rating_after)) +
@@ -55,10 +57,21 @@ std::string fix_section(const Diagnosis& d) {
     }
     return html;
   }
-  html += "<p>Paste these entries into the case's <code>\"effects\"</code> (or add this <code>\"effects\"</code> "
-          "member when the case has none) and rerun <code>cvs validate</code>. The values are in the case's units; "
-          "with them the rating goes " +
-          html_escape(rating_change(d.rating_before, d.rating_after)) + ".</p>\n";
+  const auto corrections = d.fix.find("parameters");
+  if (corrections != d.fix.end() && corrections->is_array() && !corrections->empty())
+    html += "<p>A model value is off, not a mechanism missing: each <code>\"parameters\"</code> entry gives the "
+            "model values it corrects (<code>\"corrected\"</code>: what they were, what they become, in the case's "
+            "units; a record time offset corrects the measured record's time origin instead). Change them in the "
+            "case or its model and rerun <code>cvs validate</code>.</p>\n";
+  const auto effects = d.fix.find("effects");
+  if (effects != d.fix.end() && effects->is_array() && !effects->empty())
+    html += "<p>Paste the <code>\"effects\"</code> entries into the case's <code>\"effects\"</code> (or add this "
+            "member when the case has none) and rerun <code>cvs validate</code>. The values are in the case's units.</p>\n";
+  html += "<p>With the fix the rating goes " + html_escape(rating_change(d.rating_before, d.rating_after)) + ".</p>\n";
+  const auto alternatives = d.fix.find("alternatives");
+  if (alternatives != d.fix.end() && alternatives->is_array() && !alternatives->empty())
+    html += "<p><strong>These data cannot tell the fix from its alternatives</strong> (<code>\"alternatives\"</code>: "
+            "each fits as well, information criteria within 6). Choose by another test before pasting.</p>\n";
   html += "<pre class=\"fix\">" + html_escape(dump_json(d.fix)) + "</pre>\n";
   return html;
 }

@@ -1,5 +1,6 @@
 #include "reports/diagnosis_page_format.hpp"
 
+#include "pipeline/diagnosis/diagnosis_result.hpp"
 #include "reports/text_escape.hpp"
 
 #include <cmath>
@@ -38,8 +39,6 @@ pre.fix { background: #f5f7fa; border: 1px solid #c8d2e0; padding: 0.8em 1em; ov
 pre.lead { background: #fbf7ee; border: 1px dashed #c68a00; padding: 0.8em 1em; overflow-x: auto; }
 )";
 
-// The verdicts that leave nothing to do but paste the fix (or nothing).
-bool explained(const std::string& verdict) { return verdict == "explained" || verdict == "nothing_missing"; }
 
 } // namespace
 
@@ -66,7 +65,7 @@ std::string plot_html(const Plot& plot, const std::string& alt, int height) {
 }
 
 std::string verdict_box(const std::string& verdict, const std::string& reason) {
-  const std::string css = explained(verdict) ? "verdict verdict-explained" : "verdict verdict-unexplained";
+  const std::string css = verdict_reaches_floor(verdict) ? "verdict verdict-explained" : "verdict verdict-unexplained";
   return "<div class=\"" + css + "\"><span class=\"word\">" + html_escape(or_dash(verdict)) + "</span>: " +
          html_escape(or_dash(reason)) + "</div>\n";
 }

@@ -56,18 +56,22 @@ std::string search_section(const DiagnosisSearch& search) {
   for (const CandidateDiagnosis& candidate : search.candidates) order.push_back(&candidate);
   std::stable_partition(order.begin(), order.end(), [](const CandidateDiagnosis* c) { return c->error.empty(); });
 
-  html += "<table>\n" + header_row({"Rank", "Effect", "On", "Parameters (\u00b1 uncertainty)", "Rating before \u2192 after",
-                                    "F statistic", "Claimed", "Evidence"});
+  html += "<p>Ranked by Schwarz's information criterion (BIC: the residual's fit, less a charge per fitted parameter); "
+          "an effect adds a mechanism, a parameter corrects a model value. Only the leading candidates are rated with "
+          "ISO/TS 18571.</p>\n";
+  html += "<table>\n" + header_row({"Rank", "Effect or correction", "Kind", "On", "Parameters (\u00b1 uncertainty)",
+                                    "Rating before \u2192 after", "BIC", "F statistic", "Claimed", "Evidence"});
   for (std::size_t k = 0; k < order.size(); ++k) {
     const CandidateDiagnosis& c = *order[k];
     const bool failed = !c.error.empty();
     html += std::string(failed ? "<tr class=\"greyed\">" : c.claimed ? "<tr class=\"claimed\">" : "<tr>") +
-            td_num(std::to_string(k + 1)) + td(or_dash(c.effect)) + td(or_dash(c.on));
+            td_num(std::to_string(k + 1)) + td(or_dash(c.effect)) + td(c.correction ? "parameter" : "effect") + td(or_dash(c.on));
     if (failed) {
-      html += "<td colspan=\"5\">not fitted: " + html_escape(c.error) + "</td>";
+      html += "<td colspan=\"6\">not fitted: " + html_escape(c.error) + "</td>";
     } else {
-      html += "<td class=\"parameters\">" + parameters_html(c) + "</td><td class=\"rating\">" + rating_html(c) + "</td>" +
-              td_num(f_statistic(c.f_statistic)) +
+      html += "<td class=\"parameters\">" + parameters_html(c) + "</td><td class=\"rating\">" +
+              (std::isfinite(c.rating_after) ? rating_html(c) : std::string("not rated")) + "</td>" +
+              td_num(format("%.1f", c.information_criterion)) + td_num(f_statistic(c.f_statistic)) +
               (c.claimed ? std::string("<td class=\"yes\">yes</td>") : std::string("<td>no</td>"));
       if (c.evidence.empty()) {
         html += td(dash);

@@ -1,5 +1,6 @@
 #include "reports/report_diagnoses_section.hpp"
 
+#include "pipeline/diagnosis/diagnosis_result.hpp"
 #include "reports/html_page.hpp"
 #include "reports/report_format.hpp"
 #include "reports/text_escape.hpp"
@@ -71,7 +72,7 @@ std::string diagnoses_section(const std::vector<DiagnosisSummary>& summaries, co
       continue;
     }
     const std::string verdict_class =
-        s.verdict == "explained" || s.verdict == "nothing_missing" ? "status-passed" : s.verdict == "unexplained" ? "notice" : "";
+        verdict_reaches_floor(s.verdict) ? "status-passed" : s.verdict == "unexplained" ? "notice" : "";
     html += "<td><span class=\"" + verdict_class + "\">" + html_escape(or_dash(s.verdict)) + "</span></td>" +
             td_num(rating(s.rating_before) + " \u2192 " + rating(s.rating_after)) +
             td_num(rating(s.noise_floor) + " \u00b1 " + rating(s.noise_floor_tolerance)) +

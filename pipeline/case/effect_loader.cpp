@@ -19,7 +19,10 @@ Dimension dimension_of(const std::string& name) {
       {"angle", Dimension::angle},                 {"torque", Dimension::torque},
       {"viscous", Dimension::viscous},             {"angular_speed", Dimension::angular_speed},
       {"linear_speed", Dimension::linear_speed},   {"acceleration", Dimension::acceleration},
-      {"frequency", Dimension::frequency},         {"volume_compliance", Dimension::volume_compliance}};
+      {"frequency", Dimension::frequency},         {"volume_compliance", Dimension::volume_compliance},
+      {"mass", Dimension::mass},                   {"moment_of_inertia", Dimension::moment_of_inertia},
+      {"spring_linear", Dimension::spring_linear}, {"spring_quadratic", Dimension::spring_quadratic},
+      {"spring_cubic", Dimension::spring_cubic}};
   const auto found = dimensions.find(name);
   if (found == dimensions.end()) throw std::logic_error("effect parameter of unknown dimension " + name);
   return found->second;
@@ -38,6 +41,11 @@ std::string unit_name(const std::string& dimension, const UnitSystem& units) {
   if (dimension == "linear_speed") return units.length_name + "/" + units.time_name;
   if (dimension == "acceleration") return units.length_name + "/" + units.time_name + "^2";
   if (dimension == "frequency") return units.time_name == "s" ? "Hz" : "1/" + units.time_name;
+  if (dimension == "mass") return units.force_name + "-" + units.time_name + "^2/" + units.length_name;
+  if (dimension == "moment_of_inertia") return units.force_name + "-" + units.length_name + "-" + units.time_name + "^2";
+  if (dimension == "spring_linear") return units.length_name + "-" + units.force_name + "/" + units.angle_name;
+  if (dimension == "spring_quadratic") return units.length_name + "-" + units.force_name + "/" + units.angle_name + "^2";
+  if (dimension == "spring_cubic") return units.length_name + "-" + units.force_name + "/" + units.angle_name + "^3";
   if (dimension == "volume_compliance")
     return units.length_name + "^3/" + (units.length_name == "in" && units.force_name == "lb" ? std::string("psi")
                                         : "(" + units.force_name + "/" + units.length_name + "^2)");

@@ -53,7 +53,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
         std::printf("%s: reused %s (case, measured data, options and program unchanged; --force reruns)\n",
                     loaded.name.c_str(), (directory / "index.html").string().c_str());
         std::printf("verdict: %s: %s\n", text("verdict").c_str(), text("reason").c_str());
-        if (text("verdict") == "explained") std::printf("fix: %s\n", stored->value("fix", nlohmann::json::object()).dump().c_str());
+        if (verdict_offers_fix(text("verdict"))) std::printf("fix: %s\n", stored->value("fix", nlohmann::json::object()).dump().c_str());
         return 0;
       }
     }
@@ -66,8 +66,9 @@ int diagnose_command(const std::vector<std::string>& arguments) {
       int shown = 0;
       for (const auto& candidate : search.candidates) {
         if (!candidate.error.empty() || shown++ >= 5) continue;
-        std::printf("  %-22s on %-14s rating %.3f -> %.3f  F %.3g", candidate.effect.c_str(), candidate.on.c_str(),
-                    candidate.rating_before, candidate.rating_after, candidate.f_statistic);
+        std::printf("  %-22s on %-14s %-9s rating %.3f -> %.3f  BIC %.1f", candidate.effect.c_str(), candidate.on.c_str(),
+                    candidate.correction ? "parameter" : "effect", candidate.rating_before, candidate.rating_after,
+                    candidate.information_criterion);
         for (const auto& parameter : candidate.parameters)
           if (parameter.fitted)
             std::printf("  %s = %.4g +- %.2g %s", parameter.name.c_str(), parameter.value, parameter.uncertainty, parameter.unit.c_str());

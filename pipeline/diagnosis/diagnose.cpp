@@ -7,6 +7,9 @@
 #include "pipeline/diagnosis/diagnosis_reuse.hpp"
 #include "pipeline/diagnosis/effect_fit.hpp"
 #include "pipeline/diagnosis/failure_evidence.hpp"
+#include "pipeline/diagnosis/parameter_corrections.hpp"
+#include "pipeline/diagnosis/residual_spectrum.hpp"
+#include "pipeline/joined_names.hpp"
 #include "pipeline/version.hpp"
 
 #include <algorithm>
@@ -34,6 +37,11 @@ constexpr double least_floor_tolerance = 0.02;
 constexpr double noise_objective_factor = 2.0;
 // A claimed effect removes at least this share of the residual beyond the noise's.
 constexpr double least_mended_share = 0.5;
+// Candidates rated with ISO/TS 18571 besides those that fit as well as the best.
+constexpr std::size_t rated_candidates = 5;
+// Candidates whose information criteria differ by less than this fit equally well (Kass and
+// Raftery 1995: a BIC difference below 6 is not strong evidence for either).
+constexpr double equal_fit_criterion = 6.0;
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
   char text[256];
@@ -75,9 +83,11 @@ double amplitude_near(const Residual& residual, double frequency) {
   return amplitude;
 }
 
+// An effect of the library on an element, or a parameter correction of one.
 struct Candidate {
-  const EffectDescriptor* descriptor = nullptr;
-  std::string on;
+  std::string type, on;
+  const std::vector<EffectParameter>* parameters = nullptr;
+  bool correction = false;
 };
 
 // Effects the search may add: every effect x element it attaches to, not already enabled, whose
@@ -107,16 +117,25 @@ std::vector<Candidate> candidate_effects(const Model& model, const std::vector<D
             seen = true;
         if (!seen) continue;
       }
-      candidates.push_back({&descriptor, names[i]});
+      candidates.push_back({descriptor.type, names[i], &descriptor.parameters, false});
+    }
+  }
+  // Corrections of the model's values: every element they apply to (the probe drops those
+  // that do not touch the compared channels).
+  for (const ParameterCorrection& correction : parameter_corrections()) {
+    const std::vector<std::string> names = correction_element_names(model, correction.target);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i].empty() || enabled.count(correction.type + " " + names[i])) continue;
+      if (!correction.check(model, static_cast<int>(i)).empty()) continue;
+      candidates.push_back({correction.type, names[i], &adjustment_parameters(correction.type), true});
     }
   }
   return candidates;
 }
 
 EnabledEffect default_effect(const Candidate& candidate) {
-  EnabledEffect effect{candidate.descriptor->type, candidate.on, {}};
-  for (std::size_t k = 0; k < candidate.descriptor->parameters.size(); ++k)
-    effect.parameters[k] = candidate.descriptor->parameters[k].default_value;
+  EnabledEffect effect{candidate.type, candidate.on, {}};
+  for (std::size_t k = 0; k < candidate.parameters->size(); ++k) effect.parameters[k] = (*candidate.parameters)[k].default_value;
   return effect;
 }
 
@@ -124,8 +143,8 @@ EnabledEffect default_effect(const Candidate& candidate) {
 // whether it touches the compared channels at all.
 EnabledEffect probe_effect(const Candidate& candidate) {
   EnabledEffect effect = default_effect(candidate);
-  for (std::size_t k = 0; k < candidate.descriptor->parameters.size(); ++k) {
-    const EffectParameter& parameter = candidate.descriptor->parameters[k];
+  for (std::size_t k = 0; k < candidate.parameters->size(); ++k) {
+    const EffectParameter& parameter = (*candidate.parameters)[k];
     if (!parameter.fitted) continue;
     effect.parameters[k] = parameter.logarithmic && parameter.lower > 0.0
                                ? parameter.lower * std::pow(parameter.upper / parameter.lower, 0.75)
@@ -137,9 +156,9 @@ EnabledEffect probe_effect(const Candidate& candidate) {
 std::vector<ParameterEstimate> estimates(const EnabledEffect& effect, const std::vector<FittedParameter>& fitted,
                                          const UnitSystem& units) {
   std::vector<ParameterEstimate> list;
-  const EffectDescriptor* descriptor = find_effect(effect.type);
-  for (std::size_t k = 0; k < descriptor->parameters.size(); ++k) {
-    const EffectParameter& parameter = descriptor->parameters[k];
+  const std::vector<EffectParameter>& parameters = adjustment_parameters(effect.type);
+  for (std::size_t k = 0; k < parameters.size(); ++k) {
+    const EffectParameter& parameter = parameters[k];
     const double factor = effect_parameter_factor(parameter, units);
     ParameterEstimate estimate;
     estimate.name = parameter.name;
@@ -160,6 +179,9 @@ struct SearchContext {
   const std::vector<DiagnosisChannel>* channels = nullptr;
   const std::vector<ChannelDiagnosis>* baseline = nullptr; // evidence of the depth-1 baseline
   const UnitSystem* units = nullptr;
+  Results base_results; // the run of `base` (sensor effects and record offsets reuse it)
+  std::vector<EnabledEffect> prior; // record corrections claimed before: they act on every run
+  std::vector<std::vector<SpectrumPeak>> base_peaks; // per channel, of the residual `base` leaves
   std::vector<Signal> base_curves;
   std::vector<double> base_ratings;
   double base_objective = 0.0;
@@ -168,15 +190,28 @@ struct SearchContext {
   int max_evaluations = 90;
 };
 
+// An effect's "effects" entry, or a correction's "parameters" entry, in the case's units.
+nlohmann::json adjustment_json(const Model& model, const EnabledEffect& adjustment, double uncertainty, const UnitSystem& units) {
+  if (find_correction(adjustment.type)) return correction_to_json(model, adjustment, uncertainty, units);
+  return effect_to_json(adjustment, units);
+}
+
+std::vector<EnabledEffect> with_prior(const SearchContext& context, std::vector<EnabledEffect> adjustments) {
+  adjustments.insert(adjustments.end(), context.prior.begin(), context.prior.end());
+  return adjustments;
+}
+
 CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candidate& candidate) {
   CandidateDiagnosis result;
-  result.effect = candidate.descriptor->type;
+  result.effect = candidate.type;
   result.on = candidate.on;
+  result.correction = candidate.correction;
   result.objective_before = context.base_objective;
   result.rating_before = weighted_rating(*context.channels, context.base_ratings);
   try {
     // Does it touch the compared channels at all?
-    const double probed = sum_of_squares(channel_residuals(*context.channels, run_with_effects(*context.base, {probe_effect(candidate)})));
+    const double probed = sum_of_squares(
+        channel_residuals(*context.channels, run_with_effects(*context.base, with_prior(context, {probe_effect(candidate)}), &context.base_results)));
     if (std::abs(probed - context.base_objective) <= 1e-9 * std::max(context.base_objective, 1e-30)) {
       result.error = "does not change the compared channels";
       result.evaluations = 1;
@@ -184,29 +219,33 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
     }
     // Seeds from the evidence: a frequency parameter starts at each residual spectrum peak.
     std::vector<std::vector<EnabledEffect>> seeds;
-    for (std::size_t k = 0; k < candidate.descriptor->parameters.size(); ++k) {
-      const EffectParameter& parameter = candidate.descriptor->parameters[k];
+    for (std::size_t k = 0; k < candidate.parameters->size(); ++k) {
+      const EffectParameter& parameter = (*candidate.parameters)[k];
       if (parameter.dimension != "frequency" || !parameter.fitted) continue;
-      for (const ChannelDiagnosis& channel : *context.baseline)
-        for (std::size_t p = 0; p < std::min<std::size_t>(2, channel.spectrum_peaks.size()); ++p) {
-          const double frequency = channel.spectrum_peaks[p].frequency;
+      for (const std::vector<SpectrumPeak>& peaks : context.base_peaks)
+        for (std::size_t p = 0; p < std::min<std::size_t>(2, peaks.size()); ++p) {
+          const double frequency = peaks[p].frequency;
           if (frequency < parameter.lower || frequency > parameter.upper) continue;
           EnabledEffect seed = default_effect(candidate);
           seed.parameters[k] = frequency;
           seeds.push_back({seed});
         }
     }
-    const EffectFit fit = fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds, context.max_evaluations);
+    const EffectFit fit =
+        fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds, context.max_evaluations, &context.base_results, context.prior);
     result.evaluations = fit.evaluations + 1;
     if (!fit.error.empty()) {
       result.error = fit.error;
       return result;
     }
     result.parameters = estimates(fit.effects.front(), fit.parameters.front(), *context.units);
-    const Results results = run_with_effects(*context.base, fit.effects);
+    for (const CorrelatedParameters& pair : fit.correlated)
+      result.correlated.push_back(result.parameters[pair.parameter_a].name + " and " + result.parameters[pair.parameter_b].name +
+                                  format(" (correlation %.2f)", pair.correlation));
+    const Results results = run_with_effects(*context.base, with_prior(context, fit.effects), &context.base_results);
     result.objective_after = sum_of_squares(channel_residuals(*context.channels, results, &result.simulated));
-    const std::vector<double> ratings = channel_ratings(*context.channels, result.simulated);
-    result.rating_after = weighted_rating(*context.channels, ratings);
+    // Rated (ISO/TS 18571) later, and only when it ranks near the best: rate_candidate.
+    result.rating_after = std::numeric_limits<double>::quiet_NaN();
     std::size_t fitted_count = 0;
     for (const auto& parameter : result.parameters) fitted_count += parameter.fitted ? 1 : 0;
     const double p = static_cast<double>(std::max<std::size_t>(1, fitted_count));
@@ -214,12 +253,12 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
     result.f_statistic = result.objective_after > 0.0
                              ? ((result.objective_before - result.objective_after) / p) / (result.objective_after / dof)
                              : std::numeric_limits<double>::infinity();
-    // Evidence: ratings, windows mended, spectrum peaks removed.
+    // Schwarz's criterion over the independent samples: fewer parameters win a tie.
+    const double samples = std::max(2.0, context.independent_samples);
+    result.information_criterion = samples * std::log(std::max(result.objective_after, 1e-300) / samples) + p * std::log(samples);
+    // Evidence: windows mended, spectrum peaks removed.
     for (std::size_t c = 0; c < context.channels->size(); ++c) {
       const DiagnosisChannel& channel = (*context.channels)[c];
-      result.channels.push_back({channel.name, context.base_ratings[c], ratings[c]});
-      if (std::abs(ratings[c] - context.base_ratings[c]) >= 0.01)
-        result.evidence.push_back(channel.name + ": rating " + format("%.3f -> %.3f", context.base_ratings[c], ratings[c]));
       const Residual before = residual_of(channel.measured, context.base_curves[c]);
       result.residuals.push_back(residual_of(channel.measured, result.simulated[c]));
       const Residual& after = result.residuals.back();
@@ -249,6 +288,34 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
   return result;
 }
 
+// The candidate's ISO/TS 18571 ratings per channel and weighted, with the channels whose rating
+// moved as evidence (first).
+void rate_candidate(const SearchContext& context, CandidateDiagnosis& result) {
+  const std::vector<double> ratings = channel_ratings(*context.channels, result.simulated);
+  result.rating_after = weighted_rating(*context.channels, ratings);
+  std::vector<std::string> moved;
+  for (std::size_t c = 0; c < context.channels->size(); ++c) {
+    const DiagnosisChannel& channel = (*context.channels)[c];
+    result.channels.push_back({channel.name, context.base_ratings[c], ratings[c]});
+    if (std::abs(ratings[c] - context.base_ratings[c]) >= 0.01)
+      moved.push_back(channel.name + ": rating " + format("%.3f -> %.3f", context.base_ratings[c], ratings[c]));
+  }
+  result.evidence.insert(result.evidence.begin(), moved.begin(), moved.end());
+}
+
+// Runs `work(i)` for i < count on `threads` threads.
+template <class Work>
+void in_parallel(std::size_t count, int threads, const Work& work) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) work(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+}
+
 DiagnosisSearch search(const SearchContext& context, const Model& base_model, const std::set<std::string>& enabled,
                        int depth, int threads, double noise_floor, double tolerance) {
   DiagnosisSearch found;
@@ -268,18 +335,20 @@ DiagnosisSearch search(const SearchContext& context, const Model& base_model, co
   }
   const std::vector<Candidate> candidates = candidate_effects(base_model, *context.channels, enabled);
   std::vector<CandidateDiagnosis> results(candidates.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < candidates.size(); i = next++) results[i] = diagnose_candidate(context, candidates[i]);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-  for (auto& thread : pool) thread.join();
+  in_parallel(candidates.size(), threads, [&](std::size_t i) { results[i] = diagnose_candidate(context, candidates[i]); });
   std::stable_sort(results.begin(), results.end(), [](const CandidateDiagnosis& a, const CandidateDiagnosis& b) {
     if (a.error.empty() != b.error.empty()) return a.error.empty();
-    if (a.rating_after != b.rating_after) return a.rating_after > b.rating_after;
+    if (a.information_criterion != b.information_criterion) return a.information_criterion < b.information_criterion;
     return a.objective_after < b.objective_after;
   });
+  // Ratings for the leading candidates and any that fit as well as the best (the others' ranks
+  // are their criteria; an ISO/TS 18571 rating of a long curve costs as much as a run).
+  std::vector<std::size_t> rated;
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i].error.empty() &&
+        (i < rated_candidates || results[i].information_criterion - results.front().information_criterion < equal_fit_criterion))
+      rated.push_back(i);
+  in_parallel(rated.size(), threads, [&](std::size_t k) { rate_candidate(context, results[rated[k]]); });
   found.candidates = std::move(results);
   const double threshold = noise_floor - tolerance;
   if (!found.candidates.empty() && found.candidates.front().error.empty()) {
@@ -291,10 +360,20 @@ DiagnosisSearch search(const SearchContext& context, const Model& base_model, co
         context.base_objective - best.objective_after >= least_mended_share * excess) {
       best.claimed = true;
       if (best.rating_after >= threshold && best.objective_after <= noise_limit) {
-        found.verdict = "explained";
+        found.verdict = best.correction ? "parameter" : "explained";
         found.reason = best.effect + " on " + best.on + format(" lifts the rating from %.3f to %.3f (noise floor %.3f)",
                                                                best.rating_before, best.rating_after, noise_floor) +
                        format(" and leaves %.2f times the noise's residual", ratio);
+        // Others as good: the data cannot tell them from the best.
+        for (std::size_t i = 1; i < found.candidates.size(); ++i) {
+          const CandidateDiagnosis& other = found.candidates[i];
+          if (other.error.empty() && other.objective_after <= noise_limit && other.rating_after >= threshold &&
+              other.information_criterion - best.information_criterion < equal_fit_criterion)
+            found.alternatives.push_back(other.effect + " " + other.on);
+        }
+        if (!found.alternatives.empty())
+          found.reason += "; " + joined(found.alternatives) + " fit" + (found.alternatives.size() == 1 ? "s" : "") +
+                          " as well: these data cannot tell them apart";
       } else {
         found.verdict = "partly_explained";
         found.reason = best.effect + " on " + best.on + format(" lifts the rating from %.3f to %.3f", best.rating_before, best.rating_after) +
@@ -313,16 +392,32 @@ DiagnosisSearch search(const SearchContext& context, const Model& base_model, co
   return found;
 }
 
-SearchContext context_for(const Model& model, const std::vector<DiagnosisChannel>& channels,
-                          const std::vector<ChannelDiagnosis>& baseline, const UnitSystem& units, int max_evaluations) {
+SearchContext context_for(const Model& model, const std::vector<EnabledEffect>& prior, const std::vector<DiagnosisChannel>& channels,
+                          const std::vector<ChannelDiagnosis>& baseline, const UnitSystem& units, int max_evaluations,
+                          bool first_search) {
   SearchContext context;
+  context.prior = prior;
   context.base = &model;
   context.channels = &channels;
   context.baseline = &baseline;
   context.units = &units;
   context.max_evaluations = max_evaluations;
-  context.base_objective = sum_of_squares(channel_residuals(channels, simulate(model), &context.base_curves));
+  context.base_results = simulate(model);
+  context.base_objective =
+      sum_of_squares(channel_residuals(channels, run_with_effects(model, prior, &context.base_results), &context.base_curves));
   context.base_ratings = channel_ratings(channels, context.base_curves);
+  // The residual's spectrum peaks at this depth: the baseline's, or what the previous finds left.
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    std::vector<SpectrumPeak> peaks = baseline[c].spectrum_peaks;
+    if (!first_search) try {
+        // The lowest frequency as the baseline's evidence takes it (pipeline/diagnosis/failure_evidence).
+        const double nyquist = 0.5 / mean_interval(channels[c].measured);
+        peaks = residual_spectrum_peaks(residual_of(channels[c].measured, context.base_curves[c]).curve, std::min(5.0, 0.1 * nyquist));
+      } catch (const std::exception&) {
+        // A residual whose spectrum cannot be taken keeps the baseline's peaks.
+      }
+    context.base_peaks.push_back(std::move(peaks));
+  }
   context.independent_samples = effective_sample_count(channels);
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const double sigma = baseline[c].noise_floor.sigma * channels[c].weight / channels[c].scale;
@@ -361,7 +456,8 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     // 10 kHz; CFC 2 for a static test sampled at 10 Hz: cfc_filter needs CFC T < 0.24).
     const double interval = mean_interval(channel.measured);
     const double unfiltered_class = interval > 0.0 ? std::min(1000.0, 0.2 / interval) : 1000.0;
-    evidence.noise_floor = noise_floor_rating(channel.measured, channel.cfc > 0.0 ? channel.cfc : unfiltered_class, 1u + static_cast<unsigned>(c));
+    evidence.noise_floor = noise_floor_rating(channel.measured, channel.cfc > 0.0 ? channel.cfc : unfiltered_class,
+                                              1u + static_cast<unsigned>(c), 8, options.threads);
     floors.push_back(evidence.noise_floor.rating);
     spreads.push_back(evidence.noise_floor.spread);
     diagnosis.channels.push_back(std::move(evidence));
@@ -378,22 +474,28 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   // 2. and 3. Which effect, at each depth.
   Model model = loaded.model;
   std::vector<EnabledEffect> claims; // tentative until they reach the noise floor together
+  std::vector<double> claim_uncertainties; // SI, per claim: of its first fitted parameter
+  std::vector<EnabledEffect> record_claims; // claimed record corrections: they act on the runs, not the model
   std::set<std::string> enabled;
   for (const auto& effect : loaded.effects) enabled.insert(effect.type + " " + effect.on);
   for (int depth = 1; depth <= std::max(1, options.depth); ++depth) {
-    const SearchContext context = context_for(model, channels, diagnosis.channels, loaded.units, options.max_evaluations);
+    const SearchContext context =
+        context_for(model, record_claims, channels, diagnosis.channels, loaded.units, options.max_evaluations, depth == 1);
     DiagnosisSearch found = search(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                    diagnosis.noise_floor_tolerance);
-    const bool claimed = found.verdict == "explained" || found.verdict == "partly_explained";
-    const bool complete = found.verdict == "explained";
+    const bool complete = found.verdict == "explained" || found.verdict == "parameter";
+    const bool claimed = complete || found.verdict == "partly_explained";
     if (claimed) {
       const CandidateDiagnosis& best = found.candidates.front();
       EnabledEffect effect{best.effect, best.on, {}};
-      const EffectDescriptor* descriptor = find_effect(best.effect);
+      const std::vector<EffectParameter>& parameters = adjustment_parameters(best.effect);
       for (std::size_t k = 0; k < best.parameters.size(); ++k)
-        effect.parameters[k] = best.parameters[k].value * effect_parameter_factor(descriptor->parameters[k], loaded.units);
+        effect.parameters[k] = best.parameters[k].value * effect_parameter_factor(parameters[k], loaded.units);
       claims.push_back(effect);
-      enable_effect(model, effect);
+      claim_uncertainties.push_back(best.parameters.empty() ? 0.0
+                                                            : best.parameters.front().uncertainty *
+                                                                  effect_parameter_factor(parameters.front(), loaded.units));
+      if (apply_adjustments(model, {effect}) != 0.0) record_claims.push_back(effect);
       enabled.insert(effect.type + " " + effect.on);
     }
     diagnosis.searches.push_back(std::move(found));
@@ -401,8 +503,16 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   }
   // Refit the finds together when there are several.
   if (claims.size() > 1) {
-    const EffectFit joint = fit_effects(loaded.model, channels, claims, {}, 2 * options.max_evaluations);
-    if (joint.error.empty()) claims = joint.effects;
+    const EffectFit joint = fit_effects(loaded.model, channels, claims, {}, 2 * options.max_evaluations, &baseline);
+    if (joint.error.empty()) {
+      claims = joint.effects;
+      for (std::size_t e = 0; e < claims.size(); ++e)
+        for (const FittedParameter& parameter : joint.parameters[e])
+          if (parameter.fitted) {
+            claim_uncertainties[e] = parameter.uncertainty;
+            break;
+          }
+    }
   }
   // The verdict: do the claims, together, bring the model to the noise floor? Only then are they
   // the fix; otherwise they are leads, and the fix stays empty.
@@ -416,7 +526,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     diagnosis.reason = diagnosis.searches.front().reason;
   } else if (!claims.empty()) {
     std::vector<Signal> curves;
-    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, run_with_effects(loaded.model, claims), &curves));
+    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, run_with_effects(loaded.model, claims, &baseline), &curves));
     diagnosis.rating_after = weighted_rating(channels, channel_ratings(channels, curves));
     const bool at_floor = diagnosis.rating_after >= diagnosis.noise_floor - diagnosis.noise_floor_tolerance &&
                           diagnosis.objective_after <= noise_objective_factor * diagnosis.noise_objective;
@@ -424,25 +534,48 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     for (const auto& effect : claims) names += (names.empty() ? "" : " and ") + effect.type + " on " + effect.on;
     diagnosis.reason = names + format(claims.size() == 1 ? " lifts the rating from %.3f to %.3f" : " lift the rating from %.3f to %.3f",
                                       diagnosis.rating_before, diagnosis.rating_after);
+    const bool corrections_only =
+        std::all_of(claims.begin(), claims.end(), [](const EnabledEffect& claim) { return find_correction(claim.type) != nullptr; });
     if (at_floor) {
-      diagnosis.verdict = "explained";
+      diagnosis.verdict = corrections_only ? "parameter" : "explained";
       diagnosis.reason += format(", at the noise floor (%.3f)", diagnosis.noise_floor);
-      diagnosis.found = std::move(claims);
+      if (corrections_only) diagnosis.reason += ": a model value is off, not a mechanism missing";
+      if (!last.alternatives.empty())
+        diagnosis.reason += "; " + joined(last.alternatives) + (last.alternatives.size() == 1 ? " fits" : " fit") +
+                            " as well: these data cannot tell them apart (the fix lists them as alternatives)";
+      diagnosis.found = claims;
     } else {
       diagnosis.verdict = "unexplained";
       diagnosis.reason += format(" but leave %.2f times the noise's residual, short of the noise floor (%.3f): ",
                                  diagnosis.objective_after / std::max(diagnosis.noise_objective, 1e-300), diagnosis.noise_floor) +
                           (last.verdict == "partly_explained" ? "search deeper (--depth); " : "") +
                           "they are leads, not a fix (a wrong model value, or an effect outside the library)";
-      for (const auto& effect : claims) diagnosis.leads.push_back(effect_to_json(effect, loaded.units));
+      for (std::size_t e = 0; e < claims.size(); ++e)
+        diagnosis.leads.push_back(adjustment_json(loaded.model, claims[e], claim_uncertainties[e], loaded.units));
     }
   } else {
     diagnosis.verdict = "unexplained";
     diagnosis.reason = last.reason;
   }
-  nlohmann::json fragments = nlohmann::json::array();
-  for (const auto& effect : diagnosis.found) fragments.push_back(effect_to_json(effect, loaded.units));
-  diagnosis.fix = {{"effects", fragments}};
+  nlohmann::json effects = nlohmann::json::array(), corrections = nlohmann::json::array();
+  for (std::size_t e = 0; e < diagnosis.found.size(); ++e)
+    (find_correction(diagnosis.found[e].type) ? corrections : effects)
+        .push_back(adjustment_json(loaded.model, diagnosis.found[e], claim_uncertainties[e], loaded.units));
+  diagnosis.fix = {{"effects", effects}};
+  if (!corrections.empty()) diagnosis.fix["parameters"] = corrections;
+  // Equally good fixes: the last claim replaced by each alternative, as fitted in the last search.
+  if (!diagnosis.found.empty())
+    for (const CandidateDiagnosis& candidate : diagnosis.searches.back().candidates)
+      if (std::count(diagnosis.searches.back().alternatives.begin(), diagnosis.searches.back().alternatives.end(),
+                     candidate.effect + " " + candidate.on)) {
+        EnabledEffect alternative{candidate.effect, candidate.on, {}};
+        const std::vector<EffectParameter>& parameters = adjustment_parameters(candidate.effect);
+        for (std::size_t k = 0; k < candidate.parameters.size(); ++k)
+          alternative.parameters[k] = candidate.parameters[k].value * effect_parameter_factor(parameters[k], loaded.units);
+        const double uncertainty = candidate.parameters.empty() ? 0.0
+                                   : candidate.parameters.front().uncertainty * effect_parameter_factor(parameters.front(), loaded.units);
+        diagnosis.fix["alternatives"].push_back(adjustment_json(loaded.model, alternative, uncertainty, loaded.units));
+      }
   diagnosis.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return diagnosis;
 }
@@ -462,6 +595,9 @@ nlohmann::json candidate_json(const CandidateDiagnosis& candidate) {
     channels.push_back({{"channel", change.channel}, {"rating_before", change.rating_before}, {"rating_after", change.rating_after}});
   nlohmann::json entry{{"effect", candidate.effect},
                        {"on", candidate.on},
+                       {"kind", candidate.correction ? "parameter" : "effect"},
+                       {"information_criterion", candidate.information_criterion},
+                       {"correlated", candidate.correlated},
                        {"parameters", parameters},
                        {"rating_before", candidate.rating_before},
                        {"rating_after", candidate.rating_after},
@@ -511,7 +647,8 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
     for (const auto& candidate : found.candidates) candidates.push_back(candidate_json(candidate));
     searches.push_back({{"depth", found.depth}, {"enabled_before", found.enabled_before}, {"rating_before", found.rating_before},
                         {"objective_before", found.objective_before}, {"noise_objective", found.noise_objective},
-                        {"verdict", found.verdict}, {"reason", found.reason}, {"candidates", candidates}});
+                        {"verdict", found.verdict}, {"reason", found.reason}, {"alternatives", found.alternatives},
+                        {"candidates", candidates}});
   }
   nlohmann::json document{{"case", diagnosis.case_name},
                           {"case_file", diagnosis.case_file.string()},

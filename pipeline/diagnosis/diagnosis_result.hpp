@@ -55,7 +55,10 @@ struct ChannelChange {
 };
 
 struct CandidateDiagnosis {
-  std::string effect, on;
+  std::string effect, on;              // an effect of the library, or a parameter correction
+  bool correction = false;             // a model value off (pipeline/diagnosis/parameter_corrections)
+  double information_criterion = 0.0;  // BIC: n_eff ln(S / n_eff) + p ln(n_eff); the ranking key
+  std::vector<std::string> correlated; // fitted parameters the data cannot separate (|rho| > 0.9)
   std::vector<ParameterEstimate> parameters;
   double rating_before = 0.0, rating_after = 0.0;
   double objective_before = 0.0, objective_after = 0.0;
@@ -76,8 +79,12 @@ struct DiagnosisSearch {
   double rating_before = 0.0;
   double objective_before = 0.0; // sum of squares of the normalised residuals
   double noise_objective = 0.0;  // what the data's noise alone would leave
-  std::vector<CandidateDiagnosis> candidates; // best first
+  std::vector<CandidateDiagnosis> candidates; // best first (lowest information criterion)
+  // Candidates that fit as well as the best (BIC within 6, also at the noise's residual): the data
+  // cannot tell them apart ("type on").
+  std::vector<std::string> alternatives;
   // explained (to the noise floor), partly_explained (the best is claimed, more is missing),
+  // parameter (as explained, the best being a parameter correction),
   // nothing_missing (the residual is the noise's: no candidate fitted) or unexplained (nothing
   // claimed: nothing in the library mends it).
   std::string verdict, reason;
@@ -98,6 +105,13 @@ struct EnergyBalance {
   EnergyQuantity maximum_deflection, time_of_maximum_deflection;
 };
 
+// Verdicts whose fix may be pasted: a missing effect found, or a model value corrected.
+inline bool verdict_offers_fix(const std::string& verdict) { return verdict == "explained" || verdict == "parameter"; }
+// Verdicts that leave the model at the noise floor once the fix (if any) is in.
+inline bool verdict_reaches_floor(const std::string& verdict) {
+  return verdict_offers_fix(verdict) || verdict == "nothing_missing";
+}
+
 struct Diagnosis {
   std::string case_name;
   std::filesystem::path case_file;
@@ -108,14 +122,17 @@ struct Diagnosis {
   std::optional<EnergyBalance> energy;
   double rating_before = 0.0;
   double noise_floor = 0.0, noise_floor_spread = 0.0, noise_floor_tolerance = 0.0;
-  // explained: the claimed effects, together, bring the model to the noise floor (they are the
-  // fix); nothing_missing: the model's residual is already the noise's (nothing was fitted);
+  // explained: the claimed effects (with any corrections), together, bring the model to the noise
+  // floor (they are the fix); parameter: as explained with corrections of model values only (the
+  // fix gives the corrected values); nothing_missing: the model's residual is already the noise's (nothing was fitted);
   // unexplained: nothing reaches the floor (a wrong model value, or physics outside the library):
   // the fix is empty and the best partial claims are leads.
   std::string verdict, reason;
   std::vector<DiagnosisSearch> searches;
-  std::vector<EnabledEffect> found;            // the fix's effects, jointly refitted (SI); only when explained
-  nlohmann::json fix;                          // {"effects": [...]} in the case's units; empty unless explained
+  std::vector<EnabledEffect> found;            // the fix's effects and corrections, jointly refitted (SI); only when explained or parameter
+  // {"effects": [...], "parameters": [...]} in the case's units, empty unless explained or parameter;
+  // "alternatives": fixes that fit as well (the data cannot tell them apart).
+  nlohmann::json fix;
   nlohmann::json leads = nlohmann::json::array(); // "effects" entries of the claims short of the floor (case units)
   double rating_after = 0.0;                   // with the fix enabled (unexplained: with the leads)
   double objective_before = 0.0, objective_after = 0.0, noise_objective = 0.0;

@@ -48,13 +48,14 @@ DiagnosisSummary read_summary(const fs::path& page, const fs::path& root) {
   summary.rating_after = json_number(document, "rating_after");
   summary.noise_floor = json_number(document, "noise_floor");
   summary.noise_floor_tolerance = json_number(document, "noise_floor_tolerance");
-  // The fix's effects, which only an explained verdict has.
+  // The fix's effects and corrections, which only an explained or parameter verdict has.
   const auto fix = document.find("fix");
-  if (summary.verdict == "explained" && fix != document.end() && fix->is_object()) {
-    if (const auto effects = fix->find("effects"); effects != fix->end() && effects->is_array())
-      for (const nlohmann::json& effect : *effects)
-        if (effect.is_object())
-          summary.effects += (summary.effects.empty() ? "" : ", ") + json_text(effect, "type") + " on " + json_text(effect, "on");
+  if (verdict_offers_fix(summary.verdict) && fix != document.end() && fix->is_object()) {
+    for (const auto& [key, name] : {std::pair<const char*, const char*>{"effects", "type"}, {"parameters", "correction"}})
+      if (const auto entries = fix->find(key); entries != fix->end() && entries->is_array())
+        for (const nlohmann::json& entry : *entries)
+          if (entry.is_object())
+            summary.effects += (summary.effects.empty() ? "" : ", ") + json_text(entry, name) + " on " + json_text(entry, "on");
   }
   return summary;
 }

@@ -1,6 +1,8 @@
 #include "pipeline/diagnosis/effect_fit.hpp"
 
+#include "core/outputs.hpp"
 #include "core/simulate.hpp"
+#include "pipeline/diagnosis/parameter_corrections.hpp"
 
 #include <Eigen/Dense>
 #include <nlopt.h>
@@ -23,6 +25,10 @@ struct Coordinate {
     z = std::clamp(z, 0.0, 1.0);
     return logarithmic ? lower * std::pow(upper / lower, z) : lower + z * (upper - lower);
   }
+  // d value / d z at z (the chain rule from unit coordinates to SI).
+  double value_per_unit(double z) const {
+    return logarithmic ? to_value(z) * std::log(upper / lower) : upper - lower;
+  }
   double to_unit(double value) const {
     value = std::clamp(value, lower, upper);
     return logarithmic ? std::log(value / lower) / std::log(upper / lower) : (value - lower) / (upper - lower);
@@ -32,11 +38,15 @@ struct Coordinate {
 struct Problem {
   const Model* base = nullptr;
   const std::vector<DiagnosisChannel>* channels = nullptr;
+  const Results* base_run = nullptr;
+  std::vector<EnabledEffect> fixed; // applied to every run, not fitted
   std::vector<EnabledEffect> effects;
   std::vector<Coordinate> coordinates;
   int evaluations = 0;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_z;
+  std::vector<double> best_residuals;
+  std::vector<std::pair<double, std::vector<double>>> starts; // objective and point of each start tried
   std::string last_error;
 
   std::vector<EnabledEffect> at(const std::vector<double>& z) const {
@@ -47,18 +57,25 @@ struct Problem {
   }
   std::vector<double> residuals(const std::vector<double>& z) {
     ++evaluations;
-    return channel_residuals(*channels, run_with_effects(*base, at(z)));
+    std::vector<EnabledEffect> set = at(z);
+    set.insert(set.end(), fixed.begin(), fixed.end());
+    return channel_residuals(*channels, run_with_effects(*base, set, base_run));
   }
+  // A start point: its objective, kept among the starts (and as the best when it is).
   double objective(const std::vector<double>& z) {
     double value = std::numeric_limits<double>::max();
+    std::vector<double> r;
     try {
-      value = sum_of_squares(residuals(z));
+      r = residuals(z);
+      value = sum_of_squares(r);
     } catch (const std::exception& error) {
       last_error = error.what();
     }
+    starts.emplace_back(value, z);
     if (value < best) {
       best = value;
       best_z = z;
+      best_residuals = std::move(r);
     }
     return value;
   }
@@ -69,6 +86,172 @@ double nlopt_objective(unsigned count, const double* z, double* gradient, void* 
   auto* problem = static_cast<Problem*>(data);
   return problem->objective(std::vector<double>(z, z + count));
 }
+
+// Step of the forward differences in the unit coordinates: the runs' relative tolerance (1e-8)
+// makes the difference quotient's error about 1e-5 of the derivative.
+constexpr double difference_step = 1e-3;
+
+// The residuals' Jacobian at z by forward differences (backward at the upper bound), one run per
+// coordinate. Throws when a run fails.
+Eigen::MatrixXd forward_jacobian(Problem& problem, const std::vector<double>& z, const std::vector<double>& residuals) {
+  const std::size_t n = z.size();
+  Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(residuals.size()), static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> moved = z;
+    const double step = z[i] + difference_step <= 1.0 ? difference_step : -difference_step;
+    moved[i] = z[i] + step;
+    const std::vector<double> shifted = problem.residuals(moved);
+    if (shifted.size() != residuals.size()) throw std::runtime_error("the residuals changed size");
+    for (std::size_t k = 0; k < residuals.size(); ++k)
+      jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = (shifted[k] - residuals[k]) / step;
+  }
+  return jacobian;
+}
+
+// Levenberg-Marquardt on the unit coordinates within [0, 1]^n, steps projected onto the bounds,
+// the Jacobian J by forward differences at each accepted point. A wrong candidate leaves a large
+// residual, where J^T J alone underestimates the curvature and Gauss-Newton steps overshoot back
+// and forth; the model Hessian is therefore J^T J + A, with A the second-order term sum r_i H_i
+// built by the structured secant update of Dennis, Gay and Welsch (NL2SOL, ACM TOMS 7, 1981).
+// Marquardt's damping scales the diagonal. Starts at the given point; returns false when
+// a coordinate has no sensitivity there (the residual is flat or jumps in it: the derivative-free
+// fit must take over). `jacobian` is left at `jacobian_point`.
+bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evaluations, Eigen::MatrixXd& jacobian,
+                         std::vector<double>& jacobian_point) {
+  std::vector<double> residuals;
+  try {
+    residuals = z == problem.best_z && !problem.best_residuals.empty() ? problem.best_residuals : problem.residuals(z);
+  } catch (const std::exception&) {
+    return false;
+  }
+  const auto n = static_cast<Eigen::Index>(z.size());
+  double objective = sum_of_squares(residuals);
+  double damping = 1e-3;
+  Eigen::MatrixXd second_order = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd previous_jacobian;
+  Eigen::VectorXd previous_gradient, previous_z;
+  while (problem.evaluations + n + 1 <= max_evaluations) {
+    try {
+      jacobian = forward_jacobian(problem, z, residuals);
+    } catch (const std::exception&) {
+      return false;
+    }
+    jacobian_point = z;
+    // No sensitivity: across its whole range the coordinate would move the residual by less than
+    // a thousandth (below that, the runs' own tolerance shows in the differences).
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!(jacobian.col(i).norm() > 1e-3 * std::sqrt(objective))) return false;
+    const Eigen::Map<const Eigen::VectorXd> r(residuals.data(), static_cast<Eigen::Index>(residuals.size()));
+    const Eigen::Map<const Eigen::VectorXd> point(z.data(), n);
+    const Eigen::VectorXd gradient = jacobian.transpose() * r;
+    // The structured secant update of the second-order term from the last accepted step.
+    if (previous_jacobian.size() > 0) {
+      const Eigen::VectorXd step = point - previous_z;
+      const Eigen::VectorXd change = gradient - previous_gradient;
+      const Eigen::VectorXd structured = (jacobian - previous_jacobian).transpose() * r;
+      const double curvature = change.dot(step);
+      if (curvature > 1e-14 * change.norm() * step.norm()) {
+        const Eigen::VectorXd miss = structured - second_order * step;
+        second_order += (miss * change.transpose() + change * miss.transpose()) / curvature -
+                        (miss.dot(step) / (curvature * curvature)) * change * change.transpose();
+      }
+    }
+    previous_jacobian = jacobian;
+    previous_gradient = gradient;
+    previous_z = point;
+    // Converged: no descent left within the bounds (the projected gradient vanishes).
+    double projected = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const bool held = (z[i] <= 0.0 && gradient[i] > 0.0) || (z[i] >= 1.0 && gradient[i] < 0.0);
+      if (!held) projected = std::max(projected, std::abs(gradient[i]));
+    }
+    if (projected <= 1e-12 * std::max(objective, 1e-300)) break;
+    Eigen::MatrixXd hessian = jacobian.transpose() * jacobian;
+    const Eigen::MatrixXd augmented = hessian + second_order;
+    // The augmented model only where it stays convex.
+    if (Eigen::LLT<Eigen::MatrixXd>(augmented).info() == Eigen::Success) hessian = augmented;
+    // Coordinates on a bound whose gradient points out of the box stay there; the step is solved
+    // for the others.
+    std::vector<Eigen::Index> free;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!((z[i] <= 0.0 && gradient[i] > 0.0) || (z[i] >= 1.0 && gradient[i] < 0.0))) free.push_back(i);
+    const auto m = static_cast<Eigen::Index>(free.size());
+    Eigen::MatrixXd reduced(m, m);
+    Eigen::VectorXd reduced_gradient(m);
+    for (Eigen::Index a = 0; a < m; ++a) {
+      reduced_gradient[a] = gradient[free[a]];
+      for (Eigen::Index b = 0; b < m; ++b) reduced(a, b) = hessian(free[a], free[b]);
+    }
+    bool accepted = false, finished = false;
+    while (!accepted && !finished && problem.evaluations < max_evaluations) {
+      Eigen::MatrixXd system = reduced;
+      for (Eigen::Index a = 0; a < m; ++a) system(a, a) += damping * std::max(reduced(a, a), 1e-12);
+      const Eigen::VectorXd reduced_step = system.ldlt().solve(-reduced_gradient);
+      Eigen::VectorXd step = Eigen::VectorXd::Zero(n);
+      for (Eigen::Index a = 0; a < m; ++a) step[free[a]] = reduced_step[a];
+      // Tries z + step within the bounds; takes it when it lowers the objective.
+      const auto attempt = [&] {
+        std::vector<double> trial = z;
+        for (Eigen::Index i = 0; i < n; ++i) trial[i] = std::clamp(z[i] + step[i], 0.0, 1.0);
+        double trial_objective = std::numeric_limits<double>::infinity();
+        std::vector<double> trial_residuals;
+        try {
+          trial_residuals = problem.residuals(trial);
+          trial_objective = sum_of_squares(trial_residuals);
+        } catch (const std::exception& error) {
+          problem.last_error = error.what();
+        }
+        if (trial_objective < problem.best) {
+          problem.best = trial_objective;
+          problem.best_z = trial;
+          problem.best_residuals = trial_residuals;
+        }
+        if (!(trial_objective < objective)) return false;
+        z = std::move(trial);
+        residuals = std::move(trial_residuals);
+        objective = trial_objective;
+        return true;
+      };
+      double reach = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) reach = std::max(reach, std::abs(std::clamp(z[i] + step[i], 0.0, 1.0) - z[i]));
+      // A step below a hundred-thousandth of the bounds changes no verdict.
+      if (reach < 1e-5) break;
+      const double before = objective;
+      if (attempt()) {
+        accepted = true;
+        damping = std::max(damping / 3.0, 1e-9);
+        finished = (before - objective) / before < 1e-6;
+      } else {
+        damping *= 4.0;
+        finished = damping > 1e8;
+      }
+    }
+    if (!accepted || finished) break;
+  }
+  return true;
+}
+
+// Powell's BOBYQA (NLopt) within [0, 1]^n from the problem's best point; the best point seen is
+// kept by the problem.
+void bobyqa(Problem& problem, int max_evaluations) {
+  const std::size_t n = problem.best_z.size();
+  nlopt_opt optimizer = nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(n));
+  const std::vector<double> lower(n, 0.0), upper(n, 1.0), step(n, 0.05);
+  nlopt_set_lower_bounds(optimizer, lower.data());
+  nlopt_set_upper_bounds(optimizer, upper.data());
+  nlopt_set_min_objective(optimizer, nlopt_objective, &problem);
+  nlopt_set_xtol_abs1(optimizer, 1e-5);
+  nlopt_set_ftol_rel(optimizer, 1e-10);
+  nlopt_set_initial_step(optimizer, step.data());
+  nlopt_set_maxeval(optimizer, std::max(10, max_evaluations - problem.evaluations));
+  std::vector<double> z = problem.best_z;
+  double minimum = 0.0;
+  nlopt_optimize(optimizer, z.data(), &minimum);
+  nlopt_destroy(optimizer);
+}
+
+// Starts Levenberg-Marquardt takes where the residual may have several minima.
+constexpr std::size_t multimodal_starts = 3;
 
 // Coarse starting points in [0, 1]^n: 7 along a line, a 3 x 3 grid, or the corners of a
 // centred box and its centre.
@@ -92,10 +275,44 @@ std::vector<std::vector<double>> coarse_points(std::size_t n) {
 
 } // namespace
 
-Results run_with_effects(const Model& base, const std::vector<EnabledEffect>& effects) {
+namespace {
+
+// Whether `adjusted` differs from `base` in its accelerometers' sensor terms only: no joint,
+// contact or bag term added, and no correction of a model value among `adjustments`.
+bool sensor_terms_only(const Model& base, const Model& adjusted, const std::vector<EnabledEffect>& adjustments) {
+  for (const auto& adjustment : adjustments)
+    if (const ParameterCorrection* correction = find_correction(adjustment.type); correction && correction->apply) return false;
+  for (std::size_t j = 0; j < base.joints.size(); ++j)
+    if (base.joints[j].torque_terms.size() != adjusted.joints[j].torque_terms.size()) return false;
+  for (std::size_t c = 0; c < base.contacts.size(); ++c)
+    if (base.contacts[c].force_terms.size() != adjusted.contacts[c].force_terms.size()) return false;
+  for (std::size_t b = 0; b < base.airbags.size(); ++b)
+    if (base.airbags[b].volume_terms.size() != adjusted.airbags[b].volume_terms.size()) return false;
+  return true;
+}
+
+} // namespace
+
+bool reuses_base_run(const Model& base, const std::vector<EnabledEffect>& effects, const std::vector<EnabledEffect>& fixed) {
   Model model = base;
-  for (const auto& effect : effects) enable_effect(model, effect);
-  return simulate(model);
+  std::vector<EnabledEffect> all = effects;
+  all.insert(all.end(), fixed.begin(), fixed.end());
+  apply_adjustments(model, all);
+  return sensor_terms_only(base, model, all);
+}
+
+Results run_with_effects(const Model& base, const std::vector<EnabledEffect>& effects, const Results* base_run) {
+  Model model = base;
+  const double offset = apply_adjustments(model, effects);
+  Results results;
+  if (base_run && sensor_terms_only(base, model, effects)) {
+    results = *base_run;
+    apply_sensor_terms(model, results);
+  } else {
+    results = simulate(model);
+  }
+  delay_channels(results, offset);
+  return results;
 }
 
 std::vector<double> channel_residuals(const std::vector<DiagnosisChannel>& channels, const Results& results,
@@ -132,17 +349,18 @@ double effective_sample_count(const std::vector<DiagnosisChannel>& channels) {
 
 EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& channels,
                       const std::vector<EnabledEffect>& effects, const std::vector<std::vector<EnabledEffect>>& seeds,
-                      int max_evaluations) {
+                      int max_evaluations, const Results* base_run, const std::vector<EnabledEffect>& fixed) {
   Problem problem;
   problem.base = &base;
   problem.channels = &channels;
+  problem.base_run = base_run;
+  problem.fixed = fixed;
   problem.effects = effects;
   EffectFit fit;
   for (std::size_t e = 0; e < effects.size(); ++e) {
-    const EffectDescriptor* descriptor = find_effect(effects[e].type);
-    if (!descriptor) throw std::invalid_argument("no effect " + effects[e].type);
-    for (std::size_t k = 0; k < descriptor->parameters.size(); ++k) {
-      const EffectParameter& parameter = descriptor->parameters[k];
+    const std::vector<EffectParameter>& parameters = adjustment_parameters(effects[e].type);
+    for (std::size_t k = 0; k < parameters.size(); ++k) {
+      const EffectParameter& parameter = parameters[k];
       if (!parameter.fitted) continue;
       problem.coordinates.push_back({e, k, parameter.lower, parameter.upper, parameter.logarithmic && parameter.lower > 0.0});
     }
@@ -154,85 +372,113 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
       z[i] = problem.coordinates[i].to_unit(set[problem.coordinates[i].effect].parameters[problem.coordinates[i].parameter]);
     return z;
   };
-  // The start, the evidence's seeds and a coarse sampling; the best of them starts BOBYQA.
+  // The start and the evidence's seeds; a coarse sampling too where the residual may have several
+  // minima (a frequency or a time offset: a ringing or a curve matched a period off) or where
+  // a run costs no integration (sensor effects and record offsets reuse the base run).
   const std::vector<double> start = unit_point(effects);
   problem.objective(start);
   for (const auto& seed : seeds) problem.objective(unit_point(seed));
-  if (n > 0)
+  bool multimodal = false;
+  for (const Coordinate& coordinate : problem.coordinates) {
+    const std::string& dimension = adjustment_parameters(effects[coordinate.effect].type)[coordinate.parameter].dimension;
+    multimodal = multimodal || dimension == "frequency" || dimension == "time";
+  }
+  const bool cheap = base_run && reuses_base_run(base, effects, fixed);
+  if (n > 0 && (multimodal || cheap))
     for (const auto& point : coarse_points(n)) problem.objective(point);
   if (!std::isfinite(problem.best) || problem.best == std::numeric_limits<double>::max()) {
     fit.error = problem.last_error.empty() ? "every run failed" : problem.last_error;
     fit.evaluations = problem.evaluations;
     return fit;
   }
+  // Levenberg-Marquardt from the best start; where the residual does not respond smoothly (a
+  // parameter with no local sensitivity: a friction below its threshold), BOBYQA from a coarse
+  // sampling instead.
+  Eigen::MatrixXd jacobian;
+  std::vector<double> jacobian_point;
   if (n > 0) {
-    nlopt_opt optimizer = nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(n));
-    const std::vector<double> lower(n, 0.0), upper(n, 1.0), step(n, 0.05);
-    nlopt_set_lower_bounds(optimizer, lower.data());
-    nlopt_set_upper_bounds(optimizer, upper.data());
-    nlopt_set_min_objective(optimizer, nlopt_objective, &problem);
-    nlopt_set_xtol_abs1(optimizer, 1e-5);
-    nlopt_set_ftol_rel(optimizer, 1e-10);
-    nlopt_set_initial_step(optimizer, step.data());
-    nlopt_set_maxeval(optimizer, std::max(10, max_evaluations - problem.evaluations));
-    std::vector<double> z = problem.best_z;
-    double minimum = 0.0;
-    nlopt_optimize(optimizer, z.data(), &minimum); // the best point seen is kept by the problem
-    nlopt_destroy(optimizer);
+    // From the best start; where several minima may be, also from the next best starts that lie
+    // apart from it (a tenth of the bounds or more).
+    std::vector<std::pair<double, std::vector<double>>> starts = problem.starts;
+    std::stable_sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::vector<double>> chosen;
+    for (const auto& [value, point] : starts) {
+      if (chosen.size() >= (multimodal ? multimodal_starts : 1u) || !(value < std::numeric_limits<double>::max())) break;
+      bool apart = true;
+      for (const auto& other : chosen) {
+        double distance = 0.0;
+        for (std::size_t i = 0; i < n; ++i) distance = std::max(distance, std::abs(point[i] - other[i]));
+        apart = apart && distance > 0.1;
+      }
+      if (apart) chosen.push_back(point);
+    }
+    bool smooth = true;
+    double best_found = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      Eigen::MatrixXd local_jacobian;
+      std::vector<double> local_point;
+      const bool local_smooth = levenberg_marquardt(problem, chosen[k], max_evaluations, local_jacobian, local_point);
+      if (k == 0) smooth = local_smooth;
+      if (local_smooth && problem.best < best_found) {
+        best_found = problem.best;
+        jacobian = std::move(local_jacobian);
+        jacobian_point = std::move(local_point);
+      }
+    }
+    if (!smooth) {
+      if (!multimodal && !cheap)
+        for (const auto& point : coarse_points(n)) problem.objective(point);
+      bobyqa(problem, max_evaluations);
+      jacobian.resize(0, 0);
+    }
   }
   fit.effects = problem.at(problem.best_z);
   fit.objective = problem.best;
+  fit.method = n == 0 ? "none" : jacobian.size() > 0 ? "levenberg_marquardt" : "bobyqa";
 
-  // Standard errors: central-difference Jacobian at the optimum, s^2 (J^T J)^-1 with
+  // Standard errors: the residuals' Jacobian at the optimum, s^2 (J^T J)^-1 with
   // s^2 = S / (n_eff - p): the residuals are already normalised by sqrt(n), so the samples'
   // correlation enters once, through n_eff (a further factor n / n_eff would count it twice).
   fit.parameters.resize(effects.size());
   for (std::size_t e = 0; e < effects.size(); ++e) {
-    const EffectDescriptor* descriptor = find_effect(effects[e].type);
-    fit.parameters[e].resize(descriptor->parameters.size());
-    for (std::size_t k = 0; k < descriptor->parameters.size(); ++k) fit.parameters[e][k].value = fit.effects[e].parameters[k];
+    const std::size_t count = adjustment_parameters(effects[e].type).size();
+    fit.parameters[e].resize(count);
+    for (std::size_t k = 0; k < count; ++k) fit.parameters[e][k].value = fit.effects[e].parameters[k];
   }
   if (n > 0) {
-    std::vector<std::vector<double>> columns;
-    std::vector<double> steps;
     bool ok = true;
-    for (std::size_t i = 0; i < n && ok; ++i) {
-      const Coordinate& coordinate = problem.coordinates[i];
-      const double z = problem.best_z[i];
-      const double h = 1e-3;
-      const double z_up = std::min(1.0, z + h), z_down = std::max(0.0, z - h);
-      std::vector<double> up = problem.best_z, down = problem.best_z;
-      up[i] = z_up;
-      down[i] = z_down;
+    if (jacobian.size() == 0 || jacobian_point != problem.best_z) {
       try {
-        const std::vector<double> r_up = problem.residuals(up), r_down = problem.residuals(down);
-        // In the unit coordinates (parameters of very different magnitudes, e.g. m^3/Pa and s,
-        // would make the SI information matrix too ill-scaled for its pseudo-inverse); SI after.
-        std::vector<double> column(r_up.size());
-        for (std::size_t k = 0; k < r_up.size(); ++k) column[k] = (r_up[k] - r_down[k]) / (z_up - z_down);
-        columns.push_back(std::move(column));
-        steps.push_back(std::abs(coordinate.to_value(z_up) - coordinate.to_value(z_down)) / (z_up - z_down));
+        jacobian = forward_jacobian(problem, problem.best_z, problem.residuals(problem.best_z));
       } catch (const std::exception&) {
         ok = false;
       }
     }
     if (ok) {
-      const std::size_t m = columns.front().size();
-      Eigen::MatrixXd jacobian(m, n);
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = 0; k < m; ++k) jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = columns[i][k];
       const double independent = std::max(effective_sample_count(channels), static_cast<double>(n) + 1.0);
       const double variance = fit.objective / std::max(1.0, independent - static_cast<double>(n));
+      // In the unit coordinates (parameters of very different magnitudes, e.g. m^3/Pa and s,
+      // would make the SI information matrix too ill-scaled for its pseudo-inverse); SI after.
       const Eigen::MatrixXd information = jacobian.transpose() * jacobian;
       const Eigen::MatrixXd covariance = information.completeOrthogonalDecomposition().pseudoInverse() * variance;
       for (std::size_t i = 0; i < n; ++i) {
         const Coordinate& coordinate = problem.coordinates[i];
         FittedParameter& parameter = fit.parameters[coordinate.effect][coordinate.parameter];
+        const auto index = static_cast<Eigen::Index>(i);
         parameter.fitted = true;
-        parameter.uncertainty =
-            steps[i] * std::sqrt(std::max(0.0, covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
+        parameter.uncertainty = coordinate.value_per_unit(problem.best_z[i]) * std::sqrt(std::max(0.0, covariance(index, index)));
         parameter.at_bound = problem.best_z[i] < 1e-4 || problem.best_z[i] > 1.0 - 1e-4;
       }
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+          const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
+          const double spread = std::sqrt(covariance(a, a) * covariance(b, b));
+          if (!(spread > 0.0)) continue;
+          const double correlation = covariance(a, b) / spread;
+          if (std::abs(correlation) > 0.9)
+            fit.correlated.push_back({problem.coordinates[i].effect, problem.coordinates[i].parameter, problem.coordinates[j].effect,
+                                      problem.coordinates[j].parameter, correlation});
+        }
     }
   }
   fit.evaluations = problem.evaluations;

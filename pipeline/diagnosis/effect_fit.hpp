@@ -1,7 +1,9 @@
-// Fitting one effect's parameters to measured curves: bounded nonlinear least squares on the
-// normalised residuals of every compared channel, with NLopt (a coarse start sampling, then
-// Powell's BOBYQA within the bounds), and the parameters' standard errors from the residual
-// Jacobian at the optimum (Gauss-Newton covariance, inflated by the samples' correlation).
+// Fitting the parameters of effects or parameter corrections (pipeline/diagnosis/parameter_corrections)
+// to measured curves: bounded nonlinear least squares on the normalised residuals of every
+// compared channel by Levenberg-Marquardt with forward-difference Jacobians of whole runs (a
+// coarse start sampling only where the residual may have several minima: frequencies, time
+// offsets), Powell's BOBYQA (NLopt) where a parameter has no smooth sensitivity, and the
+// parameters' standard errors from the Jacobian at the optimum (Gauss-Newton covariance).
 #pragma once
 
 #include "core/effects/effect.hpp"
@@ -13,8 +15,14 @@
 
 namespace cvs {
 
-// The model with `effects` enabled, simulated.
-Results run_with_effects(const Model& base, const std::vector<EnabledEffect>& effects);
+// The model with `effects` (effects or parameter corrections) applied, simulated. When they only
+// add sensor terms (a sensor effect) or shift the record in time, and `base_run` is the run of
+// `base`, that run is reused: the sensor terms act on its rigid-body accelerometer records
+// (core/outputs.hpp apply_sensor_terms), so no integration is repeated.
+Results run_with_effects(const Model& base, const std::vector<EnabledEffect>& effects, const Results* base_run = nullptr);
+
+// Whether run_with_effects of `effects` and `fixed` on `base` reuses the base run (no integration).
+bool reuses_base_run(const Model& base, const std::vector<EnabledEffect>& effects, const std::vector<EnabledEffect>& fixed = {});
 
 // Residuals r = w (simulated - measured) / scale / sqrt(n) of every channel, concatenated; the
 // objective is their sum of squares. `curves` (optional) receives the simulated curves.
@@ -34,19 +42,29 @@ struct FittedParameter {
   bool at_bound = false;
 };
 
+// Two fitted parameters whose estimates are strongly correlated (|rho| > 0.9): the data fix a
+// combination of them, not each.
+struct CorrelatedParameters {
+  std::size_t effect_a = 0, parameter_a = 0, effect_b = 0, parameter_b = 0;
+  double correlation = 0.0;
+};
+
 struct EffectFit {
   std::vector<EnabledEffect> effects;       // fitted values
   std::vector<std::vector<FittedParameter>> parameters; // per effect, in descriptor order
+  std::vector<CorrelatedParameters> correlated;
   double objective = 0.0;                   // sum of squares at the optimum
+  std::string method;                       // levenberg_marquardt, bobyqa (no smooth sensitivity), none
   int evaluations = 0;
   std::string error;                        // when the runs failed
 };
 
 // Fits the parameters of `effects` (starting values in them; only descriptor-fitted parameters
-// move) on top of `base`. `seeds` are extra starting points (full parameter sets per effect) the
+// move) on top of `base`, with `fixed` adjustments applied to every run unchanged; `base_run`
+// (the run of `base`) lets sensor effects and record offsets skip the integration. `seeds` are extra starting points (full parameter sets per effect) the
 // evidence suggests. Never throws for a failed run: the error is recorded.
 EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& channels,
                       const std::vector<EnabledEffect>& effects, const std::vector<std::vector<EnabledEffect>>& seeds,
-                      int max_evaluations);
+                      int max_evaluations, const Results* base_run = nullptr, const std::vector<EnabledEffect>& fixed = {});
 
 } // namespace cvs

@@ -5,12 +5,14 @@
 #include "pipeline/signal/signal.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdint>
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace cvs {
@@ -95,7 +97,7 @@ NoiseEstimate estimate_noise(const Signal& measured, double data_cfc) {
   return {high_passed_sigma / std::sqrt(high_pass_noise_fraction(interval, data_cfc, high_cfc)), 0.0};
 }
 
-NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned seed, int realizations) {
+NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned seed, int realizations, int threads) {
   if (realizations < 1) throw std::invalid_argument("noise_floor_rating: realizations must be at least 1");
   const double sigma = estimate_noise(measured, data_cfc).sigma;
   const double interval = require_uniform_sampling(measured, 3, recorded_grid_tolerance, "noise estimate");
@@ -106,16 +108,25 @@ NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned 
   const std::vector<double> proxy = cfc_filter(measured.values, interval, std::min(high_pass_cfc, data_cfc));
   const std::vector<double> filtered_proxy = cfc_filter(proxy, interval, data_cfc);
 
-  // One rating per noisy copy.
+  // The noisy copies in sequence (the noise stream is one), then one rating per copy on `threads`.
   WhiteNoise white_noise(seed);
-  std::vector<double> ratings;
+  std::vector<std::vector<double>> copies;
   for (int r = 0; r < realizations; ++r) {
     const std::vector<double> filtered_noise = cfc_filter(white_noise.samples(n), interval, data_cfc);
     const double scale = sigma / standard_deviation(filtered_noise);
     std::vector<double> copy(n);
     for (std::size_t i = 0; i < n; ++i) copy[i] = filtered_proxy[i] + scale * filtered_noise[i];
-    ratings.push_back(iso18571_rating(copy, proxy).overall);
+    copies.push_back(std::move(copy));
   }
+  std::vector<double> ratings(copies.size());
+  std::atomic<std::size_t> next{0};
+  const auto rate = [&] {
+    for (std::size_t r = next++; r < copies.size(); r = next++) ratings[r] = iso18571_rating(copies[r], proxy).overall;
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(threads, realizations); ++t) pool.emplace_back(rate);
+  rate();
+  for (auto& thread : pool) thread.join();
 
   // Mean and sample standard deviation of the ratings.
   double mean = 0.0;

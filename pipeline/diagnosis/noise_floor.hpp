@@ -46,6 +46,7 @@ struct NoiseFloor {
 // σ exactly; each rated with iso18571_rating(q as test, p as CAE). Each rating costs O(n²/5) (its
 // DTW band), so keep curves to a few thousand samples and realizations small. Throws as
 // estimate_noise, and for realizations < 1.
-NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned seed = 1, int realizations = 8);
+// `threads` rate the copies in parallel (the result does not depend on it).
+NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned seed = 1, int realizations = 8, int threads = 1);
 
 } // namespace cvs

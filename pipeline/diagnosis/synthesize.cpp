@@ -1,5 +1,7 @@
 #include "pipeline/diagnosis/synthesize.hpp"
 
+#include "pipeline/diagnosis/parameter_corrections.hpp"
+
 #include "core/simulate.hpp"
 #include "pipeline/json/case_error.hpp"
 #include "pipeline/case/case_loader.hpp"
@@ -34,6 +36,7 @@ json read_json_file(const std::filesystem::path& file) {
 // The truth file's parts, checked.
 struct Truth {
   json effects = json::array();
+  json parameters = json::array(); // parameter corrections (pipeline/diagnosis/parameter_corrections)
   LabSensorModel sensor;
 };
 
@@ -43,13 +46,14 @@ Truth read_truth(const std::filesystem::path& file) {
   owner->document = read_json_file(file);
   const JsonValue root({JsonLayer{&owner->document, owner, "", false}});
   const JsonObject top = root.object();
-  top.allow_only({"notes", "effects", "sensor"});
+  top.allow_only({"notes", "effects", "parameters", "sensor"});
   if (const auto notes = top.find("notes")) notes->check_notes();
   Truth truth;
   if (const auto effects = top.find("effects")) {
     if (!effects->raw().is_array()) effects->fail("expected an array");
     truth.effects = effects->raw();
   }
+  if (const auto parameters = top.find("parameters")) truth.parameters = parameters->raw();
   truth.sensor = read_lab_sensor_model(top.at("sensor").raw(), file, "/sensor");
   return truth;
 }
@@ -63,8 +67,12 @@ SynthesisResult synthesize(const std::filesystem::path& case_file, const std::fi
   const Truth truth = read_truth(truth_file);
   LoadedCase loaded = load_case(case_file);
   enable_effects(loaded, truth.effects, truth_file, loaded.units, "/effects");
+  // A model value off, or the recorder's trigger delayed.
+  const double delay =
+      apply_adjustments(loaded.model, read_corrections(loaded.model, truth.parameters, truth_file, "/parameters", loaded.units));
 
-  const Results results = simulate(loaded.model);
+  Results results = simulate(loaded.model);
+  delay_channels(results, delay);
   SynthesisResult synthesis;
   synthesis.directory = out_directory;
   synthesis.warnings = loaded.warnings;

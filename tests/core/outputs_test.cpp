@@ -1,5 +1,6 @@
 #include "core/outputs.hpp"
 
+#include "core/effects/effect.hpp"
 #include "core/forward_dynamics.hpp"
 #include "core/simulate.hpp"
 #include "core/vehicle_motion.hpp"
@@ -47,6 +48,38 @@ TEST(Accelerometer, ReadsTheAccelerationAlongItsOwnPitchedAxes) {
   EXPECT_NEAR(results.find_channel("chest.x")->values[0], -g * std::sin(6.0 * degree), 1e-9);
   EXPECT_NEAR(results.find_channel("chest.z")->values[0], g * std::cos(6.0 * degree), 1e-9);
   EXPECT_NEAR(results.find_channel("chest.r")->values[0], g, 1e-9);
+}
+
+// Sensors do not act on the dynamics: a sensor effect (a ringing mode, a rotated mount) applied
+// to a finished run's rigid-body records gives the run made with it, sample for sample.
+TEST(Accelerometer, SensorEffectsAppliedAfterTheRunEqualARunWithThem) {
+  Model model = test::pin_pendulum(3.0, 0.2, 0.4, 0.6, 2.0);
+  model.outputs.push_back(test::output_request("arm", OutputRequest::Kind::accelerometer, 0, {"x", "z", "r"}));
+  model.outputs.back().point = Vec3(0.0, 0.0, 0.1);
+  model.outputs.push_back(test::output_request("angle", OutputRequest::Kind::joint_angle, 0, {"flexure"}));
+  model.solver.end_time = 0.3;
+  model.solver.output_interval = 1e-3;
+  const Results plain = simulate(model);
+  Model sensed = model;
+  EffectParameters ring{};
+  ring[0] = 40.0; // Hz
+  ring[1] = 0.05;
+  ring[2] = 0.8;
+  enable_effect(sensed, {"structural_mode", "body", ring});
+  enable_effect(sensed, {"sensor_misalignment", "arm", {0.0, 0.1, 0.0, 0.0, 0.0, 0.0}});
+  const Results direct = simulate(sensed);
+  Results after = plain;
+  apply_sensor_terms(sensed, after);
+  for (const char* name : {"arm.x", "arm.z", "arm.r", "angle.flexure"}) {
+    const std::vector<double>& expected = direct.find_channel(name)->values;
+    const std::vector<double>& got = after.find_channel(name)->values;
+    ASSERT_EQ(got.size(), expected.size()) << name;
+    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], expected[k], 1e-12 * (1.0 + std::abs(expected[k]))) << name << " " << k;
+  }
+  // The effects did change the reading, and applying the plain model's (none) restores it.
+  EXPECT_GT(std::abs(after.find_channel("arm.x")->values[100] - plain.find_channel("arm.x")->values[100]), 1e-3);
+  apply_sensor_terms(model, after);
+  EXPECT_EQ(after.find_channel("arm.x")->values, plain.find_channel("arm.x")->values);
 }
 
 TEST(VehicleMotion, HalfSineRemovesTheInitialSpeedOverItsDuration) {

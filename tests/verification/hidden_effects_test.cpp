@@ -2,7 +2,8 @@
 // where the model fails, learn which effect is missing, add it, watch the error fall. For every
 // committed dataset the planted effect (read here from its truth recipe, which the diagnosis never
 // opens) must rank first, its fitted parameters within 10 % of the truth, and the model with it
-// must reach the noise floor; on the noise-only control nothing may be claimed.
+// must reach the noise floor; on the noise-only control nothing may be claimed; a planted wrong
+// model value is found as a parameter, not an effect; physics outside both leaves the fix empty.
 #include "pipeline/validation/correlation_history.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
 #include "pipeline/diagnosis/synthesize.hpp"
@@ -101,27 +102,61 @@ TEST(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
   EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
 }
 
-// The commonest error of a real model is a wrong value, not a missing mechanism. Data made from the
-// committed case with a heavier head (weight and inertia 15 % up, the same lab noise) are partly
-// mended by several effects of the library, but none reaches the noise floor: the verdict is
-// unexplained, the fix is empty, and the partial claims are only leads.
+// The commonest error of a real model is a wrong value, not a missing mechanism. On committed data
+// made from a model with one value off (truth key "parameters"), the verdict is "parameter": the
+// correction ranks first, its value within 10 % of the truth, no effect is offered, and with it
+// the model reaches the noise floor.
+class HiddenParameters : public testing::TestWithParam<std::string> {};
+
+TEST_P(HiddenParameters, TheWrongValueIsFoundAsAParameterWithinTenPercentAndNoEffectIsOffered) {
+  const nlohmann::json truth = truth_of(GetParam());
+  ASSERT_EQ(truth["parameters"].size(), 1u);
+  const nlohmann::json& planted = truth["parameters"][0];
+  const std::string type = planted["correction"].get<std::string>();
+  DiagnosisOptions options;
+  options.depth = 2;
+  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/" + GetParam()), options);
+  EXPECT_EQ(diagnosis.verdict, "parameter") << diagnosis.reason;
+  ASSERT_FALSE(diagnosis.searches.empty());
+  const CandidateDiagnosis& best = diagnosis.searches[0].candidates.front();
+  EXPECT_EQ(best.effect, type);
+  EXPECT_EQ(best.on, planted["on"].get<std::string>());
+  EXPECT_TRUE(best.correction);
+  EXPECT_TRUE(diagnosis.fix["effects"].empty()) << diagnosis.fix.dump();
+  ASSERT_EQ(diagnosis.fix["parameters"].size(), 1u) << diagnosis.fix.dump();
+  const nlohmann::json& fixed = diagnosis.fix["parameters"][0];
+  EXPECT_EQ(fixed["correction"], type);
+  for (const auto& [key, value] : planted.items()) {
+    if (key == "correction" || key == "on") continue;
+    const double expected = value.get<double>();
+    EXPECT_NEAR(fixed[key].get<double>(), expected, 0.10 * std::abs(expected)) << key;
+    EXPECT_LT(fixed["uncertainty"].get<double>(), 0.05 * std::abs(expected)) << "a value it cannot pin down is no fix";
+  }
+  EXPECT_TRUE(fixed["corrected"].is_object() && !fixed["corrected"].empty()) << fixed.dump();
+  EXPECT_GE(diagnosis.rating_after, diagnosis.noise_floor - diagnosis.noise_floor_tolerance);
+  EXPECT_LE(diagnosis.objective_after, 2.0 * diagnosis.noise_objective);
+  EXPECT_TRUE(diagnosis.leads.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Datasets, HiddenParameters,
+                         testing::Values("head_neck_pendulum_heavy_head", "torso_rubber_spine_stiff_honeycomb",
+                                         "pin_spine_trigger_delay", "neck_torsion_fixture_2_soft_neck"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// Physics outside the library and outside the parameters: data made in the test from the
+// committed case with the head accelerometer mounted 2 in forward and 1.5 in up of the head's CG
+// (it then reads the head's angular acceleration and centripetal terms too). Nothing reaches the
+// noise floor: the verdict is unexplained and the fix is empty.
 class HiddenModelError : public test::ScratchDirectoryTest {};
 
-TEST_F(HiddenModelError, AHeavierHeadIsNotFixedWithAnEffect) {
+TEST_F(HiddenModelError, AnAccelerometerMovedOnTheHeadIsUnexplainedWithAnEmptyFix) {
   const fs::path model_file = test::source_directory / "cases/models/head_neck_pendulum.json";
-  const nlohmann::json model = test::read_json(model_file);
-  nlohmann::json head;
-  for (const nlohmann::json& segment : model["segments"])
-    if (segment["name"] == "HEAD") head = {{"name", "HEAD"}, {"weight", segment["weight"]}, {"inertia", segment["inertia"]}};
-  ASSERT_FALSE(head.is_null());
-  head["weight"] = 1.15 * head["weight"].get<double>();
-  for (auto& moment : head["inertia"]) moment = 1.15 * moment.get<double>();
   nlohmann::json variant = test::committed_case_copy("hidden_effects/head_neck_pendulum_mode");
   variant["include"] = {model_file.string()};
-  variant["segments"] = {head};
+  variant["segments"] = {{{"name", "HEAD"}, {"points", {{{"name", "accelerometer"}, {"position", {2.0, 0.0, -1.5}}}}}}};
   nlohmann::json truth = truth_of("head_neck_pendulum_mode");
   truth.erase("effects");
-  synthesize(write_json("heavy_head.json", variant), write_json("truth.json", truth), directory_ / "data");
+  synthesize(write_json("moved_accelerometer.json", variant), write_json("truth.json", truth), directory_ / "data");
 
   DiagnosisOptions options;
   options.depth = 2;
@@ -130,7 +165,8 @@ TEST_F(HiddenModelError, AHeavierHeadIsNotFixedWithAnEffect) {
   EXPECT_EQ(diagnosis.verdict, "unexplained") << diagnosis.reason;
   EXPECT_TRUE(diagnosis.found.empty());
   EXPECT_TRUE(diagnosis.fix["effects"].empty()) << diagnosis.fix.dump();
-  EXPECT_GT(diagnosis.objective_after, 2.0 * diagnosis.noise_objective) << "with the leads it stays above the noise";
+  EXPECT_FALSE(diagnosis.fix.contains("parameters")) << diagnosis.fix.dump();
+  EXPECT_LT(diagnosis.searches.back().candidates.front().rating_after, diagnosis.noise_floor - diagnosis.noise_floor_tolerance);
   EXPECT_TRUE(to_json(diagnosis)["fix"]["effects"].empty());
 }
 

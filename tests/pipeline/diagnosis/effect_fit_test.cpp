@@ -232,6 +232,60 @@ TEST_F(EffectFit, NoiseFreeCoulombFrictionIsRecoveredWithinOnePercent) {
   EXPECT_NEAR(objective(channels, fit.effects), fit.objective, 1e-12 + 1e-9 * fit.objective);
 }
 
+// A smooth problem: the pendulum launched at 60 deg/s, its measured pitch made with the launch
+// 10 % faster (a parameter correction, no noise). Levenberg-Marquardt on the whole-run forward
+// differences recovers the factor in a handful of runs, and the Jacobian it leaves at the
+// optimum is the one central differences give.
+TEST_F(EffectFit, LevenbergMarquardtRecoversASmoothParameterInFewRuns) {
+  json text = test::committed_case_copy("verification/compound_pendulum");
+  text["solver"]["end_time"] = 0.7;
+  text["solver"]["output_interval"] = 0.001;
+  text["initial_state"]["joints"]["PT"]["rate"] = 60.0;
+  const fs::path launched = write_json("launched.json", text);
+  const json truth = {{"parameters", json::array({{{"correction", "initial_velocity_scale"}, {"on", "PT"}, {"factor", 1.1}}})},
+                      {"sensor", {{"sampling_rate_hz", 1000}, {"seed", 3}, {"channels", {{"pendulum.pitch", {{"noise", 0.0}}}}}}}};
+  synthesize(launched, write_json("truth.json", truth), directory_ / "launch");
+  const LoadedCase loaded = load_case(launched);
+  const Results baseline = simulate(loaded.model);
+  const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, directory_ / "launch");
+  EnabledEffect start{"initial_velocity_scale", "PT", {}};
+  start.parameters[0] = 1.0;
+  const cvs::EffectFit fit = fit_effects(loaded.model, channels, {start}, {}, 90, &baseline);
+  ASSERT_TRUE(fit.error.empty()) << fit.error;
+  std::printf("initial velocity factor %.7f in %d runs (%s)\n", fit.effects[0].parameters[0], fit.evaluations, fit.method.c_str());
+  EXPECT_EQ(fit.method, "levenberg_marquardt");
+  EXPECT_NEAR(fit.effects[0].parameters[0], 1.1, 1e-4);
+  EXPECT_LE(fit.evaluations, 15) << "BOBYQA from a coarse sampling took 20 to 30";
+  // The standard error, from the forward-difference Jacobian at the optimum, against the
+  // linearised one from central differences: sigma^2 / (J^T J) with the fit's own residual.
+  auto pitch = [&](double factor) {
+    EnabledEffect at = start;
+    at.parameters[0] = factor;
+    return channel_residuals(channels, run_with_effects(loaded.model, {at}));
+  };
+  const double h = 1e-4, optimum = fit.effects[0].parameters[0];
+  const std::vector<double> up = pitch(optimum + h), down = pitch(optimum - h);
+  double information = 0.0;
+  for (std::size_t k = 0; k < up.size(); ++k) information += std::pow((up[k] - down[k]) / (2.0 * h), 2);
+  const double variance = fit.objective / std::max(1.0, effective_sample_count(channels) - 1.0);
+  EXPECT_NEAR(fit.parameters[0][0].uncertainty, std::sqrt(variance / information), 0.02 * std::sqrt(variance / information));
+}
+
+// A compound pendulum without friction swings the same whatever its mass, when its inertia scales
+// with it: the correction has no sensitivity, and the fit says so by falling back to the
+// derivative-free search, which finds nothing to gain against the lab's noise.
+TEST_F(EffectFit, WithoutSensitivityTheFitFallsBackToBobyqa) {
+  const std::vector<DiagnosisChannel> channels = measure(0.0, 0.0, 0.02, 0.0);
+  const Results baseline = simulate(loaded_.model);
+  EnabledEffect start{"segment_weight_scale", "PEND", {}};
+  start.parameters[0] = 1.0;
+  const double before = sum_of_squares(channel_residuals(channels, baseline));
+  const cvs::EffectFit fit = fit_effects(loaded_.model, channels, {start}, {}, 40, &baseline);
+  ASSERT_TRUE(fit.error.empty()) << fit.error;
+  EXPECT_EQ(fit.method, "bobyqa");
+  EXPECT_NEAR(fit.objective, before, 1e-3 * before);
+}
+
 // Standard errors from the fit against the linearised least-squares ones: for white noise
 // sigma^2 (J^T J)^-1, for filtered noise the spread of (J^T J)^-1 J^T e over realisations of the
 // lab's filtered noise e.

@@ -214,10 +214,13 @@ TEST_F(Synthesize, BadTruthFilesAreRejectedNamingTheFileAndPointer) {
   const std::string file = (directory_ / "hidden_truth_marker.json").string();
   json truth = noise_only_truth();
   truth["effect"] = json::array();
-  EXPECT_EQ(error_of(truth), file + ": /effect: unknown key; allowed here: notes, effects, sensor");
+  EXPECT_EQ(error_of(truth), file + ": /effect: unknown key; allowed here: notes, effects, parameters, sensor");
   truth = noise_only_truth();
   truth["effects"] = json::object();
   EXPECT_EQ(error_of(truth), file + ": /effects: expected an array");
+  truth = noise_only_truth();
+  truth["parameters"] = {{{"correction", "segment_weight_scale"}, {"on", "PEND"}, {"factor", 9.0}}};
+  EXPECT_EQ(error_of(truth), file + ": /parameters/0/factor: expected a number between 0.5 and 2");
   truth = noise_only_truth();
   truth.erase("sensor");
   EXPECT_EQ(error_of(truth), file + ": missing required field \"sensor\"");
