@@ -43,15 +43,18 @@ test: deps
 	@$(MAKE) --no-print-directory build-tests
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
-# The hidden-effect exercises are diagnosed first, so that the report links their pages; a
-# failing diagnosis does not stop the others or the validation, but makes the target fail.
+# The hidden-effect exercises are diagnosed first, so that the report links their pages: $(JOBS)
+# at a time (each on $(JOBS) threads, so that no core idles while one of them runs serially), each
+# into its own log, printed in order once all are done. A failing diagnosis does not stop the
+# others or the validation, but makes the target fail.
 validate: deps
 	@$(MAKE) --no-print-directory configure
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target cvs
-	@status=0; \
-	for case in cases/hidden_effects/*.json; do \
-	  $(BUILD_DIR)/cvs diagnose "$$case" --depth 2 -j $(JOBS) || status=1; \
-	done; \
+	@status=0; logs="$(BUILD_DIR)/diagnose-logs"; rm -rf "$$logs"; mkdir -p "$$logs"; \
+	printf '%s\n' cases/hidden_effects/*.json | \
+	  xargs -P $(JOBS) -n 1 sh -c '"$$0" diagnose "$$3" --depth 2 -j "$$1" > "$$2/$$(basename "$$3" .json).log" 2>&1' \
+	    "$(BUILD_DIR)/cvs" $(JOBS) "$$logs" || status=1; \
+	cat "$$logs"/*.log; \
 	$(BUILD_DIR)/cvs validate --cases cases --out out || status=1; \
 	exit $$status
 

@@ -29,6 +29,7 @@ std::string candidate_name(const CandidateDiagnosis& candidate) {
 
 std::vector<ChannelPlan> plan_and_plot(const Diagnosis& diagnosis, const fs::path& staging) {
   std::vector<ChannelPlan> plans;
+  gnuplot::SvgBatch batch; // one gnuplot run for the page's plots
   const CandidateDiagnosis* best = best_candidate(diagnosis);
   const std::string label = best ? "best candidate: " + candidate_name(*best) : std::string();
   UniqueNames names;
@@ -60,6 +61,9 @@ std::vector<ChannelPlan> plan_and_plot(const Diagnosis& diagnosis, const fs::pat
     }
     plans.push_back(std::move(plan));
   }
+  const auto failures = batch.finish();
+  for (ChannelPlan& plan : plans)
+    for (Plot* plot : {&plan.overlay, &plan.residual, &plan.spectrum}) take_failure(*plot, staging, failures);
   return plans;
 }
 

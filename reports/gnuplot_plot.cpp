@@ -316,11 +316,98 @@ void plot_overlay_against_svg(const CurveComparison& comparison, const fs::path&
 
 namespace gnuplot {
 
+namespace {
+
+// The batch open on this thread, if any.
+thread_local SvgBatch* open_batch = nullptr;
+
+// The lines that start each plot's script: terminal, encoding, missing values, output, data.
+std::string script_head(const fs::path& output, const fs::path& data_file, const SvgOptions& options) {
+  return "set terminal svg enhanced standalone size 900," + std::to_string(options.height) +
+         " font 'sans,11' background '#ffffff'\n"
+         "set encoding utf8\n"
+         "set datafile missing 'NaN'\n"
+         "set output " + gnuplot_path(output, options.context) + "\n" +
+         "data = " + gnuplot_path(data_file, options.context) + "\n";
+}
+
+void render_one(const fs::path& destination, const std::string& data, const std::string& script_body, const SvgOptions& options);
+
+} // namespace
+
+SvgBatch::SvgBatch() {
+  if (open_batch) throw std::logic_error("gnuplot::SvgBatch: a batch is already open on this thread");
+  open_batch = this;
+}
+
+SvgBatch::~SvgBatch() {
+  try {
+    if (!finished_) finish();
+  } catch (...) {
+  }
+  if (open_batch == this) open_batch = nullptr;
+}
+
+void SvgBatch::queue(Job job) { jobs_.push_back(std::move(job)); }
+
+std::map<fs::path, std::string> SvgBatch::finish() {
+  finished_ = true;
+  if (open_batch == this) open_batch = nullptr;
+  std::map<fs::path, std::string> failures;
+  if (jobs_.empty()) return failures;
+  bool drawn = false;
+  std::vector<fs::path> temporaries;
+  try {
+    TemporaryDirectory work(fs::temp_directory_path(), "cvs-plots-");
+    std::string script;
+    for (std::size_t i = 0; i < jobs_.size(); ++i) {
+      const Job& job = jobs_[i];
+      const fs::path data_file = fs::absolute(work.path() / ("data-" + std::to_string(i) + ".dat"));
+      write_text_file(data_file, job.data, job.options.context);
+      temporaries.push_back(temporary_sibling(job.svg_file));
+      script += "reset session\n" + script_head(temporaries.back(), data_file, job.options) + job.script_body + "unset output\n";
+    }
+    const fs::path script_file = fs::absolute(work.path() / "plots.gp");
+    write_text_file(script_file, script, "gnuplot plots");
+    const int status = run_gnuplot(script_file, work.path() / "gnuplot.log", "gnuplot plots");
+    std::error_code ec;
+    drawn = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    for (const fs::path& temporary : temporaries) drawn = drawn && fs::exists(temporary, ec) && fs::file_size(temporary, ec) > 0;
+    if (drawn)
+      for (std::size_t i = 0; i < jobs_.size(); ++i) fs::rename(temporaries[i], jobs_[i].svg_file);
+  } catch (const std::exception&) {
+    drawn = false;
+  }
+  std::error_code ignored;
+  for (const fs::path& temporary : temporaries) fs::remove(temporary, ignored);
+  // Alone, each as render_svg draws it, when the batch did not draw them all.
+  if (!drawn)
+    for (const Job& job : jobs_) {
+      try {
+        render_one(job.svg_file, job.data, job.script_body, job.options);
+      } catch (const std::exception& error) {
+        failures[job.svg_file] = error.what();
+      }
+    }
+  jobs_.clear();
+  return failures;
+}
+
 void render_svg(const fs::path& svg_file, const std::string& data, const std::string& script_body,
                 const SvgOptions& options) {
-  const std::string& context = options.context;
   const fs::path destination = fs::absolute(svg_file);
-  (void)gnuplot_path(destination, context); // rejects control characters before anything is written
+  (void)gnuplot_path(destination, options.context); // rejects control characters before anything is written
+  if (open_batch) {
+    open_batch->queue({destination, data, script_body, options});
+    return;
+  }
+  render_one(destination, data, script_body, options);
+}
+
+namespace {
+
+void render_one(const fs::path& destination, const std::string& data, const std::string& script_body, const SvgOptions& options) {
+  const std::string& context = options.context;
   TemporaryDirectory work(fs::temp_directory_path(), options.work_prefix);
   const fs::path data_file = fs::absolute(work.path() / "data.dat");
   const fs::path script_file = fs::absolute(work.path() / "plot.gp");
@@ -328,12 +415,7 @@ void render_svg(const fs::path& svg_file, const std::string& data, const std::st
   write_text_file(data_file, data, context);
   try {
     replace_file_atomically(destination, [&](const fs::path& temporary_svg) {
-      std::string script = "set terminal svg enhanced standalone size 900," + std::to_string(options.height) +
-                           " font 'sans,11' background '#ffffff'\n"
-                           "set encoding utf8\n"
-                           "set datafile missing 'NaN'\n"
-                           "set output " + gnuplot_path(temporary_svg, context) + "\n";
-      script += "data = " + gnuplot_path(data_file, context) + "\n";
+      std::string script = script_head(temporary_svg, data_file, options);
       script += script_body;
       script += "unset output\n";
       write_text_file(script_file, script, context);
@@ -357,6 +439,8 @@ void render_svg(const fs::path& svg_file, const std::string& data, const std::st
     throw std::runtime_error(context + ": cannot rename the SVG to " + destination.string() + ": " + error.code().message());
   }
 }
+
+} // namespace
 
 } // namespace gnuplot
 

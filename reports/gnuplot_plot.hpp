@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -116,6 +117,33 @@ struct SvgOptions {
 // data are kept) or the SVG cannot be renamed.
 void render_svg(const std::filesystem::path& svg_file, const std::string& data, const std::string& script_body,
                 const SvgOptions& options = {});
+
+// Plots drawn by one gnuplot process (a page's dozen plots pay its start-up once). While a batch
+// is open on a thread, render_svg there checks the paths and queues the plot instead of drawing
+// it; finish() writes every data file and one script (each plot's section starts with `reset session`),
+// runs gnuplot once and renames each SVG into place. When that run fails, each plot is drawn alone
+// as render_svg draws it, so that a failure names its own script; the plots that still fail are
+// returned, absolute SVG path to message. Batches do not nest.
+class SvgBatch {
+public:
+  SvgBatch();
+  ~SvgBatch(); // finishes when finish() was not called (failures are then dropped)
+  SvgBatch(const SvgBatch&) = delete;
+  SvgBatch& operator=(const SvgBatch&) = delete;
+
+  std::map<std::filesystem::path, std::string> finish();
+
+  struct Job {
+    std::filesystem::path svg_file; // absolute
+    std::string data, script_body;
+    SvgOptions options;
+  };
+  void queue(Job job);
+
+private:
+  std::vector<Job> jobs_;
+  bool finished_ = false;
+};
 
 } // namespace gnuplot
 

@@ -26,6 +26,14 @@ std::string unsigned_percent(double fraction) {
 
 std::string or_dash(const std::string& text) { return text.empty() ? dash : text; }
 
+void take_failure(Plot& plot, const std::filesystem::path& staging, const std::map<std::filesystem::path, std::string>& failures) {
+  if (plot.file.empty()) return;
+  const auto found = failures.find(std::filesystem::absolute(staging / plot.file));
+  if (found == failures.end()) return;
+  plot.error = found->second;
+  plot.file.clear();
+}
+
 std::string grade_class(const std::string& grade) {
   if (grade == "excellent" || grade == "good" || grade == "fair" || grade == "poor") return "grade grade-" + grade;
   return "grade";

@@ -6,6 +6,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -84,6 +85,10 @@ Plot draw(const std::filesystem::path& staging, const std::string& file, Draw&& 
   }
   return plot;
 }
+
+// A plot whose SVG a gnuplot batch (reports/gnuplot_plot.hpp) could not draw takes its error
+// instead of its file; `failures` maps absolute SVG paths to messages.
+void take_failure(Plot& plot, const std::filesystem::path& staging, const std::map<std::filesystem::path, std::string>& failures);
 
 // Renames each of `files` (paths relative to both directories) from `staging` into `directory`, in
 // the given order, creating their parent directories; then writes the manifest

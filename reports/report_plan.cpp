@@ -29,6 +29,7 @@ std::vector<CasePlan> plan_and_plot(const std::vector<CaseValidation>& cases,
                                     const std::map<std::string, std::vector<HistoryPoint>>& history,
                                     const fs::path& staging) {
   std::vector<CasePlan> plans;
+  gnuplot::SvgBatch batch; // one gnuplot run for the report's plots
   UniqueNames case_names;
   for (const CaseValidation& validation : cases) {
     CasePlan plan;
@@ -80,6 +81,12 @@ std::vector<CasePlan> plan_and_plot(const std::vector<CaseValidation>& cases,
       plan.simulated_curves.push_back(std::move(curve_plan));
     }
     plans.push_back(std::move(plan));
+  }
+  const auto failures = batch.finish();
+  for (CasePlan& plan : plans) {
+    for (CurvePlan& curve : plan.curves) take_failure(curve.overlay, staging, failures);
+    for (TrendPlan& trend : plan.trends) take_failure(trend.plot, staging, failures);
+    for (SimulatedCurvePlan& curve : plan.simulated_curves) take_failure(curve.plot, staging, failures);
   }
   return plans;
 }

@@ -37,6 +37,8 @@ constexpr double least_floor_tolerance = 0.02;
 constexpr double noise_objective_factor = 2.0;
 // A claimed effect removes at least this share of the residual beyond the noise's.
 constexpr double least_mended_share = 0.5;
+// Why a candidate is not fitted: its probe left the compared channels as they were.
+constexpr const char* untouched_channels = "does not change the compared channels";
 // Candidates rated with ISO/TS 18571 besides those that fit as well as the best.
 constexpr std::size_t rated_candidates = 5;
 // Candidates whose information criteria differ by less than this fit equally well (Kass and
@@ -182,6 +184,7 @@ struct SearchContext {
   Results base_results; // the run of `base` (sensor effects and record offsets reuse it)
   std::vector<EnabledEffect> prior; // record corrections claimed before: they act on every run
   std::vector<std::vector<SpectrumPeak>> base_peaks; // per channel, of the residual `base` leaves
+  const std::vector<CandidateDiagnosis>* previous = nullptr; // the last search's fits (a deeper search starts from them)
   std::vector<Signal> base_curves;
   std::vector<double> base_ratings;
   double base_objective = 0.0;
@@ -209,13 +212,24 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
   result.objective_before = context.base_objective;
   result.rating_before = weighted_rating(*context.channels, context.base_ratings);
   try {
-    // Does it touch the compared channels at all?
-    const double probed = sum_of_squares(
-        channel_residuals(*context.channels, run_with_effects(*context.base, with_prior(context, {probe_effect(candidate)}), &context.base_results)));
-    if (std::abs(probed - context.base_objective) <= 1e-9 * std::max(context.base_objective, 1e-30)) {
-      result.error = "does not change the compared channels";
-      result.evaluations = 1;
+    // Does it touch the compared channels at all? (A deeper search knows from the last one: the
+    // channels are the same, and an element that does not move them still does not.)
+    const CandidateDiagnosis* before = nullptr;
+    if (context.previous)
+      for (const CandidateDiagnosis& earlier : *context.previous)
+        if (earlier.effect == candidate.type && earlier.on == candidate.on) before = &earlier;
+    if (before && before->error == untouched_channels) {
+      result.error = untouched_channels;
       return result;
+    }
+    if (!before) {
+      const double probed = sum_of_squares(channel_residuals(
+          *context.channels, run_with_effects(*context.base, with_prior(context, {probe_effect(candidate)}), &context.base_results)));
+      if (std::abs(probed - context.base_objective) <= 1e-9 * std::max(context.base_objective, 1e-30)) {
+        result.error = untouched_channels;
+        result.evaluations = 1;
+        return result;
+      }
     }
     // Seeds from the evidence: a frequency parameter starts at each residual spectrum peak.
     std::vector<std::vector<EnabledEffect>> seeds;
@@ -231,9 +245,18 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
           seeds.push_back({seed});
         }
     }
+    // A deeper search starts where the last one left the candidate: adding one effect seldom
+    // moves another's optimum far.
+    if (before && before->error.empty()) {
+      EnabledEffect seed = default_effect(candidate);
+      for (std::size_t k = 0; k < before->parameters.size(); ++k)
+        seed.parameters[k] = before->parameters[k].value * effect_parameter_factor((*candidate.parameters)[k], *context.units);
+      seeds.push_back({seed});
+    }
     const EffectFit fit =
-        fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds, context.max_evaluations, &context.base_results, context.prior);
-    result.evaluations = fit.evaluations + 1;
+        fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds,
+                    {.max_evaluations = context.max_evaluations, .base_run = &context.base_results, .fixed = context.prior});
+    result.evaluations = fit.evaluations + (before ? 0 : 1);
     if (!fit.error.empty()) {
       result.error = fit.error;
       return result;
@@ -242,8 +265,14 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
     for (const CorrelatedParameters& pair : fit.correlated)
       result.correlated.push_back(result.parameters[pair.parameter_a].name + " and " + result.parameters[pair.parameter_b].name +
                                   format(" (correlation %.2f)", pair.correlation));
-    const Results results = run_with_effects(*context.base, with_prior(context, fit.effects), &context.base_results);
-    result.objective_after = sum_of_squares(channel_residuals(*context.channels, results, &result.simulated));
+    // The fit's own run at its optimum (its curves and objective), else a run of it.
+    if (fit.curves.size() == context.channels->size()) {
+      result.simulated = fit.curves;
+      result.objective_after = fit.objective;
+    } else {
+      const Results results = run_with_effects(*context.base, with_prior(context, fit.effects), &context.base_results);
+      result.objective_after = sum_of_squares(channel_residuals(*context.channels, results, &result.simulated));
+    }
     // Rated (ISO/TS 18571) later, and only when it ranks near the best: rate_candidate.
     result.rating_after = std::numeric_limits<double>::quiet_NaN();
     std::size_t fitted_count = 0;
@@ -334,8 +363,18 @@ DiagnosisSearch search(const SearchContext& context, const Model& base_model, co
     return found;
   }
   const std::vector<Candidate> candidates = candidate_effects(base_model, *context.channels, enabled);
+  // The costliest fits first (most parameters, runs that integrate), so that the threads finish together.
+  std::vector<std::size_t> order(candidates.size());
+  std::vector<double> cost(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    order[i] = i;
+    std::size_t fitted = 0;
+    for (const EffectParameter& parameter : *candidates[i].parameters) fitted += parameter.fitted ? 1 : 0;
+    cost[i] = static_cast<double>(fitted) * (reuses_base_run(*context.base, {default_effect(candidates[i])}) ? 0.05 : 1.0);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   std::vector<CandidateDiagnosis> results(candidates.size());
-  in_parallel(candidates.size(), threads, [&](std::size_t i) { results[i] = diagnose_candidate(context, candidates[i]); });
+  in_parallel(candidates.size(), threads, [&](std::size_t k) { results[order[k]] = diagnose_candidate(context, candidates[order[k]]); });
   std::stable_sort(results.begin(), results.end(), [](const CandidateDiagnosis& a, const CandidateDiagnosis& b) {
     if (a.error.empty() != b.error.empty()) return a.error.empty();
     if (a.information_criterion != b.information_criterion) return a.information_criterion < b.information_criterion;
@@ -479,8 +518,9 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   std::set<std::string> enabled;
   for (const auto& effect : loaded.effects) enabled.insert(effect.type + " " + effect.on);
   for (int depth = 1; depth <= std::max(1, options.depth); ++depth) {
-    const SearchContext context =
+    SearchContext context =
         context_for(model, record_claims, channels, diagnosis.channels, loaded.units, options.max_evaluations, depth == 1);
+    if (!diagnosis.searches.empty()) context.previous = &diagnosis.searches.back().candidates;
     DiagnosisSearch found = search(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                    diagnosis.noise_floor_tolerance);
     const bool complete = found.verdict == "explained" || found.verdict == "parameter";
@@ -503,7 +543,9 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   }
   // Refit the finds together when there are several.
   if (claims.size() > 1) {
-    const EffectFit joint = fit_effects(loaded.model, channels, claims, {}, 2 * options.max_evaluations, &baseline);
+    const EffectFit joint = fit_effects(loaded.model, channels, claims, {},
+                                        {.max_evaluations = 2 * options.max_evaluations, .base_run = &baseline, .refine = true,
+                                         .threads = options.threads});
     if (joint.error.empty()) {
       claims = joint.effects;
       for (std::size_t e = 0; e < claims.size(); ++e)

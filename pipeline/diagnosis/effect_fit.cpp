@@ -8,9 +8,11 @@
 #include <nlopt.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace cvs {
 
@@ -42,10 +44,12 @@ struct Problem {
   std::vector<EnabledEffect> fixed; // applied to every run, not fitted
   std::vector<EnabledEffect> effects;
   std::vector<Coordinate> coordinates;
-  int evaluations = 0;
+  std::atomic<int> evaluations{0};
+  int threads = 1; // the runs of a Jacobian in parallel
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_z;
   std::vector<double> best_residuals;
+  std::vector<Signal> best_curves; // the simulated curves at best_z
   std::vector<std::pair<double, std::vector<double>>> starts; // objective and point of each start tried
   std::string last_error;
 
@@ -55,18 +59,20 @@ struct Problem {
       set[coordinates[i].effect].parameters[coordinates[i].parameter] = coordinates[i].to_value(z[i]);
     return set;
   }
-  std::vector<double> residuals(const std::vector<double>& z) {
+  // The residuals at z; `curves` (optional) receives the simulated curves.
+  std::vector<double> residuals(const std::vector<double>& z, std::vector<Signal>* curves = nullptr) {
     ++evaluations;
     std::vector<EnabledEffect> set = at(z);
     set.insert(set.end(), fixed.begin(), fixed.end());
-    return channel_residuals(*channels, run_with_effects(*base, set, base_run));
+    return channel_residuals(*channels, run_with_effects(*base, set, base_run), curves);
   }
   // A start point: its objective, kept among the starts (and as the best when it is).
   double objective(const std::vector<double>& z) {
     double value = std::numeric_limits<double>::max();
     std::vector<double> r;
+    std::vector<Signal> curves;
     try {
-      r = residuals(z);
+      r = residuals(z, &curves);
       value = sum_of_squares(r);
     } catch (const std::exception& error) {
       last_error = error.what();
@@ -76,6 +82,7 @@ struct Problem {
       best = value;
       best_z = z;
       best_residuals = std::move(r);
+      best_curves = std::move(curves);
     }
     return value;
   }
@@ -96,15 +103,31 @@ constexpr double difference_step = 1e-3;
 Eigen::MatrixXd forward_jacobian(Problem& problem, const std::vector<double>& z, const std::vector<double>& residuals) {
   const std::size_t n = z.size();
   Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(residuals.size()), static_cast<Eigen::Index>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    std::vector<double> moved = z;
-    const double step = z[i] + difference_step <= 1.0 ? difference_step : -difference_step;
-    moved[i] = z[i] + step;
-    const std::vector<double> shifted = problem.residuals(moved);
-    if (shifted.size() != residuals.size()) throw std::runtime_error("the residuals changed size");
-    for (std::size_t k = 0; k < residuals.size(); ++k)
-      jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = (shifted[k] - residuals[k]) / step;
-  }
+  std::vector<std::string> errors(n);
+  const auto column = [&](std::size_t i) {
+    try {
+      std::vector<double> moved = z;
+      const double step = z[i] + difference_step <= 1.0 ? difference_step : -difference_step;
+      moved[i] = z[i] + step;
+      const std::vector<double> shifted = problem.residuals(moved);
+      if (shifted.size() != residuals.size()) throw std::runtime_error("the residuals changed size");
+      for (std::size_t k = 0; k < residuals.size(); ++k)
+        jacobian(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = (shifted[k] - residuals[k]) / step;
+    } catch (const std::exception& error) {
+      errors[i] = error.what();
+    }
+  };
+  // The columns are independent runs.
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) column(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(problem.threads, static_cast<int>(n)); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+  for (const std::string& error : errors)
+    if (!error.empty()) throw std::runtime_error(error);
   return jacobian;
 }
 
@@ -195,8 +218,9 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
         for (Eigen::Index i = 0; i < n; ++i) trial[i] = std::clamp(z[i] + step[i], 0.0, 1.0);
         double trial_objective = std::numeric_limits<double>::infinity();
         std::vector<double> trial_residuals;
+        std::vector<Signal> trial_curves;
         try {
-          trial_residuals = problem.residuals(trial);
+          trial_residuals = problem.residuals(trial, &trial_curves);
           trial_objective = sum_of_squares(trial_residuals);
         } catch (const std::exception& error) {
           problem.last_error = error.what();
@@ -205,6 +229,7 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
           problem.best = trial_objective;
           problem.best_z = trial;
           problem.best_residuals = trial_residuals;
+          problem.best_curves = std::move(trial_curves);
         }
         if (!(trial_objective < objective)) return false;
         z = std::move(trial);
@@ -220,7 +245,9 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
       if (attempt()) {
         accepted = true;
         damping = std::max(damping / 3.0, 1e-9);
-        finished = (before - objective) / before < 1e-6;
+        // Converged when a step gains less than a ten-thousandth (for n_eff independent samples
+        // that moves the information criterion by n_eff 1e-4, a fraction of what ranks candidates).
+        finished = (before - objective) / before < 1e-4;
       } else {
         damping *= 4.0;
         finished = damping > 1e8;
@@ -349,12 +376,16 @@ double effective_sample_count(const std::vector<DiagnosisChannel>& channels) {
 
 EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& channels,
                       const std::vector<EnabledEffect>& effects, const std::vector<std::vector<EnabledEffect>>& seeds,
-                      int max_evaluations, const Results* base_run, const std::vector<EnabledEffect>& fixed) {
+                      const FitSettings& settings) {
+  const int max_evaluations = settings.max_evaluations;
+  const Results* base_run = settings.base_run;
+  const std::vector<EnabledEffect>& fixed = settings.fixed;
   Problem problem;
   problem.base = &base;
   problem.channels = &channels;
   problem.base_run = base_run;
   problem.fixed = fixed;
+  problem.threads = std::max(1, settings.threads);
   problem.effects = effects;
   EffectFit fit;
   for (std::size_t e = 0; e < effects.size(); ++e) {
@@ -378,13 +409,15 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   const std::vector<double> start = unit_point(effects);
   problem.objective(start);
   for (const auto& seed : seeds) problem.objective(unit_point(seed));
+  // (A time on a linear scale is a shift, which may match a curve a period off; a time constant,
+  // on a logarithmic one, moves the residual one way.)
   bool multimodal = false;
   for (const Coordinate& coordinate : problem.coordinates) {
-    const std::string& dimension = adjustment_parameters(effects[coordinate.effect].type)[coordinate.parameter].dimension;
-    multimodal = multimodal || dimension == "frequency" || dimension == "time";
+    const EffectParameter& parameter = adjustment_parameters(effects[coordinate.effect].type)[coordinate.parameter];
+    multimodal = multimodal || parameter.dimension == "frequency" || (parameter.dimension == "time" && !parameter.logarithmic);
   }
   const bool cheap = base_run && reuses_base_run(base, effects, fixed);
-  if (n > 0 && (multimodal || cheap))
+  if (n > 0 && (multimodal || cheap) && !settings.refine)
     for (const auto& point : coarse_points(n)) problem.objective(point);
   if (!std::isfinite(problem.best) || problem.best == std::numeric_limits<double>::max()) {
     fit.error = problem.last_error.empty() ? "every run failed" : problem.last_error;
@@ -403,7 +436,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
     std::stable_sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<std::vector<double>> chosen;
     for (const auto& [value, point] : starts) {
-      if (chosen.size() >= (multimodal ? multimodal_starts : 1u) || !(value < std::numeric_limits<double>::max())) break;
+      if (chosen.size() >= (multimodal && !settings.refine ? multimodal_starts : 1u) || !(value < std::numeric_limits<double>::max())) break;
       bool apart = true;
       for (const auto& other : chosen) {
         double distance = 0.0;
@@ -434,6 +467,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   }
   fit.effects = problem.at(problem.best_z);
   fit.objective = problem.best;
+  fit.curves = problem.best_curves;
   fit.method = n == 0 ? "none" : jacobian.size() > 0 ? "levenberg_marquardt" : "bobyqa";
 
   // Standard errors: the residuals' Jacobian at the optimum, s^2 (J^T J)^-1 with

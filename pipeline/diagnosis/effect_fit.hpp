@@ -54,17 +54,26 @@ struct EffectFit {
   std::vector<std::vector<FittedParameter>> parameters; // per effect, in descriptor order
   std::vector<CorrelatedParameters> correlated;
   double objective = 0.0;                   // sum of squares at the optimum
+  std::vector<Signal> curves;               // the simulated curves at the optimum, per channel (as channel_residuals gives them)
   std::string method;                       // levenberg_marquardt, bobyqa (no smooth sensitivity), none
   int evaluations = 0;
   std::string error;                        // when the runs failed
 };
 
+// How a fit starts and what it may use.
+struct FitSettings {
+  int max_evaluations = 90;          // runs, at most (a little more to close a Jacobian)
+  const Results* base_run = nullptr; // the run of `base`: sensor effects and record offsets reuse it
+  std::vector<EnabledEffect> fixed{}; // adjustments applied to every run unchanged, not fitted
+  bool refine = false;               // the given values are near the optimum (a joint refit): no coarse start
+  int threads = 1;                   // the runs of a Jacobian in parallel
+};
+
 // Fits the parameters of `effects` (starting values in them; only descriptor-fitted parameters
-// move) on top of `base`, with `fixed` adjustments applied to every run unchanged; `base_run`
-// (the run of `base`) lets sensor effects and record offsets skip the integration. `seeds` are extra starting points (full parameter sets per effect) the
+// move) on top of `base`. `seeds` are extra starting points (full parameter sets per effect) the
 // evidence suggests. Never throws for a failed run: the error is recorded.
 EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& channels,
                       const std::vector<EnabledEffect>& effects, const std::vector<std::vector<EnabledEffect>>& seeds,
-                      int max_evaluations, const Results* base_run = nullptr, const std::vector<EnabledEffect>& fixed = {});
+                      const FitSettings& settings = {});
 
 } // namespace cvs

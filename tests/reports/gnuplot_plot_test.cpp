@@ -269,6 +269,53 @@ TEST(GnuplotPlot, GnuplotFailureGivesItsExitStatusAndScript) {
   }
 }
 
+// A batch draws the same SVGs in one gnuplot run as drawing each alone does, byte for byte but
+// for the stroke colour gnuplot's SVG driver carries from the previous plot into the first, empty
+// group after the definitions (drawn in no colour, so not seen).
+TEST(GnuplotPlot, ABatchDrawsEachPlotAsDrawingItAloneDoes) {
+  ScratchDirectory scratch;
+  fs::create_directories(scratch.path() / "alone");
+  fs::create_directories(scratch.path() / "batch");
+  const std::vector<std::string> channels = {"a", "b", "c"};
+  for (const std::string& channel : channels) plot_overlay_svg(comparison(channel), scratch.path() / "alone" / (channel + ".svg"));
+  {
+    gnuplot::SvgBatch batch;
+    for (const std::string& channel : channels) plot_overlay_svg(comparison(channel), scratch.path() / "batch" / (channel + ".svg"));
+    EXPECT_TRUE(directory_names(scratch.path() / "batch").empty()) << "queued, not drawn, until finish";
+    EXPECT_TRUE(batch.finish().empty());
+  }
+  const std::regex carried("(</defs>\n<g fill=\"none\" color=\"#FFFFFF\" stroke=\")[^\"]*\"");
+  const auto normalised = [&](const std::string& svg) { return std::regex_replace(svg, carried, "$1carried\"",
+                                                                                 std::regex_constants::format_first_only); };
+  for (const std::string& channel : channels) {
+    const std::string alone = read_all(scratch.path() / "alone" / (channel + ".svg"));
+    EXPECT_TRUE(is_svg(alone));
+    EXPECT_NE(normalised(alone), alone) << "the carried colour is where the comparison expects it";
+    EXPECT_EQ(normalised(read_all(scratch.path() / "batch" / (channel + ".svg"))), normalised(alone)) << channel;
+  }
+  EXPECT_EQ(directory_names(scratch.path() / "batch").size(), channels.size()) << "no temporary left";
+}
+
+// One plot that gnuplot cannot draw: the batch's run fails, each plot is drawn alone, the good
+// ones appear and the bad one's failure names its own script.
+TEST(GnuplotPlot, ABatchWithAFailingPlotDrawsTheOthersAndReportsIt) {
+  ScratchDirectory scratch;
+  std::map<fs::path, std::string> failures;
+  {
+    gnuplot::SvgBatch batch;
+    plot_overlay_svg(comparison("good"), scratch.path() / "good.svg");
+    plot_overlay_svg(comparison("bad"), scratch.path() / "missing" / "bad.svg");
+    failures = batch.finish();
+  }
+  EXPECT_TRUE(is_svg(read_all(scratch.path() / "good.svg")));
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures.begin()->first, fs::absolute(scratch.path() / "missing" / "bad.svg"));
+  EXPECT_NE(failures.begin()->second.find("exit status 1"), std::string::npos) << failures.begin()->second;
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(failures.begin()->second, match, std::regex("script (/[^ ]*plot\\.gp)")));
+  fs::remove_all(fs::path(match[1].str()).parent_path());
+}
+
 TEST(GnuplotPlot, PathWithAControlCharacterIsRejected) {
   ScratchDirectory scratch;
   EXPECT_THROW(plot_overlay_svg(comparison("x"), scratch.path() / "a\nb.svg"), std::invalid_argument);

@@ -208,7 +208,7 @@ TEST_F(EffectFit, NoiseFreeCoulombFrictionIsRecoveredWithinOnePercent) {
   EXPECT_EQ(channels[0].name, "pendulum.pitch");
   const EnabledEffect start = default_friction();
   const double before = objective(channels, {start});
-  const cvs::EffectFit fit = fit_effects(loaded_.model, channels, {start}, {}, 90);
+  const cvs::EffectFit fit = fit_effects(loaded_.model, channels, {start}, {}, {.max_evaluations = 90});
   ASSERT_TRUE(fit.error.empty()) << fit.error;
   ASSERT_EQ(fit.effects.size(), 1u);
   ASSERT_EQ(fit.parameters.size(), 1u);
@@ -250,7 +250,7 @@ TEST_F(EffectFit, LevenbergMarquardtRecoversASmoothParameterInFewRuns) {
   const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, directory_ / "launch");
   EnabledEffect start{"initial_velocity_scale", "PT", {}};
   start.parameters[0] = 1.0;
-  const cvs::EffectFit fit = fit_effects(loaded.model, channels, {start}, {}, 90, &baseline);
+  const cvs::EffectFit fit = fit_effects(loaded.model, channels, {start}, {}, {.max_evaluations = 90, .base_run = &baseline});
   ASSERT_TRUE(fit.error.empty()) << fit.error;
   std::printf("initial velocity factor %.7f in %d runs (%s)\n", fit.effects[0].parameters[0], fit.evaluations, fit.method.c_str());
   EXPECT_EQ(fit.method, "levenberg_marquardt");
@@ -280,7 +280,7 @@ TEST_F(EffectFit, WithoutSensitivityTheFitFallsBackToBobyqa) {
   EnabledEffect start{"segment_weight_scale", "PEND", {}};
   start.parameters[0] = 1.0;
   const double before = sum_of_squares(channel_residuals(channels, baseline));
-  const cvs::EffectFit fit = fit_effects(loaded_.model, channels, {start}, {}, 40, &baseline);
+  const cvs::EffectFit fit = fit_effects(loaded_.model, channels, {start}, {}, {.max_evaluations = 40, .base_run = &baseline});
   ASSERT_TRUE(fit.error.empty()) << fit.error;
   EXPECT_EQ(fit.method, "bobyqa");
   EXPECT_NEAR(fit.objective, before, 1e-3 * before);
@@ -332,7 +332,7 @@ void check_standard_error(EffectFit& test, double noise, double cfc, int realisa
   const double coulomb_truth = 20.0 * in_lb, viscous_truth = 0.5 * in_lb / degree;
   const std::vector<DiagnosisChannel> channels = test.measure(20.0, 0.5, noise, cfc);
   ASSERT_EQ(channels[0].cfc, cfc);
-  const cvs::EffectFit fit = fit_effects(test.model(), channels, {test.default_friction()}, {}, 90);
+  const cvs::EffectFit fit = fit_effects(test.model(), channels, {test.default_friction()}, {}, {.max_evaluations = 90});
   ASSERT_TRUE(fit.error.empty()) << fit.error;
   const FittedParameter& coulomb = fit.parameters[0][0];
   ASSERT_TRUE(coulomb.fitted);
@@ -343,7 +343,7 @@ void check_standard_error(EffectFit& test, double noise, double cfc, int realisa
   double squares = 0.0, errors_sum = 0.0;
   int within = 0;
   for (int seed = 1; seed <= realisations; ++seed) {
-    const cvs::EffectFit again = fit_effects(test.model(), test.measure(20.0, 0.5, noise, cfc, seed), {test.default_friction()}, {}, 90);
+    const cvs::EffectFit again = fit_effects(test.model(), test.measure(20.0, 0.5, noise, cfc, seed), {test.default_friction()}, {}, {.max_evaluations = 90});
     ASSERT_TRUE(again.error.empty()) << again.error;
     const double e = again.parameters[0][0].value - coulomb_truth;
     squares += e * e;
