@@ -321,6 +321,19 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
 
 void OutputRecorder::finish(const Model& model) { apply_sensor_terms(model, results_); }
 
+bool output_needs_dynamics(OutputRequest::Kind kind) {
+  using Kind = OutputRequest::Kind;
+  switch (kind) {
+    case Kind::segment_position:
+    case Kind::segment_velocity:
+    case Kind::segment_orientation:
+    case Kind::segment_angular_velocity:
+    case Kind::relative_orientation:
+    case Kind::potentiometers: return false;
+    default: return true;
+  }
+}
+
 void apply_sensor_terms(const Model& model, Results& results) {
   std::vector<Vec3> record;
   for (const SensorRecord& sensor : results.sensor_records) {

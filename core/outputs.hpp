@@ -57,6 +57,11 @@ private:
 // the same but for their sensor axes and terms.
 void apply_sensor_terms(const Model& model, Results& results);
 
+// Whether an output of this kind reads what the dynamics compute (accelerations, joint torques,
+// angles and reactions, contact forces, energies), or only the positions and velocities that
+// compute_kinematics gives.
+bool output_needs_dynamics(OutputRequest::Kind kind);
+
 // The component names of an output kind, in order (used by the loader to check requests).
 const std::vector<std::string>& output_components(OutputRequest::Kind kind, JointType joint_type = JointType::ball);
 

@@ -14,6 +14,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -192,10 +193,18 @@ Results simulate(const Model& model) {
   // Output times k * interval up to the end time.
   const double interval = settings.output_interval;
   const long output_count = static_cast<long>(std::floor(settings.end_time / interval + 1e-9)) + 1;
+  // Outputs of positions and velocities only (a fixture's yaw) need no dynamics at each sample.
+  const bool outputs_need_dynamics = std::any_of(model.outputs.begin(), model.outputs.end(), [](const OutputRequest& request) {
+    return output_needs_dynamics(request.kind);
+  });
   auto record_at = [&](double time, const double* y) {
     load_state(state, time, y);
-    forward_dynamics(model, state);
-    compute_joint_reactions(model, state);
+    if (outputs_need_dynamics) {
+      forward_dynamics(model, state);
+      compute_joint_reactions(model, state);
+    } else {
+      compute_kinematics(model, state);
+    }
     recorder.record(model, state, time);
   };
   record_at(0.0, N_VGetArrayPointer(cvode.y));

@@ -92,10 +92,12 @@ int diagnose_command(const std::vector<std::string>& arguments) {
 const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--force]
                                         where the case fails against its measured curves (the
                                         case's comparisons, or every channel of the ISO-MME folder
-                                        DIR), which effect of the library is missing (each fitted,
-                                        ranked by the rating it reaches, claimed only at the noise
-                                        floor), the fix (only when it reaches the floor; else
-                                        leads); writes DIR (default out/diagnosis/<case>)
+                                        DIR), which effect of the library is missing or which
+                                        model value is off (each fitted, ranked by its information
+                                        criterion), the verdict (explained, parameter,
+                                        nothing_missing, unexplained) and the fix (only when it
+                                        reaches the noise floor; else leads); writes DIR (default
+                                        out/diagnosis/<case>)
                                         /diagnosis.json and index.html, linked from the report of
                                         a later cvs validate --out out; reuses that page when the
                                         case, data, options and program are unchanged (--force

@@ -1,22 +1,26 @@
 // `cvs diagnose`: where a case's simulation fails against measured curves, which effect of the
-// library (core/effects/) is missing, and the JSON fragment that adds it.
+// library (core/effects/) is missing or which model value is off (pipeline/diagnosis/
+// parameter_corrections), and the JSON fragment that mends it.
 //
 // 1. Where it fails (pipeline/diagnosis/failure_evidence.hpp): per channel the ISO/TS 18571 rating, the windows where the residual leaves
 //    the inner corridor (ranked by their share of the error), event timing simulated vs measured,
 //    the residual's spectrum peaks, an impact energy balance where force and deflection are both
 //    measured, and the noise floor (the rating a perfect model would reach on these data).
-// 2. Which effect: a baseline whose residual is already the noise's (at most twice the sum of
+// 2. Which candidate: a baseline whose residual is already the noise's (at most twice the sum of
 //    squares the estimated noise gives) has nothing missing, and nothing is fitted. Otherwise every
-//    candidate (effect x element it can attach to, touching the compared channels) is fitted
-//    (pipeline/effect_fit) in parallel and ranked by the rating it reaches. The best candidate is
-//    claimed only when its fall of the residual is significant (F test) and mends at least half of
-//    what the residual holds beyond the noise; depth 2 repeats the search with the first claim
-//    enabled, then refits the claims together.
-// 3. The verdict and the fix: "explained" when the claims together bring the rating to the noise
-//    floor and the residual to the noise's; they are then the fix (the "effects" entries with their
-//    fitted values). Otherwise "unexplained": the claims are only leads and the fix is empty, never
-//    a forced guess (a wrong model value or physics outside the library mends part of a residual
-//    too). "nothing_missing" when step 2 found nothing to explain.
+//    candidate (effect x element it can attach to, and parameter correction x element, touching
+//    the compared channels) is fitted (pipeline/effect_fit) in parallel and ranked by Schwarz's
+//    information criterion (fewer parameters win a tie). The best is claimed only when its fall of
+//    the residual is significant (F test) and mends at least half of what the residual holds beyond
+//    the noise; others within 6 of its criterion that also reach the floor are alternatives the
+//    data cannot tell from it. Depth 2 repeats the search with the first claim in the model, each
+//    candidate starting from its first fit, then refits the claims together.
+// 3. The verdict and the fix: "explained" (effects found) or "parameter" (model values corrected
+//    only) when the claims together bring the rating to the noise floor and the residual to the
+//    noise's; they are then the fix (the "effects" entries with their fitted values, the
+//    "parameters" entries with the corrected model values). Otherwise "unexplained": the claims
+//    are only leads and the fix is empty, never a forced guess (physics outside the library mends
+//    part of a residual too). "nothing_missing" when step 2 found nothing to explain.
 #pragma once
 
 #include "pipeline/case/loaded_case.hpp"

@@ -82,6 +82,28 @@ TEST(Accelerometer, SensorEffectsAppliedAfterTheRunEqualARunWithThem) {
   EXPECT_EQ(after.find_channel("arm.x")->values, plain.find_channel("arm.x")->values);
 }
 
+// A run whose outputs are positions and orientations only skips the dynamics at each sample; its
+// channels are the ones a run that also records an accelerometer gives, sample for sample.
+TEST(OutputRecorder, KinematicOutputsAloneRecordWhatTheyRecordBesideDynamicOnes) {
+  Model kinematic = test::pin_pendulum(3.0, 0.2, 0.4, 0.6, 2.0);
+  kinematic.outputs.push_back(test::output_request("body", OutputRequest::Kind::segment_orientation, 0, {"pitch"}));
+  kinematic.outputs.push_back(test::output_request("cg", OutputRequest::Kind::segment_position, 0, {"x", "z"}));
+  kinematic.solver.end_time = 0.3;
+  kinematic.solver.output_interval = 1e-3;
+  Model both = kinematic;
+  both.outputs.push_back(test::output_request("arm", OutputRequest::Kind::accelerometer, 0, {"x"}));
+  ASSERT_FALSE(output_needs_dynamics(OutputRequest::Kind::segment_orientation));
+  ASSERT_TRUE(output_needs_dynamics(OutputRequest::Kind::accelerometer));
+  ASSERT_TRUE(output_needs_dynamics(OutputRequest::Kind::joint_angle)) << "joint angles come with the joint torques";
+  const Results alone = simulate(kinematic), beside = simulate(both);
+  for (const char* name : {"body.pitch", "cg.x", "cg.z"}) {
+    ASSERT_NE(alone.find_channel(name), nullptr) << name;
+    EXPECT_EQ(alone.find_channel(name)->values, beside.find_channel(name)->values) << name;
+  }
+  EXPECT_GT(std::abs(alone.find_channel("body.pitch")->values.back() - alone.find_channel("body.pitch")->values.front()), 0.05)
+      << "the pendulum swings";
+}
+
 TEST(VehicleMotion, HalfSineRemovesTheInitialSpeedOverItsDuration) {
   VehicleMotion vehicle;
   vehicle.kind = VehicleMotion::Kind::half_sine;

@@ -366,6 +366,30 @@ void check_standard_error(EffectFit& test, double noise, double cfc, int realisa
   EXPECT_GE(within, realisations - 1);
 }
 
+// Coulomb and viscous friction both take the swing's energy: their estimates correlate. The fit
+// reports the pair with the correlation the linearised least squares give, -b / sqrt(a c) from
+// J^T J = [[a, b], [b, c]] (central differences at the truth).
+TEST_F(EffectFit, StronglyCorrelatedParametersAreReportedWithTheirLinearisedCorrelation) {
+  const std::vector<DiagnosisChannel> channels = measure(20.0, 0.5, 0.02, 0.0);
+  const cvs::EffectFit fit = fit_effects(model(), channels, {default_friction()}, {}, {.max_evaluations = 90});
+  ASSERT_TRUE(fit.error.empty()) << fit.error;
+  const std::vector<std::vector<double>> j = jacobian(channels, friction(20.0 * in_lb, 0.5 * in_lb / degree));
+  double a = 0, b = 0, c = 0;
+  for (std::size_t k = 0; k < j[0].size(); ++k) {
+    a += j[0][k] * j[0][k];
+    b += j[0][k] * j[1][k];
+    c += j[1][k] * j[1][k];
+  }
+  const double expected = -b / std::sqrt(a * c);
+  std::printf("coulomb-viscous correlation %.4f (linearised %.4f)\n", fit.correlated.empty() ? 0.0 : fit.correlated[0].correlation,
+              expected);
+  ASSERT_GT(std::abs(expected), 0.9) << "the pair this test needs";
+  ASSERT_EQ(fit.correlated.size(), 1u);
+  EXPECT_EQ(fit.correlated[0].parameter_a, 0u);
+  EXPECT_EQ(fit.correlated[0].parameter_b, 1u);
+  EXPECT_NEAR(fit.correlated[0].correlation, expected, 0.03);
+}
+
 TEST_F(EffectFit, WithWhiteNoiseTheStandardErrorIsTheActualErrorsOrder) { check_standard_error(*this, 0.02, 0.0, 40); }
 
 // The lab filters at CFC 60 (corner 125 Hz, a quarter of Nyquist at 1 kHz): the samples are
