@@ -186,6 +186,7 @@ struct SearchContext {
   std::vector<std::vector<SpectrumPeak>> base_peaks; // per channel, of the residual `base` leaves
   const std::vector<CandidateDiagnosis>* previous = nullptr; // the last search's fits (a deeper search starts from them)
   std::vector<Signal> base_curves;
+  std::vector<double> base_residuals; // of base_curves
   std::vector<double> base_ratings;
   double base_objective = 0.0;
   double independent_samples = 0.0;
@@ -253,9 +254,13 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
         seed.parameters[k] = before->parameters[k].value * effect_parameter_factor((*candidate.parameters)[k], *context.units);
       seeds.push_back({seed});
     }
-    const EffectFit fit =
-        fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds,
-                    {.max_evaluations = context.max_evaluations, .base_run = &context.base_results, .fixed = context.prior});
+    // A correction starts at no change: the base model's own run.
+    FitSettings settings{.max_evaluations = context.max_evaluations, .base_run = &context.base_results, .fixed = context.prior};
+    if (candidate.correction) {
+      settings.start_residuals = &context.base_residuals;
+      settings.start_curves = &context.base_curves;
+    }
+    const EffectFit fit = fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds, settings);
     result.evaluations = fit.evaluations + (before ? 0 : 1);
     if (!fit.error.empty()) {
       result.error = fit.error;
@@ -442,8 +447,8 @@ SearchContext context_for(const Model& model, const std::vector<EnabledEffect>& 
   context.units = &units;
   context.max_evaluations = max_evaluations;
   context.base_results = simulate(model);
-  context.base_objective =
-      sum_of_squares(channel_residuals(channels, run_with_effects(model, prior, &context.base_results), &context.base_curves));
+  context.base_residuals = channel_residuals(channels, run_with_effects(model, prior, &context.base_results), &context.base_curves);
+  context.base_objective = sum_of_squares(context.base_residuals);
   context.base_ratings = channel_ratings(channels, context.base_curves);
   // The residual's spectrum peaks at this depth: the baseline's, or what the previous finds left.
   for (std::size_t c = 0; c < channels.size(); ++c) {

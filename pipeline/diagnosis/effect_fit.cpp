@@ -205,6 +205,9 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
       reduced_gradient[a] = gradient[free[a]];
       for (Eigen::Index b = 0; b < m; ++b) reduced(a, b) = hessian(free[a], free[b]);
     }
+    // Converged too when the model's own step would gain less than a ten-thousandth: its predicted
+    // fall g^T H^-1 g (S = |r|^2, gradient 2 g, Hessian 2 H) is below what ranks candidates.
+    if (m > 0 && reduced_gradient.dot(reduced.ldlt().solve(reduced_gradient)) < 1e-4 * objective) break;
     bool accepted = false, finished = false;
     while (!accepted && !finished && problem.evaluations < max_evaluations) {
       Eigen::MatrixXd system = reduced;
@@ -407,7 +410,17 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   // minima (a frequency or a time offset: a ringing or a curve matched a period off) or where
   // a run costs no integration (sensor effects and record offsets reuse the base run).
   const std::vector<double> start = unit_point(effects);
-  problem.objective(start);
+  if (settings.start_residuals && settings.start_curves) {
+    // The start's run is known (a correction at no change is the base model's run).
+    const double value = sum_of_squares(*settings.start_residuals);
+    problem.starts.emplace_back(value, start);
+    problem.best = value;
+    problem.best_z = start;
+    problem.best_residuals = *settings.start_residuals;
+    problem.best_curves = *settings.start_curves;
+  } else {
+    problem.objective(start);
+  }
   for (const auto& seed : seeds) problem.objective(unit_point(seed));
   // (A time on a linear scale is a shift, which may match a curve a period off; a time constant,
   // on a logarithmic one, moves the residual one way.)

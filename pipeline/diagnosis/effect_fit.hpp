@@ -67,6 +67,9 @@ struct FitSettings {
   std::vector<EnabledEffect> fixed{}; // adjustments applied to every run unchanged, not fitted
   bool refine = false;               // the given values are near the optimum (a joint refit): no coarse start
   int threads = 1;                   // the runs of a Jacobian in parallel
+  // The residuals and curves at the starting values when they are known without a run (both or neither).
+  const std::vector<double>* start_residuals = nullptr;
+  const std::vector<Signal>* start_curves = nullptr;
 };
 
 // Fits the parameters of `effects` (starting values in them; only descriptor-fitted parameters
