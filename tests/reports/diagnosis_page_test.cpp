@@ -129,7 +129,9 @@ TEST_F(DiagnosisPage, IndexShowsVerdictChannelsCandidatesAndFix) {
   EXPECT_NE(index_.find("chest.deflection"), std::string::npos) << "energy channels";
 
   // The fix, in a <pre> block with the instruction.
+  EXPECT_NE(index_.find("Paste the <code>\"effects\"</code> entries"), std::string::npos);
   EXPECT_NE(index_.find("and rerun <code>cvs validate</code>"), std::string::npos);
+  EXPECT_EQ(index_.find("A model value is off"), std::string::npos) << "no correction in this fix";
   const std::size_t pre = index_.find("<pre class=\"fix\">");
   ASSERT_NE(pre, std::string::npos);
   const std::size_t pre_end = index_.find("</pre>", pre);
@@ -269,7 +271,7 @@ TEST(DiagnosisPageEdges, UnexplainedShowsItsPartialClaimsAsLeadsNeverAsAFix) {
   EXPECT_NE(html.find("<pre class=\"lead\">"), std::string::npos);
   EXPECT_NE(html.find("joint_stop_hardening"), std::string::npos);
   EXPECT_EQ(html.find("<pre class=\"fix\">"), std::string::npos);
-  EXPECT_EQ(html.find("Paste these entries"), std::string::npos);
+  EXPECT_EQ(html.find("and rerun <code>cvs validate</code>"), std::string::npos);
 }
 
 TEST(DiagnosisPageEdges, AFixWithoutAnExplainedVerdictIsNotOfferedForPasting) {
@@ -278,8 +280,35 @@ TEST(DiagnosisPageEdges, AFixWithoutAnExplainedVerdictIsNotOfferedForPasting) {
   d.verdict = "unexplained";
   write_diagnosis_page(d, scratch.path());
   const std::string html = read_all(scratch.path() / "index.html");
-  EXPECT_EQ(html.find("Paste these entries"), std::string::npos);
+  EXPECT_EQ(html.find("and rerun <code>cvs validate</code>"), std::string::npos);
   EXPECT_EQ(html.find("<pre class=\"fix\">"), std::string::npos);
+}
+
+// A parameter verdict: the fix gives the corrected model values, the page says a model value is
+// off (green, as an explained verdict), and alternatives the data cannot tell apart are named.
+TEST(DiagnosisPageEdges, AParameterVerdictOffersTheCorrectedValuesAndNamesAlternatives) {
+  ScratchDirectory scratch;
+  Diagnosis d = sample_diagnosis();
+  d.verdict = "parameter";
+  d.reason = "segment_weight_scale on HEAD lifts the rating from 0.862 to 0.977, at the noise floor (0.975)";
+  d.found = {EnabledEffect{"segment_weight_scale", "HEAD", {1.15}}};
+  const nlohmann::json correction = {{"correction", "segment_weight_scale"}, {"on", "HEAD"}, {"factor", 1.15},
+                                     {"corrected", {{"weight", {{"was", 9.67}, {"now", 11.1205}, {"unit", "lb"}}}}}};
+  d.fix = {{"effects", nlohmann::json::array()}, {"parameters", nlohmann::json::array({correction})}};
+  write_diagnosis_page(d, scratch.path());
+  std::string html = read_all(scratch.path() / "index.html");
+  EXPECT_NE(html.find("verdict verdict-explained"), std::string::npos);
+  EXPECT_NE(html.find("A model value is off, not a mechanism missing"), std::string::npos);
+  EXPECT_EQ(html.find("Paste the <code>\"effects\"</code> entries"), std::string::npos) << "no effect to paste";
+  EXPECT_NE(html.find("<pre class=\"fix\">"), std::string::npos);
+  EXPECT_NE(html.find("11.1205"), std::string::npos);
+  EXPECT_EQ(html.find("cannot tell the fix from its alternatives"), std::string::npos);
+  // With an equally good alternative.
+  d.fix["alternatives"] = nlohmann::json::array({{{"correction", "joint_stiffness_scale"}, {"on", "NP"}, {"factor", 0.9}}});
+  write_diagnosis_page(d, scratch.path() / "alternatives");
+  html = read_all(scratch.path() / "alternatives" / "index.html");
+  EXPECT_NE(html.find("cannot tell the fix from its alternatives"), std::string::npos);
+  EXPECT_NE(html.find("joint_stiffness_scale"), std::string::npos);
 }
 
 TEST(DiagnosisPageEdges, NothingMissingSaysThereIsNothingToFix) {
