@@ -170,6 +170,53 @@ TEST_F(HiddenModelError, AnAccelerometerMovedOnTheHeadIsUnexplainedWithAnEmptyFi
   EXPECT_TRUE(to_json(diagnosis)["fix"]["effects"].empty());
 }
 
+// Identifiability: two identical pendulums swinging side by side, measured only through their
+// total kinetic energy, with the first launched 10 % faster. Launching the second 10 % faster gives
+// the same curve: the data cannot tell the two corrections apart, and the diagnosis says so
+// instead of picking one (the reason, the search's alternatives and the fix's).
+TEST_F(HiddenModelError, TwoCorrectionsTheDataCannotTellApartAreBothGiven) {
+  nlohmann::json pendulums = test::committed_case_copy("verification/compound_pendulum");
+  pendulums["name"] = "twin_pendulums";
+  nlohmann::json second = pendulums["segments"][0];
+  second["name"] = "PEND_B";
+  pendulums["segments"].push_back(second);
+  nlohmann::json pivot = pendulums["joints"][0];
+  pivot["name"] = "PT_B";
+  pivot["child"] = "PEND_B";
+  pendulums["joints"].push_back(pivot);
+  pendulums["initial_state"]["joints"] = {{"PT", {{"angle", -30}, {"rate", 40}}}, {"PT_B", {{"angle", -30}, {"rate", 40}}}};
+  pendulums["solver"]["end_time"] = 0.5;
+  pendulums["solver"]["output_interval"] = 0.001;
+  pendulums["outputs"] = {{{"name", "energy"}, {"kind", "energy"}, {"components", {"kinetic"}}, {"unit", "J"}}};
+  const fs::path case_file = write_json("twin_pendulums.json", pendulums);
+  const nlohmann::json truth = {
+      {"parameters", {{{"correction", "initial_velocity_scale"}, {"on", "PT"}, {"factor", 1.1}}}},
+      {"sensor", {{"sampling_rate_hz", 1000}, {"seed", 5}, {"channels", {{"energy.kinetic", {{"noise", 0.5}}}}}}}};
+  synthesize(case_file, write_json("truth.json", truth), directory_ / "data");
+
+  DiagnosisOptions options;
+  options.measured = directory_ / "data";
+  const Diagnosis diagnosis = diagnose(case_file, options);
+  EXPECT_EQ(diagnosis.verdict, "parameter") << diagnosis.reason;
+  ASSERT_FALSE(diagnosis.searches.empty());
+  const DiagnosisSearch& search = diagnosis.searches.front();
+  ASSERT_FALSE(search.candidates.empty());
+  const CandidateDiagnosis& best = search.candidates.front();
+  EXPECT_EQ(best.effect, "initial_velocity_scale");
+  const std::string other = best.on == "PT" ? "PT_B" : "PT";
+  EXPECT_NE(std::find(search.alternatives.begin(), search.alternatives.end(), "initial_velocity_scale " + other),
+            search.alternatives.end())
+      << diagnosis.reason;
+  EXPECT_NE(diagnosis.reason.find("cannot tell them apart"), std::string::npos) << diagnosis.reason;
+  ASSERT_TRUE(diagnosis.fix.contains("alternatives")) << diagnosis.fix.dump();
+  bool listed = false;
+  for (const nlohmann::json& alternative : diagnosis.fix["alternatives"])
+    listed = listed || (alternative["correction"] == "initial_velocity_scale" && alternative["on"] == other &&
+                        std::abs(alternative["factor"].get<double>() - 1.1) < 0.01);
+  EXPECT_TRUE(listed) << diagnosis.fix.dump();
+  EXPECT_NEAR(diagnosis.fix["parameters"][0]["factor"].get<double>(), 1.1, 0.01);
+}
+
 // Pasting the fix into the case and validating again records the rise in the history.
 struct LoopCase {
   std::string dataset;
