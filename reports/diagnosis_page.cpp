@@ -1,6 +1,7 @@
 #include "reports/diagnosis_page.hpp"
 
 #include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/diagnosis/diagnosis_json.hpp"
 #include "pipeline/files/atomic_file.hpp"
 #include "reports/diagnosis_failure_section.hpp"
 #include "reports/diagnosis_page_format.hpp"

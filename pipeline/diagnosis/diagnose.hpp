@@ -26,8 +26,6 @@
 #include "pipeline/case/loaded_case.hpp"
 #include "pipeline/diagnosis/diagnosis_result.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <optional>
 
@@ -44,8 +42,5 @@ struct DiagnosisOptions {
 Diagnosis diagnose(const std::filesystem::path& case_file, const DiagnosisOptions& options);
 // The same for a case already loaded (the command line loads it once, for the reuse key too).
 Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options);
-
-// The diagnosis as diagnosis.json holds it.
-nlohmann::json to_json(const Diagnosis& diagnosis);
 
 } // namespace cvs

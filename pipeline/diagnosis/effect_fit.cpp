@@ -3,6 +3,7 @@
 #include "core/outputs.hpp"
 #include "core/simulate.hpp"
 #include "pipeline/diagnosis/parameter_corrections.hpp"
+#include "pipeline/parallel_for.hpp"
 
 #include <Eigen/Dense>
 #include <nlopt.h>
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 namespace cvs {
 
@@ -118,14 +118,7 @@ Eigen::MatrixXd forward_jacobian(Problem& problem, const std::vector<double>& z,
     }
   };
   // The columns are independent runs.
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < n; i = next++) column(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(problem.threads, static_cast<int>(n)); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
+  parallel_for(n, problem.threads, column);
   for (const std::string& error : errors)
     if (!error.empty()) throw std::runtime_error(error);
   return jacobian;

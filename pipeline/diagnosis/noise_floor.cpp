@@ -3,16 +3,15 @@
 #include "pipeline/signal/cfc_filter.hpp"
 #include "pipeline/metrics/iso18571.hpp"
 #include "pipeline/signal/signal.hpp"
+#include "pipeline/parallel_for.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdint>
 #include <numbers>
 #include <random>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace cvs {
@@ -119,14 +118,7 @@ NoiseFloor noise_floor_rating(const Signal& measured, double data_cfc, unsigned 
     copies.push_back(std::move(copy));
   }
   std::vector<double> ratings(copies.size());
-  std::atomic<std::size_t> next{0};
-  const auto rate = [&] {
-    for (std::size_t r = next++; r < copies.size(); r = next++) ratings[r] = iso18571_rating(copies[r], proxy).overall;
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, realizations); ++t) pool.emplace_back(rate);
-  rate();
-  for (auto& thread : pool) thread.join();
+  parallel_for(copies.size(), threads, [&](std::size_t r) { ratings[r] = iso18571_rating(copies[r], proxy).overall; });
 
   // Mean and sample standard deviation of the ratings.
   double mean = 0.0;

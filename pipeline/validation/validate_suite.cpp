@@ -4,11 +4,10 @@
 #include "pipeline/validation/case_files.hpp"
 #include "pipeline/validation/rating_trends.hpp"
 #include "pipeline/validation/validate_case.hpp"
+#include "pipeline/parallel_for.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <mutex>
-#include <thread>
 
 namespace cvs {
 
@@ -17,21 +16,14 @@ namespace {
 // Every case validated by `workers` threads taking the next case as they finish one.
 std::vector<CaseValidation> validate_cases(const std::vector<std::filesystem::path>& files, const SuiteOptions& options) {
   std::vector<CaseValidation> validations(files.size());
-  std::atomic<std::size_t> next{0};
   std::size_t finished = 0;
   std::mutex report;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < files.size(); i = next++) {
-      validations[i] = validate_case(files[i], results_path_for(files[i], options.cases, options.out));
-      const std::lock_guard<std::mutex> lock(report);
-      ++finished;
-      if (options.on_case_finished) options.on_case_finished(finished, files.size(), validations[i]);
-    }
-  };
-  std::vector<std::thread> pool;
-  const std::size_t threads = std::min<std::size_t>(std::max(1u, options.workers), files.size());
-  for (std::size_t started = 0; started < threads; ++started) pool.emplace_back(worker);
-  for (auto& thread : pool) thread.join();
+  parallel_for(files.size(), static_cast<int>(std::max(1u, options.workers)), [&](std::size_t i) {
+    validations[i] = validate_case(files[i], results_path_for(files[i], options.cases, options.out));
+    const std::lock_guard<std::mutex> lock(report);
+    ++finished;
+    if (options.on_case_finished) options.on_case_finished(finished, files.size(), validations[i]);
+  });
   return validations;
 }
 

@@ -1,6 +1,7 @@
 #include "reports/diagnosis_page.hpp"
 
 #include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/diagnosis/diagnosis_json.hpp"
 #include "tests/reports/report_test_support.hpp"
 
 #include <gtest/gtest.h>

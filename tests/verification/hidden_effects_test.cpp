@@ -6,6 +6,7 @@
 // model value is found as a parameter, not an effect; physics outside both leaves the fix empty.
 #include "pipeline/validation/correlation_history.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
+#include "pipeline/diagnosis/diagnosis_json.hpp"
 #include "pipeline/diagnosis/synthesize.hpp"
 #include "pipeline/validation/validate_case.hpp"
 #include "tests/test_support/committed_cases.hpp"
