@@ -1,5 +1,6 @@
 // Speed of the engine on the 15-segment Part 572 dummy: one right-hand-side evaluation (forward
 // dynamics with every CVS joint torque) and a whole 0.2 s fall (cases/dummy/part572_free_fall.json).
+#include "core/forward_sensitivities.hpp"
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 
@@ -43,5 +44,42 @@ void FreeFallPart572(benchmark::State& run) {
   run.counters["rhs_evaluations"] = static_cast<double>(evaluations);
 }
 BENCHMARK(FreeFallPart572)->Unit(benchmark::kMillisecond);
+
+// The rubber-spine torso pendulum (run 16: contacts with R/G memory, Coulomb friction) alone and
+// with forward sensitivities to the weights of 1 or 3 segments, against the one or three extra runs forward differences would take.
+const cvs::Model& torso_model() {
+  static const cvs::Model model = cvs::load_case(std::string(CVS_SOURCE_DIR) + "/cases/torso_pendulum/rubber_spine_run16.json").model;
+  return model;
+}
+
+std::vector<cvs::Model> torso_perturbed(int count) {
+  std::vector<cvs::Model> models;
+  for (int i = 0; i < count; ++i) {
+    cvs::Model model = torso_model();
+    model.segments[static_cast<std::size_t>(i)].mass *= 1.0 + 1e-6;
+    cvs::finalize_model(model);
+    models.push_back(std::move(model));
+  }
+  return models;
+}
+
+void TorsoPendulumRun(benchmark::State& run) {
+  for (auto _ : run) {
+    const cvs::Results results = cvs::simulate(torso_model());
+    benchmark::DoNotOptimize(results.time.data());
+  }
+}
+BENCHMARK(TorsoPendulumRun)->Unit(benchmark::kMillisecond);
+
+void TorsoPendulumRunWithSensitivities(benchmark::State& run) {
+  const int count = static_cast<int>(run.range(0));
+  const std::vector<cvs::Model> perturbed = torso_perturbed(count);
+  const std::vector<double> steps(static_cast<std::size_t>(count), 1e-6);
+  for (auto _ : run) {
+    const cvs::SensitivityRun results = cvs::simulate_with_sensitivities(torso_model(), perturbed, steps);
+    benchmark::DoNotOptimize(results.nominal.time.data());
+  }
+}
+BENCHMARK(TorsoPendulumRunWithSensitivities)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -1,13 +1,14 @@
 #include "core/simulate.hpp"
 
 #include "core/forward_dynamics.hpp"
+#include "core/forward_sensitivities.hpp"
 #include "core/joint_events.hpp"
 #include "core/kinematics.hpp"
 #include "core/outputs.hpp"
 #include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
 
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -52,6 +53,7 @@ struct Integration {
   const Model* model = nullptr;
   State* state = nullptr;
   std::vector<JointEvent> events;
+  ForwardSensitivities* sensitivities = nullptr; // null: no forward sensitivities
   // After the joint events' roots come one per contact: its contact measure (contact onset).
   int root_count() const { return static_cast<int>(events.size() + model->contacts.size()); }
 };
@@ -59,6 +61,15 @@ struct Integration {
 int right_hand_side(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* integration = static_cast<Integration*>(user_data);
   state_derivative(*integration->model, *integration->state, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+// CVODES's sensitivity right-hand side, forwarded to the run's ForwardSensitivities.
+int sensitivity_right_hand_side(int, sunrealtype t, N_Vector y, N_Vector ydot, N_Vector* sensitivity,
+                                N_Vector* sensitivity_derivatives, void* user_data, N_Vector, N_Vector) {
+  auto* integration = static_cast<Integration*>(user_data);
+  integration->sensitivities->derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), sensitivity,
+                                          sensitivity_derivatives);
   return 0;
 }
 
@@ -153,8 +164,11 @@ void report_unloading_fallbacks(const Model& model, const std::vector<UnloadingA
 
 } // namespace
 
-Results simulate(const Model& model) {
-  if (model.solver.analysis == Analysis::quasi_static) return simulate_quasi_static(model);
+Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
+  if (model.solver.analysis == Analysis::quasi_static) {
+    if (sensitivities) throw std::invalid_argument("forward sensitivities: a quasi-static analysis has no time integration");
+    return simulate_quasi_static(model);
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   const SolverSettings& settings = model.solver;
   State state = make_state(model);
@@ -162,7 +176,7 @@ Results simulate(const Model& model) {
   Results results;
   results.case_name = model.name;
   OutputRecorder recorder(model, results);
-  Integration integration{&model, &state, {}};
+  Integration integration{&model, &state, {}, sensitivities};
 
   Cvode cvode;
   check(SUNContext_Create(nullptr, &cvode.context), "SUNContext_Create", 0.0);
@@ -189,6 +203,9 @@ Results simulate(const Model& model) {
   if (settings.initial_step > 0.0) check(CVodeSetInitStep(cvode.memory, settings.initial_step), "CVodeSetInitStep", 0.0);
   check(CVodeSetStopTime(cvode.memory, settings.end_time), "CVodeSetStopTime", 0.0);
   register_events(cvode, integration);
+  if (sensitivities)
+    sensitivities->attach(model, state, cvode.memory, cvode.context, !bdf,
+                          reinterpret_cast<void*>(&sensitivity_right_hand_side));
 
   // Output times k * interval up to the end time.
   const double interval = settings.output_interval;
@@ -206,6 +223,7 @@ Results simulate(const Model& model) {
       compute_kinematics(model, state);
     }
     recorder.record(model, state, time);
+    if (sensitivities) sensitivities->record(cvode.memory, time, y, outputs_need_dynamics);
   };
   record_at(0.0, N_VGetArrayPointer(cvode.y));
   long next_output = 1;
@@ -241,6 +259,7 @@ Results simulate(const Model& model) {
       compute_kinematics(model, state);
       accept_contact_step(model, state);
       track_unloading(state, unloading_at_maximum);
+      if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
     }
     if (flag == CV_ROOT_RETURN) {
       std::vector<int> found(integration.root_count());
@@ -259,9 +278,14 @@ Results simulate(const Model& model) {
       for (std::size_t c = 0; c < model.contacts.size(); ++c)
         if (found[pending.size() + c] != 0 && first_contact_time[c] < 0.0) first_contact_time[c] = time;
       if (state_changed) {
+        std::vector<double> before;
+        if (sensitivities) before.assign(N_VGetArrayPointer(cvode.y), N_VGetArrayPointer(cvode.y) + size);
         store_state(state, N_VGetArrayPointer(cvode.y));
+        if (sensitivities)
+          sensitivities->apply_events(cvode.memory, time, before.data(), N_VGetArrayPointer(cvode.y), pending, found, state);
         add_counters();
         check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
+        if (sensitivities) sensitivities->reinitialize(cvode.memory);
         register_events(cvode, integration);
         ++reinitializations;
       }

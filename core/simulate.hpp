@@ -1,4 +1,4 @@
-// Time integration of a model with CVODE (SUNDIALS): Adams with fixed-point iteration for
+// Time integration of a model with CVODES (SUNDIALS' CVODE with sensitivities): Adams with fixed-point iteration for
 // smooth problems, BDF with Newton and a dense difference-quotient Jacobian for stiff ones.
 // Joint events are roots of the state found by CVODE; at each, the state changes and CVODE is
 // re-initialised. Outputs are interpolated to the output times from CVODE's dense output.
@@ -10,10 +10,13 @@
 
 namespace cvs {
 
+class ForwardSensitivities;
+
 // Runs the model from its initial state to solver.end_time (a quasi-static analysis goes to
 // core/quasi_static). Throws std::runtime_error when
-// CVODE fails (with its flag name and the time reached).
-Results simulate(const Model& model);
+// CVODE fails (with its flag name and the time reached). With `sensitivities`, CVODES integrates
+// the forward sensitivities alongside (core/forward_sensitivities: use simulate_with_sensitivities).
+Results simulate(const Model& model, ForwardSensitivities* sensitivities = nullptr);
 
 // The integrator's right-hand side over a flat state y = [q, v, dissipated energy]:
 // fills dy/dt. Allocation-free; exposed for benchmarks and tests.

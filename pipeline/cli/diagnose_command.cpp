@@ -31,12 +31,18 @@ int diagnose_command(const std::vector<std::string>& arguments) {
       else if (argument == "--depth") options.depth = std::stoi(value());
       else if (argument == "--out") out = value();
       else if (argument == "-j") options.threads = std::stoi(value());
+      else if (argument == "--jacobian") {
+        const std::string source = value();
+        if (source == "differences") options.jacobian = JacobianSource::run_differences;
+        else if (source == "sensitivities") options.jacobian = JacobianSource::integrator_sensitivities;
+        else throw std::invalid_argument("--jacobian takes differences or sensitivities, not " + source);
+      }
       else if (argument == "--force") force = true;
       else if (!argument.empty() && argument[0] == '-') throw std::invalid_argument("unknown option " + argument);
       else if (case_file.empty()) case_file = argument;
       else throw std::invalid_argument("one case only");
     }
-    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--force]");
+    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--jacobian differences|sensitivities] [--force]");
     if (options.depth < 1 || options.depth > 3) throw std::invalid_argument("--depth takes 1, 2 or 3");
     if (options.threads < 1) throw std::invalid_argument("-j takes a positive number");
   } catch (const std::exception& error) {
@@ -89,7 +95,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--force]
+const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--jacobian differences|sensitivities] [--force]
                                         where the case fails against its measured curves (the
                                         case's comparisons, or every channel of the ISO-MME folder
                                         DIR), which effect of the library is missing or which
@@ -101,7 +107,9 @@ const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--
                                         /diagnosis.json and index.html, linked from the report of
                                         a later cvs validate --out out; reuses that page when the
                                         case, data, options and program are unchanged (--force
-                                        reruns)
+                                        reruns); --jacobian sensitivities takes the
+                                        fits' derivatives from CVODES's forward sensitivities
+                                        instead of differences of runs
 )", diagnose_command};
 
 } // namespace cvs

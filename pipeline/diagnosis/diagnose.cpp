@@ -86,6 +86,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     SearchContext context =
         search_context(model, record_claims, channels, diagnosis.channels, loaded.units, options.max_evaluations, depth == 1);
     if (!diagnosis.searches.empty()) context.previous = &diagnosis.searches.back().candidates;
+    context.jacobian = options.jacobian;
     DiagnosisSearch found = search_candidates(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                               diagnosis.noise_floor_tolerance);
     const bool complete = found.verdict == "explained" || found.verdict == "parameter";
@@ -105,7 +106,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   if (claims.size() > 1) {
     const EffectFit joint = fit_effects(loaded.model, channels, claims, {},
                                         {.max_evaluations = 2 * options.max_evaluations, .base_run = &baseline, .refine = true,
-                                         .threads = options.threads});
+                                         .threads = options.threads, .jacobian = options.jacobian});
     if (joint.error.empty()) {
       claims = joint.effects;
       for (std::size_t e = 0; e < claims.size(); ++e)

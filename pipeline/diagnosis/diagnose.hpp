@@ -25,6 +25,7 @@
 
 #include "pipeline/case/loaded_case.hpp"
 #include "pipeline/diagnosis/diagnosis_result.hpp"
+#include "pipeline/diagnosis/effect_fit.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -36,6 +37,7 @@ struct DiagnosisOptions {
   int depth = 1;
   int threads = 2;
   int max_evaluations = 90; // per candidate fit
+  JacobianSource jacobian = JacobianSource::run_differences; // of the fits' Levenberg-Marquardt steps
 };
 
 // The diagnosis of one case (pipeline/diagnosis/diagnosis_result.hpp holds what it finds).

@@ -192,7 +192,8 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
     // moves another's optimum far.
     if (before && before->error.empty()) seeds.push_back({fitted_adjustment(*before, *context.units)});
     // A correction starts at no change: the base model's own run.
-    FitSettings settings{.max_evaluations = context.max_evaluations, .base_run = &context.base_results, .fixed = context.prior};
+    FitSettings settings{.max_evaluations = context.max_evaluations, .base_run = &context.base_results, .fixed = context.prior,
+                         .jacobian = context.jacobian};
     if (candidate.correction) {
       settings.start_residuals = &context.base_residuals;
       settings.start_curves = &context.base_curves;

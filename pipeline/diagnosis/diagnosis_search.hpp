@@ -9,6 +9,7 @@
 
 #include "pipeline/diagnosis/diagnosis_channels.hpp"
 #include "pipeline/diagnosis/diagnosis_result.hpp"
+#include "pipeline/diagnosis/effect_fit.hpp"
 #include "pipeline/units/units.hpp"
 
 #include <set>
@@ -48,6 +49,7 @@ struct SearchContext {
   double independent_samples = 0.0;
   double noise_objective = 0.0; // the sum of squares the data's noise alone gives
   int max_evaluations = 90;
+  JacobianSource jacobian = JacobianSource::run_differences;
 };
 
 // The context of a search on `model` (with the record corrections `prior` acting on every run);

@@ -3,6 +3,7 @@
 #include "core/outputs.hpp"
 #include "core/simulate.hpp"
 #include "pipeline/diagnosis/parameter_corrections.hpp"
+#include "pipeline/diagnosis/sensitivity_jacobian.hpp"
 #include "pipeline/parallel_for.hpp"
 
 #include <Eigen/Dense>
@@ -46,6 +47,7 @@ struct Problem {
   std::vector<Coordinate> coordinates;
   std::atomic<int> evaluations{0};
   int threads = 1; // the runs of a Jacobian in parallel
+  bool integrator_sensitivities = false; // Jacobians from CVODES (else forward differences of runs)
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_z;
   std::vector<double> best_residuals;
@@ -98,10 +100,20 @@ double nlopt_objective(unsigned count, const double* z, double* gradient, void* 
 // makes the difference quotient's error about 1e-5 of the derivative.
 constexpr double difference_step = 1e-3;
 
-// The residuals' Jacobian at z by forward differences (backward at the upper bound), one run per
-// coordinate. Throws when a run fails.
+// The residuals' Jacobian at z: from the integrator's forward sensitivities where the runs
+// integrate, else (the runs reuse the base run: sensor effects, record offsets) by forward
+// differences (backward at the upper bound), one cheap run per coordinate. Throws when a run fails.
 Eigen::MatrixXd forward_jacobian(Problem& problem, const std::vector<double>& z, const std::vector<double>& residuals) {
   const std::size_t n = z.size();
+  if (problem.integrator_sensitivities) {
+    problem.evaluations += static_cast<int>(n);
+    const auto adjustments_at = [&](const std::vector<double>& point) {
+      std::vector<EnabledEffect> set = problem.at(point);
+      set.insert(set.end(), problem.fixed.begin(), problem.fixed.end());
+      return set;
+    };
+    return sensitivity_jacobian(*problem.base, *problem.channels, adjustments_at, z, problem.threads).jacobian;
+  }
   Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(residuals.size()), static_cast<Eigen::Index>(n));
   std::vector<std::string> errors(n);
   const auto column = [&](std::size_t i) {
@@ -423,6 +435,8 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
     multimodal = multimodal || parameter.dimension == "frequency" || (parameter.dimension == "time" && !parameter.logarithmic);
   }
   const bool cheap = base_run && reuses_base_run(base, effects, fixed);
+  problem.integrator_sensitivities = settings.jacobian == JacobianSource::integrator_sensitivities && !cheap &&
+                                     base.solver.analysis != Analysis::quasi_static;
   if (n > 0 && (multimodal || cheap) && !settings.refine)
     for (const auto& point : coarse_points(n)) problem.objective(point);
   if (!std::isfinite(problem.best) || problem.best == std::numeric_limits<double>::max()) {

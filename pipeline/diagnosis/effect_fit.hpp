@@ -60,6 +60,14 @@ struct EffectFit {
   std::string error;                        // when the runs failed
 };
 
+// Where the Levenberg-Marquardt Jacobian comes from where the runs integrate: forward differences
+// of whole runs (one more run per parameter), or the integrator's forward sensitivities (CVODES,
+// pipeline/diagnosis/sensitivity_jacobian: one run with a sensitivity per parameter). Both cost
+// about one run per parameter (a sensitivity's difference-quotient right-hand side is one more
+// right-hand side); the differences reuse the point's own run, the sensitivities integrate it
+// again, so differences are the default. Runs that reuse the base run are always differenced.
+enum class JacobianSource { run_differences, integrator_sensitivities };
+
 // How a fit starts and what it may use.
 struct FitSettings {
   int max_evaluations = 90;          // runs, at most (a little more to close a Jacobian)
@@ -67,6 +75,7 @@ struct FitSettings {
   std::vector<EnabledEffect> fixed{}; // adjustments applied to every run unchanged, not fitted
   bool refine = false;               // the given values are near the optimum (a joint refit): no coarse start
   int threads = 1;                   // the runs of a Jacobian in parallel
+  JacobianSource jacobian = JacobianSource::run_differences;
   // The residuals and curves at the starting values when they are known without a run (both or neither).
   const std::vector<double>* start_residuals = nullptr;
   const std::vector<Signal>* start_curves = nullptr;

@@ -1,10 +1,14 @@
 // The integrator's right-hand side must not touch the heap: a counting global operator new
-// proves it for a 15-segment chain with every joint type and a contact in its unloading memory.
+// proves it for a 15-segment chain with every joint type and a contact in its unloading memory,
+// and for the forward sensitivities' right-hand side.
 #include "core/contact_forces.hpp"
+#include "core/forward_sensitivities.hpp"
 #include "core/simulate.hpp"
 #include "tests/core/test_models.hpp"
 
+#include <cvodes/cvodes.h>
 #include <gtest/gtest.h>
+#include <nvector/nvector_serial.h>
 
 #include <atomic>
 #include <cstdlib>
@@ -65,6 +69,50 @@ TEST(RightHandSide, AllocatesNothing) {
   asm volatile("" : : "r"(probe.data()) : "memory");
   counting = false;
   EXPECT_GT(allocations.load(), 0);
+}
+
+int no_right_hand_side(sunrealtype, N_Vector, N_Vector, void*) { return 0; }
+
+TEST(SensitivityRightHandSide, AllocatesNothing) {
+  // The forward sensitivities' right-hand side (core/forward_sensitivities) on the 15-segment
+  // chain with two perturbed models, once CVODES holds its vectors.
+  Model model = test::mixed_chain(15);
+  std::vector<Model> perturbed(2, model);
+  perturbed[0].segments[3].mass *= 1.0 + 1e-6;
+  perturbed[1].joints[2].axes[0].spring.linear += 1e-3;
+  finalize_model(perturbed[0]);
+  finalize_model(perturbed[1]);
+  const State state = make_state(model);
+  const int size = flat_state_size(state);
+  SUNContext context = nullptr;
+  ASSERT_EQ(SUNContext_Create(nullptr, &context), 0);
+  N_Vector y = N_VNew_Serial(size, context), ydot = N_VNew_Serial(size, context);
+  store_state(state, N_VGetArrayPointer(y));
+  void* memory = CVodeCreate(CV_ADAMS, context);
+  ASSERT_EQ(CVodeInit(memory, no_right_hand_side, 0.0, y), 0);
+  ASSERT_EQ(CVodeSStolerances(memory, 1e-8, 1e-10), 0);
+  {
+    ForwardSensitivities sensitivities(perturbed, {1e-6, 1e-6});
+    sensitivities.attach(model, state, memory, context, true, nullptr);
+    N_Vector* s = N_VCloneVectorArray(2, y);
+    N_Vector* ds = N_VCloneVectorArray(2, y);
+    for (int i = 0; i < 2; ++i) N_VConst(0.01 * (i + 1), s[i]);
+    State nominal = make_state(model);
+    state_derivative(model, nominal, 0.0, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    sensitivities.derivatives(0.0, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), s, ds);
+    allocations = 0;
+    counting = true;
+    for (int i = 0; i < 10; ++i)
+      sensitivities.derivatives(0.001 * i, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), s, ds);
+    counting = false;
+    EXPECT_EQ(allocations.load(), 0);
+    N_VDestroyVectorArray(s, 2);
+    N_VDestroyVectorArray(ds, 2);
+  }
+  CVodeFree(&memory);
+  N_VDestroy(y);
+  N_VDestroy(ydot);
+  SUNContext_Free(&context);
 }
 
 } // namespace

@@ -48,4 +48,22 @@ inline nlohmann::json committed_case_with_absolute_paths(const std::string& name
   return text;
 }
 
+// The compound pendulum (cases/verification) cut to 0.7 s at 1 ms outputs, without comparisons:
+// the fits' test case; `launch_rate` (deg/s) sets its joint PT's initial rate when given.
+inline nlohmann::json short_compound_pendulum(double launch_rate = 0.0) {
+  nlohmann::json text = committed_case_copy("verification/compound_pendulum");
+  text["solver"]["end_time"] = 0.7;
+  text["solver"]["output_interval"] = 0.001;
+  if (launch_rate != 0.0) text["initial_state"]["joints"]["PT"]["rate"] = launch_rate;
+  return text;
+}
+
+// Hidden-effect truth: the pendulum launched 10 % faster than the model (an initial velocity
+// correction), its pitch sampled at 1 kHz with `noise` deg of noise.
+inline nlohmann::json faster_launch_truth(double noise) {
+  using json = nlohmann::json;
+  return {{"parameters", json::array({{{"correction", "initial_velocity_scale"}, {"on", "PT"}, {"factor", 1.1}}})},
+          {"sensor", {{"sampling_rate_hz", 1000}, {"seed", 3}, {"channels", {{"pendulum.pitch", {{"noise", noise}}}}}}}};
+}
+
 } // namespace cvs::test

@@ -73,10 +73,7 @@ class EffectFit : public test::ScratchDirectoryTest {
  public:
   void SetUp() override {
     ScratchDirectoryTest::SetUp();
-    json text = test::committed_case_copy("verification/compound_pendulum");
-    text["solver"]["end_time"] = 0.7;
-    text["solver"]["output_interval"] = 0.001;
-    case_file_ = write_json("pendulum.json", text);
+    case_file_ = write_json("pendulum.json", test::short_compound_pendulum());
     loaded_ = load_case(case_file_);
   }
 
@@ -237,14 +234,8 @@ TEST_F(EffectFit, NoiseFreeCoulombFrictionIsRecoveredWithinOnePercent) {
 // differences recovers the factor in a handful of runs, and the Jacobian it leaves at the
 // optimum is the one central differences give.
 TEST_F(EffectFit, LevenbergMarquardtRecoversASmoothParameterInFewRuns) {
-  json text = test::committed_case_copy("verification/compound_pendulum");
-  text["solver"]["end_time"] = 0.7;
-  text["solver"]["output_interval"] = 0.001;
-  text["initial_state"]["joints"]["PT"]["rate"] = 60.0;
-  const fs::path launched = write_json("launched.json", text);
-  const json truth = {{"parameters", json::array({{{"correction", "initial_velocity_scale"}, {"on", "PT"}, {"factor", 1.1}}})},
-                      {"sensor", {{"sampling_rate_hz", 1000}, {"seed", 3}, {"channels", {{"pendulum.pitch", {{"noise", 0.0}}}}}}}};
-  synthesize(launched, write_json("truth.json", truth), directory_ / "launch");
+  const fs::path launched = write_json("launched.json", test::short_compound_pendulum(60.0));
+  synthesize(launched, write_json("truth.json", test::faster_launch_truth(0.0)), directory_ / "launch");
   const LoadedCase loaded = load_case(launched);
   const Results baseline = simulate(loaded.model);
   const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, directory_ / "launch");
