@@ -1,7 +1,6 @@
 #include "core/forward_sensitivities.hpp"
 
 #include "core/contact_forces.hpp"
-#include "core/forward_dynamics.hpp"
 #include "core/joint_events.hpp"
 #include "core/kinematics.hpp"
 #include "core/simulate.hpp"
@@ -75,7 +74,7 @@ void ForwardSensitivities::attach(const Model& nominal, const State& nominal_sta
     store_state(state, s);
     for (int k = 0; k < size_; ++k) s[k] = (s[k] - nominal_y[static_cast<std::size_t>(k)]) / steps_[static_cast<std::size_t>(i)];
   }
-  (void)nominal;
+  outputs_need_dynamics_ = any_output_needs_dynamics(nominal);
   check_sensitivity_call(CVodeSensInit(memory, count, CV_STAGGERED, reinterpret_cast<CVSensRhsFn>(function), vectors_),
                          "CVodeSensInit", 0.0);
   // The sensitivities take no part in the step-size control: the nominal run keeps its steps.
@@ -88,24 +87,25 @@ void ForwardSensitivities::attach(const Model& nominal, const State& nominal_sta
   }
 }
 
-void ForwardSensitivities::load_perturbed(std::size_t i, double time, const double* y, const double* sensitivity) {
+const double* ForwardSensitivities::moved_state(std::size_t i, const double* y, const double* sensitivity) {
   for (int k = 0; k < size_; ++k) moved_[static_cast<std::size_t>(k)] = y[k] + steps_[i] * sensitivity[k];
-  load_state(states_[i], time, moved_.data());
+  return moved_.data();
+}
+
+void ForwardSensitivities::load_perturbed(std::size_t i, double time, const double* y, const double* sensitivity) {
+  load_state(states_[i], time, moved_state(i, y, sensitivity));
 }
 
 void ForwardSensitivities::derivatives(double time, const double* y, const double* ydot, N_Vector* sensitivity,
                                        N_Vector* sensitivity_derivatives) {
   for (std::size_t i = 0; i < models_.size(); ++i) {
-    const double* s = N_VGetArrayPointer(sensitivity[i]);
-    const double step = steps_[i];
-    for (int k = 0; k < size_; ++k) moved_[static_cast<std::size_t>(k)] = y[k] + step * s[k];
-    state_derivative(models_[i], states_[i], time, moved_.data(), derivative_.data());
+    state_derivative(models_[i], states_[i], time, moved_state(i, y, N_VGetArrayPointer(sensitivity[i])), derivative_.data());
     double* ds = N_VGetArrayPointer(sensitivity_derivatives[i]);
-    for (int k = 0; k < size_; ++k) ds[k] = (derivative_[static_cast<std::size_t>(k)] - ydot[k]) / step;
+    for (int k = 0; k < size_; ++k) ds[k] = (derivative_[static_cast<std::size_t>(k)] - ydot[k]) / steps_[i];
   }
 }
 
-void ForwardSensitivities::record(void* memory, double time, const double* y, bool with_dynamics) {
+void ForwardSensitivities::record(void* memory, double time, const double* y) {
   // Before the first step CVODES has no interpolant: the vectors hold s(0).
   long steps = 0;
   check_sensitivity_call(CVodeGetNumSteps(memory, &steps), "CVodeGetNumSteps", time);
@@ -113,12 +113,7 @@ void ForwardSensitivities::record(void* memory, double time, const double* y, bo
     check_sensitivity_call(CVodeGetSensDky(memory, time, 0, vectors_), "CVodeGetSensDky", time);
   for (std::size_t i = 0; i < models_.size(); ++i) {
     load_perturbed(i, time, y, N_VGetArrayPointer(vectors_[i]));
-    if (with_dynamics) {
-      forward_dynamics(models_[i], states_[i]);
-      compute_joint_reactions(models_[i], states_[i]);
-    } else {
-      compute_kinematics(models_[i], states_[i]);
-    }
+    prepare_outputs(models_[i], states_[i], outputs_need_dynamics_);
     recorders_[i].record(models_[i], states_[i], time);
   }
 }

@@ -14,9 +14,7 @@
 //   accepted step from its own state y + step s);
 // - not exact at joint events (unlock, lock, stop impulse): the state's jump is differentiated at the
 //   nominal event time (the jump map applied to y + step s), the shift of the event time with the
-//   parameter is not; the lock states follow the nominal run. A fit that meets such a case still
-//   converges (its Jacobian is approximate), and a parameter the events make non-smooth is left to a
-//   derivative-free fit (pipeline/diagnosis/effect_fit).
+//   parameter is not; the lock states follow the nominal run (a fit's Jacobian there is approximate).
 #pragma once
 
 #include "core/model.hpp"
@@ -57,7 +55,8 @@ public:
   ForwardSensitivities(const ForwardSensitivities&) = delete;
   ForwardSensitivities& operator=(const ForwardSensitivities&) = delete;
 
-  // The initial sensitivities from the nominal initial state (lock states decided), then
+  // The initial sensitivities from the nominal initial state (lock states decided), what the
+  // nominal model's outputs need at each sample, then
   // CVodeSensInit on `memory` with the right-hand side `function` (a CVSensRhsFn forwarding to
   // derivatives()).
   void attach(const Model& nominal, const State& nominal_state, void* memory, SUNContext context, bool adams,
@@ -66,7 +65,7 @@ public:
   void derivatives(double time, const double* y, const double* ydot, N_Vector* sensitivity,
                    N_Vector* sensitivity_derivatives);
   // Appends every perturbed model's outputs at an output time from the nominal interpolated state.
-  void record(void* memory, double time, const double* y, bool with_dynamics);
+  void record(void* memory, double time, const double* y);
   // At an accepted step: each perturbed contact remembers its own loading.
   void accept_step(void* memory, double time, const double* y);
   // Carries the nominal run's joint events over: the jump map at y + step s, then CVodeSensReInit.
@@ -80,6 +79,8 @@ public:
   std::vector<Results> finish(const Results& nominal);
 
 private:
+  // y + step_i s_i, in moved_.
+  const double* moved_state(std::size_t i, const double* y, const double* sensitivity);
   void load_perturbed(std::size_t i, double time, const double* y, const double* sensitivity);
   const std::vector<Model>& models_;
   std::vector<double> steps_;
@@ -90,6 +91,7 @@ private:
   N_Vector* vectors_ = nullptr; // the sensitivities, CVODES's
   SUNNonlinearSolver solver_ = nullptr;
   int size_ = 0;
+  bool outputs_need_dynamics_ = true;
 };
 
 } // namespace cvs

@@ -321,6 +321,11 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
 
 void OutputRecorder::finish(const Model& model) { apply_sensor_terms(model, results_); }
 
+bool any_output_needs_dynamics(const Model& model) {
+  return std::any_of(model.outputs.begin(), model.outputs.end(),
+                     [](const OutputRequest& request) { return output_needs_dynamics(request.kind); });
+}
+
 bool output_needs_dynamics(OutputRequest::Kind kind) {
   using Kind = OutputRequest::Kind;
   switch (kind) {

@@ -61,6 +61,8 @@ void apply_sensor_terms(const Model& model, Results& results);
 // angles and reactions, contact forces, energies), or only the positions and velocities that
 // compute_kinematics gives.
 bool output_needs_dynamics(OutputRequest::Kind kind);
+// Whether any of the model's outputs does.
+bool any_output_needs_dynamics(const Model& model);
 
 // The component names of an output kind, in order (used by the loader to check requests).
 const std::vector<std::string>& output_components(OutputRequest::Kind kind, JointType joint_type = JointType::ball);

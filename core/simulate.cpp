@@ -47,6 +47,15 @@ void state_derivative(const Model& model, State& state, double time, const doubl
   dydt[state.position_size + state.velocity_size] = state.dissipation_power;
 }
 
+void prepare_outputs(const Model& model, State& state, bool with_dynamics) {
+  if (with_dynamics) {
+    forward_dynamics(model, state);
+    compute_joint_reactions(model, state);
+  } else {
+    compute_kinematics(model, state);
+  }
+}
+
 namespace {
 
 struct Integration {
@@ -211,19 +220,12 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   const double interval = settings.output_interval;
   const long output_count = static_cast<long>(std::floor(settings.end_time / interval + 1e-9)) + 1;
   // Outputs of positions and velocities only (a fixture's yaw) need no dynamics at each sample.
-  const bool outputs_need_dynamics = std::any_of(model.outputs.begin(), model.outputs.end(), [](const OutputRequest& request) {
-    return output_needs_dynamics(request.kind);
-  });
+  const bool outputs_need_dynamics = any_output_needs_dynamics(model);
   auto record_at = [&](double time, const double* y) {
     load_state(state, time, y);
-    if (outputs_need_dynamics) {
-      forward_dynamics(model, state);
-      compute_joint_reactions(model, state);
-    } else {
-      compute_kinematics(model, state);
-    }
+    prepare_outputs(model, state, outputs_need_dynamics);
     recorder.record(model, state, time);
-    if (sensitivities) sensitivities->record(cvode.memory, time, y, outputs_need_dynamics);
+    if (sensitivities) sensitivities->record(cvode.memory, time, y);
   };
   record_at(0.0, N_VGetArrayPointer(cvode.y));
   long next_output = 1;

@@ -22,6 +22,10 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities = nullp
 // fills dy/dt. Allocation-free; exposed for benchmarks and tests.
 void state_derivative(const Model& model, State& state, double time, const double* y, double* dydt);
 
+// Fills what the outputs read at the state loaded in `state`: the dynamics and the joint reactions,
+// or (outputs of positions and velocities only) the kinematics.
+void prepare_outputs(const Model& model, State& state, bool with_dynamics);
+
 // Copies between the flat integrator vector and the State.
 void load_state(State& state, double time, const double* y);
 void store_state(const State& state, double* y);

@@ -30,7 +30,6 @@ ResidualJacobian sensitivity_jacobian(const Model& base, const std::vector<Diagn
     steps[i % runs].push_back(step);
   }
   ResidualJacobian result;
-  result.jacobian.resize(0, static_cast<Eigen::Index>(n));
   std::vector<SensitivityRun> done(runs);
   std::vector<std::string> errors(runs);
   parallel_for(runs, static_cast<int>(runs), [&](std::size_t run) {

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -40,8 +41,12 @@ class SensitivityJacobian : public test::ScratchDirectoryTest {
     channels_ = diagnosis_channels(loaded_, simulate(loaded_.model), directory_ / "measured");
   }
 
-  // z = (viscous friction in [0, 5] in-lb-s/deg, weight factor in [0.5, 1.5], record offset in [-5, 5] ms).
-  static std::vector<EnabledEffect> adjustments_at(const std::vector<double>& z) {
+  // z = (viscous friction in [0, 5] in-lb-s/deg, weight factor in [0.5, 1.5], record offset in
+  // [-5, 5] ms), each clamped to [0, 1] as a fit's coordinates are (so that a step out of the
+  // bounds would change nothing).
+  static std::vector<EnabledEffect> adjustments_at(const std::vector<double>& unclamped) {
+    std::vector<double> z = unclamped;
+    for (double& coordinate : z) coordinate = std::clamp(coordinate, 0.0, 1.0);
     const EffectDescriptor* friction = find_effect("pivot_friction");
     EnabledEffect pivot{"pivot_friction", "PT", test::default_parameters(*friction)};
     pivot.parameters[0] = 0.0;
