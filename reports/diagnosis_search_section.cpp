@@ -58,7 +58,8 @@ std::string search_section(const DiagnosisSearch& search) {
 
   html += "<p>Ranked by Schwarz's information criterion (BIC: the residual's fit, less a charge per fitted parameter); "
           "an effect adds a mechanism, a parameter corrects a model value. Only the leading candidates are rated with "
-          "ISO/TS 18571.</p>\n";
+          "ISO/TS 18571. A <em>screened</em> candidate was stopped after one Levenberg\u2013Marquardt iteration, as even twice "
+          "its first gain would leave it far behind the best: its BIC is an upper bound of what a full fit would reach.</p>\n";
   html += "<table>\n" + header_row({"Rank", "Effect or correction", "Kind", "On", "Parameters (\u00b1 uncertainty)",
                                     "Rating before \u2192 after", "BIC", "F statistic", "Claimed", "Evidence"});
   for (std::size_t k = 0; k < order.size(); ++k) {
@@ -71,7 +72,7 @@ std::string search_section(const DiagnosisSearch& search) {
     } else {
       html += "<td class=\"parameters\">" + parameters_html(c) + "</td><td class=\"rating\">" +
               (std::isfinite(c.rating_after) ? rating_html(c) : std::string("not rated")) + "</td>" +
-              td_num(format("%.1f", c.information_criterion)) + td_num(f_statistic(c.f_statistic)) +
+              td_num(format("%.1f", c.information_criterion) + (c.screened ? " (screened)" : "")) + td_num(f_statistic(c.f_statistic)) +
               (c.claimed ? std::string("<td class=\"yes\">yes</td>") : std::string("<td>no</td>"));
       if (c.evidence.empty()) {
         html += td(dash);

@@ -38,11 +38,12 @@ int diagnose_command(const std::vector<std::string>& arguments) {
         else throw std::invalid_argument("--jacobian takes differences or sensitivities, not " + source);
       }
       else if (argument == "--force") force = true;
+      else if (argument == "--no-screening") options.screening = false;
       else if (!argument.empty() && argument[0] == '-') throw std::invalid_argument("unknown option " + argument);
       else if (case_file.empty()) case_file = argument;
       else throw std::invalid_argument("one case only");
     }
-    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--jacobian differences|sensitivities] [--force]");
+    if (case_file.empty()) throw std::invalid_argument("usage: cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--jacobian differences|sensitivities] [--no-screening] [--force]");
     if (options.depth < 1 || options.depth > 3) throw std::invalid_argument("--depth takes 1, 2 or 3");
     if (options.threads < 1) throw std::invalid_argument("-j takes a positive number");
   } catch (const std::exception& error) {
@@ -72,9 +73,9 @@ int diagnose_command(const std::vector<std::string>& arguments) {
       int shown = 0;
       for (const auto& candidate : search.candidates) {
         if (!candidate.error.empty() || shown++ >= 5) continue;
-        std::printf("  %-22s on %-14s %-9s rating %.3f -> %.3f  BIC %.1f", candidate.effect.c_str(), candidate.on.c_str(),
+        std::printf("  %-22s on %-14s %-9s rating %.3f -> %.3f  BIC %.1f%s", candidate.effect.c_str(), candidate.on.c_str(),
                     candidate.correction ? "parameter" : "effect", candidate.rating_before, candidate.rating_after,
-                    candidate.information_criterion);
+                    candidate.information_criterion, candidate.screened ? " (screened)" : "");
         for (const auto& parameter : candidate.parameters)
           if (parameter.fitted)
             std::printf("  %s = %.4g +- %.2g %s", parameter.name.c_str(), parameter.value, parameter.uncertainty, parameter.unit.c_str());
@@ -95,7 +96,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--jacobian differences|sensitivities] [--force]
+const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--measured DIR] [--depth N] [--out DIR] [-j N] [--jacobian differences|sensitivities] [--no-screening] [--force]
                                         where the case fails against its measured curves (the
                                         case's comparisons, or every channel of the ISO-MME folder
                                         DIR), which effect of the library is missing or which
@@ -109,7 +110,9 @@ const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--
                                         case, data, options and program are unchanged (--force
                                         reruns); --jacobian sensitivities takes the
                                         fits' derivatives from CVODES's forward sensitivities
-                                        instead of differences of runs
+                                        instead of differences of runs; --no-screening fits every
+                                        candidate to convergence, also those one iteration shows
+                                        far behind the best
 )", diagnose_command};
 
 } // namespace cvs

@@ -1,5 +1,7 @@
 #include "pipeline/diagnosis/diagnose.hpp"
 
+#include "core/outputs.hpp"
+
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/case/effect_loader.hpp"
@@ -87,6 +89,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
         search_context(model, record_claims, channels, diagnosis.channels, loaded.units, options.max_evaluations, depth == 1);
     if (!diagnosis.searches.empty()) context.previous = &diagnosis.searches.back().candidates;
     context.jacobian = options.jacobian;
+    context.screening = options.screening;
     DiagnosisSearch found = search_candidates(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                               diagnosis.noise_floor_tolerance);
     const bool complete = found.verdict == "explained" || found.verdict == "parameter";

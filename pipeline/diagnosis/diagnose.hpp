@@ -38,6 +38,7 @@ struct DiagnosisOptions {
   int threads = 2;
   int max_evaluations = 90; // per candidate fit
   JacobianSource jacobian = JacobianSource::run_differences; // of the fits' Levenberg-Marquardt steps
+  bool screening = true; // false: every candidate fitted to convergence (a full table, slower)
 };
 
 // The diagnosis of one case (pipeline/diagnosis/diagnosis_result.hpp holds what it finds).

@@ -32,7 +32,8 @@ nlohmann::json candidate_json(const CandidateDiagnosis& candidate) {
                        {"claimed", candidate.claimed},
                        {"channels", channels},
                        {"evidence", candidate.evidence},
-                       {"evaluations", candidate.evaluations}};
+                       {"evaluations", candidate.evaluations},
+                       {"screened", candidate.screened}};
   if (!candidate.error.empty()) entry["error"] = candidate.error;
   return entry;
 }

@@ -69,6 +69,11 @@ struct CandidateDiagnosis {
   std::vector<Signal> simulated;       // per diagnosed channel, with the fitted effect
   std::vector<Residual> residuals;     // per diagnosed channel, of `simulated`
   int evaluations = 0;
+  // Screened: its fit stopped after one Levenberg-Marquardt iteration, as even its optimistic
+  // objective (optimistic_objective, EffectFit) would leave it far behind the best candidate and
+  // out of the leading five; its parameters and criterion are those of that iteration.
+  bool screened = false;
+  double optimistic_objective = -1.0; // of a fit stopped early (< 0: it ran to convergence)
   std::string error;
 };
 
@@ -79,7 +84,7 @@ struct DiagnosisSearch {
   double rating_before = 0.0;
   double objective_before = 0.0; // sum of squares of the normalised residuals
   double noise_objective = 0.0;  // what the data's noise alone would leave
-  std::vector<CandidateDiagnosis> candidates; // best first (lowest information criterion)
+  std::vector<CandidateDiagnosis> candidates; // best first (lowest information criterion; screened ones after the rest)
   // Candidates that fit as well as the best (BIC within 6, also at the noise's residual): the data
   // cannot tell them apart ("type on").
   std::vector<std::string> alternatives;

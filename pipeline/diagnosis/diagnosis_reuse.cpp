@@ -72,6 +72,7 @@ std::string diagnosis_input_hash(const LoadedCase& loaded, const DiagnosisOption
   std::string key = "cvs-diagnosis-input/1\ncode " + code_identity() + "\ncase " + sha256_hex(loaded.sha256_input) + "\n";
   key += "depth " + std::to_string(options.depth) + "\nevaluations " + std::to_string(options.max_evaluations) + "\n";
   if (options.jacobian == JacobianSource::integrator_sensitivities) key += "jacobian integrator_sensitivities\n";
+  if (!options.screening) key += "no screening\n";
   // Absolute paths, so that the key does not depend on the working directory.
   key += options.measured ? "measured folder " + absolute_path(*options.measured) + "\n" : "comparisons\n";
   for (const fs::path& file : diagnosis_measured_files(loaded, options.measured)) {

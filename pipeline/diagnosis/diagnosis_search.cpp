@@ -31,6 +31,24 @@ constexpr std::size_t rated_candidates = 5;
 // Candidates whose information criteria differ by less than this fit equally well (Kass and
 // Raftery 1995: a BIC difference below 6 is not strong evidence for either).
 constexpr double equal_fit_criterion = 6.0;
+// A candidate whose runs integrate is first fitted by one Levenberg-Marquardt iteration; it is
+// fitted on to convergence when it is among the rated_candidates leading ones by its optimistic
+// criterion, or when that criterion comes within this of the best one found (e^50 in likelihood:
+// far beyond any ranking or alternative).
+constexpr double screening_margin = 100.0;
+
+// Schwarz's criterion over the independent samples: fewer parameters win a tie.
+double schwarz_criterion(double objective, double independent_samples, std::size_t fitted) {
+  const double samples = std::max(2.0, independent_samples);
+  const double p = static_cast<double>(std::max<std::size_t>(1, fitted));
+  return samples * std::log(std::max(objective, 1e-300) / samples) + p * std::log(samples);
+}
+
+std::size_t fitted_count(const CandidateDiagnosis& candidate) {
+  std::size_t count = 0;
+  for (const auto& parameter : candidate.parameters) count += parameter.fitted ? 1 : 0;
+  return count;
+}
 
 double window_energy(const Signal& residual, double start, double end) {
   double sum = 0.0;
@@ -147,7 +165,10 @@ std::vector<EnabledEffect> with_prior(const SearchContext& context, std::vector<
   return adjustments;
 }
 
-CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candidate& candidate) {
+// `max_iterations` limits its Levenberg-Marquardt iterations (0: to convergence); `resumed` is the
+// candidate's screening fit, which a full fit continues from.
+CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candidate& candidate, int max_iterations,
+                                      const CandidateDiagnosis* resumed = nullptr) {
   CandidateDiagnosis result;
   result.effect = candidate.type;
   result.on = candidate.on;
@@ -165,7 +186,7 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
       result.error = untouched_channels;
       return result;
     }
-    if (!before) {
+    if (!before && !resumed) {
       const double probed = sum_of_squares(channel_residuals(
           *context.channels, run_with_effects(*context.base, with_prior(context, {probe_effect(candidate)}), &context.base_results)));
       if (std::abs(probed - context.base_objective) <= 1e-9 * std::max(context.base_objective, 1e-30)) {
@@ -191,19 +212,31 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
     // A deeper search starts where the last one left the candidate: adding one effect seldom
     // moves another's optimum far.
     if (before && before->error.empty()) seeds.push_back({fitted_adjustment(*before, *context.units)});
+    // A screened candidate fitted further goes on from its screening fit.
+    const EnabledEffect start = resumed ? fitted_adjustment(*resumed, *context.units) : default_effect(candidate);
+    if (resumed) seeds.clear();
     // A correction starts at no change: the base model's own run.
     FitSettings settings{.max_evaluations = context.max_evaluations, .base_run = &context.base_results, .fixed = context.prior,
                          .jacobian = context.jacobian};
-    if (candidate.correction) {
+    settings.max_iterations = max_iterations;
+    settings.refine = resumed != nullptr;
+    // The start's run is known: the base model's for a correction at no change, the screening fit's.
+    std::vector<double> resumed_residuals;
+    if (resumed) {
+      resumed_residuals = curve_residuals(*context.channels, resumed->simulated);
+      settings.start_residuals = &resumed_residuals;
+      settings.start_curves = &resumed->simulated;
+    } else if (candidate.correction) {
       settings.start_residuals = &context.base_residuals;
       settings.start_curves = &context.base_curves;
     }
-    const EffectFit fit = fit_effects(*context.base, *context.channels, {default_effect(candidate)}, seeds, settings);
-    result.evaluations = fit.evaluations + (before ? 0 : 1);
+    const EffectFit fit = fit_effects(*context.base, *context.channels, {start}, seeds, settings);
+    result.evaluations = fit.evaluations + (before || resumed ? 0 : 1);
     if (!fit.error.empty()) {
       result.error = fit.error;
       return result;
     }
+    if (fit.truncated) result.optimistic_objective = fit.optimistic_objective;
     result.parameters = estimates(fit.effects.front(), fit.parameters.front(), *context.units);
     for (const CorrelatedParameters& pair : fit.correlated)
       result.correlated.push_back(result.parameters[pair.parameter_a].name + " and " + result.parameters[pair.parameter_b].name +
@@ -218,16 +251,12 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
     }
     // Rated (ISO/TS 18571) later, and only when it ranks near the best: rate_candidate.
     result.rating_after = std::numeric_limits<double>::quiet_NaN();
-    std::size_t fitted_count = 0;
-    for (const auto& parameter : result.parameters) fitted_count += parameter.fitted ? 1 : 0;
-    const double p = static_cast<double>(std::max<std::size_t>(1, fitted_count));
+    const double p = static_cast<double>(std::max<std::size_t>(1, fitted_count(result)));
     const double dof = std::max(1.0, context.independent_samples - p);
     result.f_statistic = result.objective_after > 0.0
                              ? ((result.objective_before - result.objective_after) / p) / (result.objective_after / dof)
                              : std::numeric_limits<double>::infinity();
-    // Schwarz's criterion over the independent samples: fewer parameters win a tie.
-    const double samples = std::max(2.0, context.independent_samples);
-    result.information_criterion = samples * std::log(std::max(result.objective_after, 1e-300) / samples) + p * std::log(samples);
+    result.information_criterion = schwarz_criterion(result.objective_after, context.independent_samples, fitted_count(result));
     // Evidence: windows mended, spectrum peaks removed.
     for (std::size_t c = 0; c < context.channels->size(); ++c) {
       const DiagnosisChannel& channel = (*context.channels)[c];
@@ -340,8 +369,46 @@ DiagnosisSearch search_candidates(const SearchContext& context, const Model& bas
     cost[i] = static_cast<double>(fitted) * (reuses_base_run(*context.base, {default_effect(candidates[i])}) ? 0.05 : 1.0);
   }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  // Screening: the candidates whose runs integrate get one Levenberg-Marquardt iteration first (the
+  // others cost no runs and are fitted at once); only those that may still come near the best
+  // criterion found are then fitted on to convergence.
   std::vector<CandidateDiagnosis> results(candidates.size());
-  parallel_for(candidates.size(), threads, [&](std::size_t k) { results[order[k]] = diagnose_candidate(context, candidates[order[k]]); });
+  parallel_for(candidates.size(), threads, [&](std::size_t k) {
+    const std::size_t i = order[k];
+    results[i] = diagnose_candidate(context, candidates[i], context.screening && cost[i] >= 1.0 ? 1 : 0);
+  });
+  // Each candidate's criterion, optimistic for a screening fit; fitted on: those near the best
+  // found, and the leading ones (so that the rated candidates are fitted to convergence).
+  std::vector<double> optimistic(results.size(), std::numeric_limits<double>::infinity());
+  double best_found = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const CandidateDiagnosis& result = results[i];
+    if (!result.error.empty()) continue;
+    best_found = std::min(best_found, result.information_criterion);
+    optimistic[i] = result.optimistic_objective < 0.0
+                        ? result.information_criterion
+                        : schwarz_criterion(result.optimistic_objective, context.independent_samples, fitted_count(result));
+  }
+  std::vector<std::size_t> leading(results.size());
+  for (std::size_t i = 0; i < leading.size(); ++i) leading[i] = i;
+  std::stable_sort(leading.begin(), leading.end(), [&](std::size_t a, std::size_t b) { return optimistic[a] < optimistic[b]; });
+  std::vector<bool> lead(results.size(), false);
+  for (std::size_t k = 0; k < std::min(rated_candidates, leading.size()); ++k) lead[leading[k]] = true;
+  std::vector<std::size_t> refitted;
+  for (const std::size_t i : order) {
+    CandidateDiagnosis& result = results[i];
+    if (!result.error.empty() || result.optimistic_objective < 0.0) continue;
+    if (lead[i] || optimistic[i] <= best_found + screening_margin)
+      refitted.push_back(i);
+    else
+      result.screened = true;
+  }
+  parallel_for(refitted.size(), threads, [&](std::size_t k) {
+    const std::size_t i = refitted[k];
+    const CandidateDiagnosis screening = results[i];
+    results[i] = diagnose_candidate(context, candidates[i], 0, &screening);
+    results[i].evaluations += screening.evaluations;
+  });
   std::stable_sort(results.begin(), results.end(), [](const CandidateDiagnosis& a, const CandidateDiagnosis& b) {
     if (a.error.empty() != b.error.empty()) return a.error.empty();
     if (a.information_criterion != b.information_criterion) return a.information_criterion < b.information_criterion;

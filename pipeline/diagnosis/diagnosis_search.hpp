@@ -50,6 +50,7 @@ struct SearchContext {
   double noise_objective = 0.0; // the sum of squares the data's noise alone gives
   int max_evaluations = 90;
   JacobianSource jacobian = JacobianSource::run_differences;
+  bool screening = true; // candidates far behind after one iteration are not fitted further
 };
 
 // The context of a search on `model` (with the record corrections `prior` acting on every run);

@@ -48,6 +48,10 @@ struct Problem {
   std::atomic<int> evaluations{0};
   int threads = 1; // the runs of a Jacobian in parallel
   bool integrator_sensitivities = false; // Jacobians from CVODES (else forward differences of runs)
+  int max_iterations = 0;        // Levenberg-Marquardt iterations at most (0: no limit)
+  bool truncated = false;        // an iteration limit stopped it
+  double first_objective = -1.0; // the objective where the first Jacobian was taken (< 0: none yet)
+  double first_predicted_fall = 0.0; // its Gauss-Newton predicted fall
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_z;
   std::vector<double> best_residuals;
@@ -158,6 +162,7 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
   Eigen::MatrixXd second_order = Eigen::MatrixXd::Zero(n, n);
   Eigen::MatrixXd previous_jacobian;
   Eigen::VectorXd previous_gradient, previous_z;
+  int iterations = 0;
   while (problem.evaluations + n + 1 <= max_evaluations) {
     try {
       jacobian = forward_jacobian(problem, z, residuals);
@@ -212,7 +217,12 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
     }
     // Converged too when the model's own step would gain less than a ten-thousandth: its predicted
     // fall g^T H^-1 g (S = |r|^2, gradient 2 g, Hessian 2 H) is below what ranks candidates.
-    if (m > 0 && reduced_gradient.dot(reduced.ldlt().solve(reduced_gradient)) < 1e-4 * objective) break;
+    const double predicted_fall = m > 0 ? reduced_gradient.dot(reduced.ldlt().solve(reduced_gradient)) : 0.0;
+    if (problem.first_objective < 0.0) {
+      problem.first_objective = objective;
+      problem.first_predicted_fall = std::max(0.0, predicted_fall);
+    }
+    if (m > 0 && predicted_fall < 1e-4 * objective) break;
     bool accepted = false, finished = false;
     while (!accepted && !finished && problem.evaluations < max_evaluations) {
       Eigen::MatrixXd system = reduced;
@@ -262,6 +272,10 @@ bool levenberg_marquardt(Problem& problem, std::vector<double> z, int max_evalua
       }
     }
     if (!accepted || finished) break;
+    if (problem.max_iterations > 0 && ++iterations >= problem.max_iterations) {
+      problem.truncated = true;
+      break;
+    }
   }
   return true;
 }
@@ -350,17 +364,25 @@ Results run_with_effects(const Model& base, const std::vector<EnabledEffect>& ef
   return results;
 }
 
-std::vector<double> channel_residuals(const std::vector<DiagnosisChannel>& channels, const Results& results,
-                                      std::vector<Signal>* curves) {
+std::vector<double> curve_residuals(const std::vector<DiagnosisChannel>& channels, const std::vector<Signal>& curves) {
+  if (curves.size() != channels.size()) throw std::invalid_argument("one simulated curve per diagnosis channel is needed");
   std::vector<double> residuals;
-  if (curves) curves->clear();
-  for (const DiagnosisChannel& channel : channels) {
-    Signal simulated = simulated_on_measured_samples(channel, results);
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const DiagnosisChannel& channel = channels[c];
+    const Signal& simulated = curves[c];
     const double factor = channel.weight / channel.scale / std::sqrt(static_cast<double>(simulated.values.size()));
     for (std::size_t k = 0; k < simulated.values.size(); ++k)
       residuals.push_back(factor * (simulated.values[k] - channel.measured.values[k]));
-    if (curves) curves->push_back(std::move(simulated));
   }
+  return residuals;
+}
+
+std::vector<double> channel_residuals(const std::vector<DiagnosisChannel>& channels, const Results& results,
+                                      std::vector<Signal>* curves) {
+  std::vector<Signal> simulated;
+  for (const DiagnosisChannel& channel : channels) simulated.push_back(simulated_on_measured_samples(channel, results));
+  std::vector<double> residuals = curve_residuals(channels, simulated);
+  if (curves) *curves = std::move(simulated);
   return residuals;
 }
 
@@ -394,6 +416,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   problem.base_run = base_run;
   problem.fixed = fixed;
   problem.threads = std::max(1, settings.threads);
+  problem.max_iterations = std::max(0, settings.max_iterations);
   problem.effects = effects;
   EffectFit fit;
   for (std::size_t e = 0; e < effects.size(); ++e) {
@@ -489,6 +512,11 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   fit.objective = problem.best;
   fit.curves = problem.best_curves;
   fit.method = n == 0 ? "none" : jacobian.size() > 0 ? "levenberg_marquardt" : "bobyqa";
+  fit.truncated = problem.truncated && jacobian.size() > 0;
+  if (fit.truncated) {
+    const double fall = std::max(problem.first_predicted_fall, problem.first_objective - problem.best);
+    fit.optimistic_objective = std::max(0.0, problem.best - 2.0 * fall);
+  }
 
   // Standard errors: the residuals' Jacobian at the optimum, s^2 (J^T J)^-1 with
   // s^2 = S / (n_eff - p): the residuals are already normalised by sqrt(n), so the samples'
@@ -501,7 +529,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   }
   if (n > 0) {
     bool ok = true;
-    if (jacobian.size() == 0 || jacobian_point != problem.best_z) {
+    if (jacobian.size() == 0 || (jacobian_point != problem.best_z && !fit.truncated)) {
       try {
         jacobian = forward_jacobian(problem, problem.best_z, problem.residuals(problem.best_z));
       } catch (const std::exception&) {

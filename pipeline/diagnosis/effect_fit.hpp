@@ -28,6 +28,9 @@ bool reuses_base_run(const Model& base, const std::vector<EnabledEffect>& effect
 // objective is their sum of squares. `curves` (optional) receives the simulated curves.
 std::vector<double> channel_residuals(const std::vector<DiagnosisChannel>& channels, const Results& results,
                                       std::vector<Signal>* curves = nullptr);
+// The same residuals from simulated curves already on the measured samples (one per channel, as
+// channel_residuals gives them).
+std::vector<double> curve_residuals(const std::vector<DiagnosisChannel>& channels, const std::vector<Signal>& curves);
 double sum_of_squares(const std::vector<double>& residuals);
 
 // Independent samples the residuals hold: each channel's count scaled by its bandwidth (the
@@ -57,6 +60,12 @@ struct EffectFit {
   std::vector<Signal> curves;               // the simulated curves at the optimum, per channel (as channel_residuals gives them)
   std::string method;                       // levenberg_marquardt, bobyqa (no smooth sensitivity), none
   int evaluations = 0;
+  // Stopped by FitSettings::max_iterations before converging; the standard errors are then from
+  // the last Jacobian, not one at the optimum. optimistic_objective: the least objective a full fit
+  // may plausibly reach, the best found less twice the first iteration's fall (its Gauss-Newton
+  // prediction or what it gained, the larger).
+  bool truncated = false;
+  double optimistic_objective = 0.0;
   std::string error;                        // when the runs failed
 };
 
@@ -79,6 +88,7 @@ struct FitSettings {
   // The residuals and curves at the starting values when they are known without a run (both or neither).
   const std::vector<double>* start_residuals = nullptr;
   const std::vector<Signal>* start_curves = nullptr;
+  int max_iterations = 0; // Levenberg-Marquardt iterations (Jacobians) at most; 0: until converged
 };
 
 // Fits the parameters of `effects` (starting values in them; only descriptor-fitted parameters

@@ -263,6 +263,47 @@ TEST_P(HiddenEffectsLoop, EnablingTheFixRaisesEveryRatingInTheHistory) {
   EXPECT_GT(after / half, before / half + 0.1);
 }
 
+// Screening stops a candidate after one Levenberg-Marquardt iteration when even twice its first
+// gain leaves it far behind the best. Fitted to convergence (--no-screening), every screened
+// candidate must indeed stay behind: neither the best nor an alternative is lost.
+TEST(HiddenEffectsScreening, ScreenedCandidatesStayFarBehindWhenFittedToConvergence) {
+  const fs::path case_file = test::committed_case_file("hidden_effects/head_neck_pendulum_mode");
+  DiagnosisOptions screened_options;
+  DiagnosisOptions full_options;
+  full_options.screening = false;
+  const Diagnosis screened = diagnose(case_file, screened_options);
+  const Diagnosis full = diagnose(case_file, full_options);
+  EXPECT_EQ(screened.verdict, full.verdict);
+  EXPECT_EQ(screened.fix.dump(), full.fix.dump());
+  ASSERT_EQ(screened.searches.size(), full.searches.size());
+  const DiagnosisSearch& with = screened.searches.front();
+  const DiagnosisSearch& without = full.searches.front();
+  EXPECT_EQ(with.alternatives, without.alternatives);
+  const CandidateDiagnosis& best = without.candidates.front();
+  int screened_count = 0, evaluations_with = 0, evaluations_without = 0;
+  for (const CandidateDiagnosis& candidate : without.candidates) {
+    evaluations_without += candidate.evaluations;
+    EXPECT_FALSE(candidate.screened);
+  }
+  for (const CandidateDiagnosis& candidate : with.candidates) {
+    evaluations_with += candidate.evaluations;
+    if (!candidate.screened) continue;
+    ++screened_count;
+    const auto converged = std::find_if(without.candidates.begin(), without.candidates.end(), [&](const CandidateDiagnosis& other) {
+      return other.effect == candidate.effect && other.on == candidate.on;
+    });
+    ASSERT_NE(converged, without.candidates.end()) << candidate.effect << " on " << candidate.on;
+    EXPECT_GT(converged->information_criterion, best.information_criterion + 6.0) << candidate.effect << " on " << candidate.on;
+    // The screening fit is the first iteration of the full one: its criterion bounds the converged one.
+    EXPECT_GE(candidate.information_criterion, converged->information_criterion - 1e-6 * std::abs(converged->information_criterion))
+        << candidate.effect << " on " << candidate.on;
+  }
+  EXPECT_GT(screened_count, 0);
+  EXPECT_LT(evaluations_with, evaluations_without);
+  RecordProperty("screened", screened_count);
+  RecordProperty("evaluations", std::to_string(evaluations_with) + " instead of " + std::to_string(evaluations_without));
+}
+
 INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsLoop,
                          testing::Values(LoopCase{"torso_rubber_spine_wall_friction", "contact_wall_friction@honeycomb"},
                                          LoopCase{"airbag_config1_031psi_stretch", "bag_fabric_stretch@bag"}),

@@ -11,6 +11,7 @@
 #include "pipeline/diagnosis/synthesize.hpp"
 #include "tests/core/test_models.hpp"
 #include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/launched_pendulum.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -234,11 +235,10 @@ TEST_F(EffectFit, NoiseFreeCoulombFrictionIsRecoveredWithinOnePercent) {
 // differences recovers the factor in a handful of runs, and the Jacobian it leaves at the
 // optimum is the one central differences give.
 TEST_F(EffectFit, LevenbergMarquardtRecoversASmoothParameterInFewRuns) {
-  const fs::path launched = write_json("launched.json", test::short_compound_pendulum(60.0));
-  synthesize(launched, write_json("truth.json", test::faster_launch_truth(0.0)), directory_ / "launch");
-  const LoadedCase loaded = load_case(launched);
-  const Results baseline = simulate(loaded.model);
-  const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, directory_ / "launch");
+  const test::LaunchedPendulum pendulum = test::launched_pendulum(directory_, 0.0);
+  const LoadedCase& loaded = pendulum.loaded;
+  const Results& baseline = pendulum.baseline;
+  const std::vector<DiagnosisChannel>& channels = pendulum.channels;
   EnabledEffect start{"initial_velocity_scale", "PT", {}};
   start.parameters[0] = 1.0;
   const cvs::EffectFit fit = fit_effects(loaded.model, channels, {start}, {}, {.max_evaluations = 90, .base_run = &baseline});
@@ -260,6 +260,26 @@ TEST_F(EffectFit, LevenbergMarquardtRecoversASmoothParameterInFewRuns) {
   for (std::size_t k = 0; k < up.size(); ++k) information += std::pow((up[k] - down[k]) / (2.0 * h), 2);
   const double variance = fit.objective / std::max(1.0, effective_sample_count(channels) - 1.0);
   EXPECT_NEAR(fit.parameters[0][0].uncertainty, std::sqrt(variance / information), 0.02 * std::sqrt(variance / information));
+}
+
+// An iteration limit (the diagnosis's screening) stops Levenberg-Marquardt after its first
+// iteration: fewer runs, an objective no better than the converged one, and an optimistic
+// objective that the converged fit does not beat on this launch-speed fit.
+TEST_F(EffectFit, AnIterationLimitStopsTheFitWithAnOptimisticObjective) {
+  const test::LaunchedPendulum pendulum = test::launched_pendulum(directory_, 0.05);
+  const LoadedCase& loaded = pendulum.loaded;
+  const Results& baseline = pendulum.baseline;
+  const std::vector<DiagnosisChannel>& channels = pendulum.channels;
+  const EnabledEffect start{"initial_velocity_scale", "PT", test::effect_parameters({0.85})};
+  const cvs::EffectFit full = fit_effects(loaded.model, channels, {start}, {}, {.base_run = &baseline});
+  const cvs::EffectFit first = fit_effects(loaded.model, channels, {start}, {}, {.base_run = &baseline, .max_iterations = 1});
+  ASSERT_TRUE(first.error.empty()) << first.error;
+  EXPECT_FALSE(full.truncated);
+  EXPECT_TRUE(first.truncated);
+  EXPECT_LT(first.evaluations, full.evaluations);
+  EXPECT_GE(first.objective, full.objective);
+  EXPECT_LE(first.optimistic_objective, full.objective);
+  EXPECT_GE(first.optimistic_objective, 0.0);
 }
 
 // A compound pendulum without friction swings the same whatever its mass, when its inertia scales

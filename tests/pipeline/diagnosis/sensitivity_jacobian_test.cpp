@@ -11,6 +11,7 @@
 #include "pipeline/diagnosis/synthesize.hpp"
 #include "tests/core/test_models.hpp"
 #include "tests/test_support/committed_cases.hpp"
+#include "tests/test_support/launched_pendulum.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -89,11 +90,10 @@ TEST_F(SensitivityJacobian, AgreesWithCentralDifferencesOfWholeRuns) {
 TEST_F(SensitivityJacobian, FitsFromTheSensitivitiesFindWhatFitsFromDifferencesFind) {
   // A launch 10 % faster than the model's, seen through a noisy pitch, fitted both ways: the same
   // factor and standard error, alike in runs.
-  const auto launched = write_json("launched.json", test::short_compound_pendulum(60.0));
-  synthesize(launched, write_json("launch_truth.json", test::faster_launch_truth(0.05)), directory_ / "launch");
-  const LoadedCase loaded = load_case(launched);
-  const Results baseline = simulate(loaded.model);
-  const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, directory_ / "launch");
+  const test::LaunchedPendulum pendulum = test::launched_pendulum(directory_, 0.05);
+  const LoadedCase& loaded = pendulum.loaded;
+  const Results& baseline = pendulum.baseline;
+  const std::vector<DiagnosisChannel>& channels = pendulum.channels;
   const EnabledEffect start{"initial_velocity_scale", "PT", test::effect_parameters({1.0})};
   const cvs::EffectFit differenced = fit_effects(loaded.model, channels, {start}, {}, {.base_run = &baseline});
   const cvs::EffectFit integrated =
