@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -192,6 +193,89 @@ struct Contact {
   std::vector<ContactForceTerm> force_terms;
 };
 
+// ---- Harness belts (report L99, L2349; ATB's harness, cards F.8: INPUT_HARNESS, HBELT, HPTURB) ----
+
+// A rigid-plastic force limiter in series with the webbing at a belt's anchor (the report's
+// "force-limiting device at each of the three anchor points", L2314): while the webbing force
+// would exceed `force` the limiter strokes and holds it there; the stroke is kept on unloading,
+// and at `max_stroke` the limiter bottoms out. Infinite force: no limiter.
+struct ForceLimiter {
+  double force = std::numeric_limits<double>::infinity();      // N
+  double max_stroke = std::numeric_limits<double>::infinity(); // m
+  bool present() const { return force < std::numeric_limits<double>::infinity(); }
+};
+
+// One end of a belt: an anchor fixed in the vehicle (the reference frame) or in a segment, or a
+// tie point of its harness (where belts meet: the latch plate).
+struct BeltEnd {
+  enum class Kind { anchor, tie };
+  Kind kind = Kind::anchor;
+  int segment = reference_frame; // anchor: its segment, or reference_frame for the vehicle
+  Vec3 position = Vec3::Zero();  // anchor: m, from the segment's CG in its axes, or reference axes
+  ForceLimiter limiter;          // anchor
+  int tie = -1;                  // tie: index into Harness::ties
+};
+
+// A point where a belt lies on a segment's ellipsoid (ATB card F.8.d). The webbing slides through
+// it along the belt against `friction_along` (ATB D4) and the point slides across the surface
+// against `friction_across` (D2); along the belt the point settles where the belt's two stretches
+// make equal angles with the surface, as a taut belt wraps. A `keep` point (a ring, ATB KEEP)
+// never leaves the surface; the others leave it when the belt pulls away and return when the
+// belt's line passes into the ellipsoid again.
+struct BeltPoint {
+  int segment = 0;
+  int ellipsoid = 0;
+  Vec3 position = Vec3::Zero(); // m, segment axes: projected onto the ellipsoid at the start
+  double friction_along = 0.0;
+  double friction_across = 0.0;
+  bool keep = false;
+};
+
+// Where belts meet, on a segment's ellipsoid (ATB tie point, segment code 100 k + seg): it slides
+// on the surface when the belts' pull along it exceeds `friction` times their pull into it.
+struct TiePoint {
+  std::string name;
+  int segment = 0;
+  int ellipsoid = 0;
+  Vec3 position = Vec3::Zero(); // m, segment axes: projected onto the ellipsoid at the start
+  double friction = 0.0;
+};
+
+// A belt from `first` over its points to `last`. Each stretch between neighbouring points in play
+// carries the webbing force of its strain e = L / L0 - 1 (L0 its reference length), with its own
+// R/G memory (ATB FRCDFL per belt segment), or the rate-dependent form
+// F = F1(e) + F2(e) F3(de/dt) + F4(de/dt) (ATB FUNC_RATE_DEP; no R/G with it).
+// At the start the reference lengths are the lengths stretched by `slack` over the whole belt,
+// L0 = L (1 + slack / sum L) (ATB HBPLAY); a negative slack pretensions the belt.
+struct HarnessBelt {
+  std::string name;
+  BeltEnd first, last;
+  std::vector<BeltPoint> points;
+  ForceFunction webbing;              // N against strain (F1)
+  bool has_energy_absorption = false; // R against strain
+  ForceFunction energy_absorption;
+  bool has_permanent_set = false;     // G against strain
+  ForceFunction permanent_set;
+  bool rate_dependent = false;
+  ForceFunction rate_factor;          // F2: dimensionless against strain
+  ForceFunction rate_function;        // F3: N against strain rate (1/s)
+  ForceFunction rate_force;           // F4: N against strain rate (1/s)
+  double slack = 0.0;                 // m
+};
+
+// Belts joined at tie points, balanced quasi-statically once per accepted integrator step (ATB
+// HPTURB): the webbing slips through the points and the points and ties slide on the surfaces
+// until every point's pull lies inside its friction limits, in at most `max_iterations` passes or
+// until the largest relative move is below `tolerance`. ATB's default 15 / 0.001; CVS-IV's
+// hard-coded 10 / 0.01 (the values of 1980) are the case's option.
+struct Harness {
+  std::string name;
+  std::vector<HarnessBelt> belts;
+  std::vector<TiePoint> ties;
+  int max_iterations = 15;
+  double tolerance = 0.001;
+};
+
 // ---- Air bags (report Section 4.3; ATB card D.4, a pre-inflated bag) ----------------------
 
 // What an effect on a bag's fabric sees: the rise of the gauge pressure above the initial one
@@ -322,7 +406,9 @@ struct OutputRequest {
     potentiometers,               // phi, theta, theta_plus_phi, radius (report Figure 2-23)
     airbag,                       // pressure, absolute_pressure, volume, volume_change, relative_volume_change, penetration_volume
     airbag_contact,               // force, x, y, z (on the body, reference axes), area, depth, volume
-    prescribed_motion             // displacement along the motion's direction
+    prescribed_motion,            // displacement along the motion's direction
+    belt,                         // force (at the anchor), force_first, force_last, strain, slip, stroke, points_in_play
+    tie_point                     // x, y, z (reference axes), travel (on its segment's surface)
   };
   std::string name;
   Kind kind = Kind::segment_position;
@@ -331,6 +417,9 @@ struct OutputRequest {
   int contact = -1;                         // contact, or the airbag's contact (airbag_contact)
   int airbag = -1;
   int motion = -1;                          // prescribed_motion
+  int harness = -1;                         // belt, tie_point
+  int belt = -1;                            // belt
+  int tie = -1;                             // tie_point
   Vec3 point = Vec3::Zero();                // m, from the CG, segment axes
   bool in_segment_axes = false;
   Mat3 sensor_axes = Mat3::Identity();      // accelerometer: rows are sensor axes in segment axes
@@ -362,6 +451,7 @@ struct Model {
   std::vector<Plane> planes;
   std::vector<Contact> contacts;
   std::vector<Airbag> airbags;
+  std::vector<Harness> harnesses;
   std::vector<PrescribedMotion> prescribed_motions;
   std::vector<OutputRequest> outputs;
   // Index of the joint whose child is each segment (every segment has exactly one).

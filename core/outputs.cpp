@@ -51,6 +51,8 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
                                                "travel"};
   static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume", "friction"};
   static const std::vector<std::string> prescribed_motion{"displacement"};
+  static const std::vector<std::string> belt{"force", "force_first", "force_last", "strain", "slip", "stroke", "points_in_play"};
+  static const std::vector<std::string> tie_point{"x", "y", "z", "travel"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position:
@@ -71,6 +73,8 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
     case Kind::airbag: return airbag;
     case Kind::airbag_contact: return airbag_contact;
     case Kind::prescribed_motion: return prescribed_motion;
+    case Kind::belt: return belt;
+    case Kind::tie_point: return tie_point;
   }
   return none;
 }
@@ -100,6 +104,14 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::airbag_contact, "depth", "penetration of the body into the bag"},
     {OutputRequest::Kind::airbag_contact, "volume", "volume of the body inside the bag ellipsoid"},
     {OutputRequest::Kind::airbag_contact, "friction", "friction force of the bag on the body, magnitude"},
+    {OutputRequest::Kind::belt, "force", "webbing tension at the belt's anchor (its load cell)"},
+    {OutputRequest::Kind::belt, "force_first", "webbing tension at the belt's first end"},
+    {OutputRequest::Kind::belt, "force_last", "webbing tension at the belt's last end"},
+    {OutputRequest::Kind::belt, "strain", "largest strain of the belt's stretches"},
+    {OutputRequest::Kind::belt, "slip", "webbing slipped through the belt's points since the start, summed over the points"},
+    {OutputRequest::Kind::belt, "stroke", "stroke of the belt's force limiters"},
+    {OutputRequest::Kind::belt, "points_in_play", "points of the belt lying on their surfaces"},
+    {OutputRequest::Kind::tie_point, "travel", "path the tie point has slid on its segment's surface since the start"},
 };
 
 std::string describe(const OutputRequest& request, const std::string& component) {
@@ -126,6 +138,8 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::airbag: return "translation of the bag along its travel line from the start";
     case Kind::airbag_contact: return "pressure and friction force on the body, reference axes, " + component;
     case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
+    case Kind::belt: return "belt " + component;
+    case Kind::tie_point: return "tie point position " + component + ", reference axes";
   }
   return component;
 }
@@ -176,6 +190,12 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results)
         const Airbag& bag = model.airbags[request.airbag];
         channel.source = "air bag " + bag.name;
         if (request.contact >= 0) channel.source += ", contact " + bag.contacts[request.contact].name;
+      }
+      if (request.harness >= 0) {
+        const Harness& harness = model.harnesses[request.harness];
+        channel.source = "harness " + harness.name;
+        if (request.belt >= 0) channel.source += ", belt " + harness.belts[request.belt].name;
+        if (request.tie >= 0) channel.source += ", tie point " + harness.ties[request.tie].name;
       }
       if (request.motion >= 0)
         channel.source = "segment " + model.segments[model.prescribed_motions[request.motion].segment].name;
@@ -305,6 +325,28 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       case Kind::airbag:
       case Kind::airbag_contact:
       case Kind::prescribed_motion: value = std::numeric_limits<double>::quiet_NaN(); break;
+      case Kind::belt: {
+        const HarnessBelt& belt = model.harnesses[request.harness].belts[request.belt];
+        const BeltWorkspace& work = state.harnesses[request.harness].belts[request.belt];
+        double strain = 0.0, slip = 0.0;
+        for (std::size_t k = 0; k + 1 < work.play.size(); ++k) strain = std::max(strain, work.stretches[work.play[k]].strain);
+        for (std::size_t v = 1; v + 1 < work.vertices.size(); ++v) slip += std::abs(work.vertices[v].net_slip);
+        const bool first_is_anchor = belt.first.kind == BeltEnd::Kind::anchor;
+        const double values[] = {first_is_anchor ? work.end_force[0] : work.end_force[1],
+                                 work.end_force[0],
+                                 work.end_force[1],
+                                 strain,
+                                 slip,
+                                 work.stroke[0] + work.stroke[1],
+                                 static_cast<double>(work.play.size()) - 2.0};
+        value = values[c];
+        break;
+      }
+      case Kind::tie_point: {
+        const TieWorkspace& tie = state.harnesses[request.harness].ties[request.tie];
+        value = c < 3 ? tie.position[c] : tie.travel;
+        break;
+      }
       case Kind::energy: {
         if (!energies_ready) {
           energies = compute_energies(model, state);

@@ -37,6 +37,8 @@ std::vector<SegmentPose> poses_at(const Model& model, double time) {
 }
 
 void check_model(const Model& model) {
+  if (!model.harnesses.empty())
+    throw std::invalid_argument("harness " + model.harnesses.front().name + ": a quasi-static analysis has no belts");
   if (!model.contacts.empty())
     throw std::invalid_argument("contact " + model.contacts.front().name +
                                 ": a quasi-static analysis has air bag contacts only (no force-deflection contacts)");

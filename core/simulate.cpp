@@ -7,6 +7,7 @@
 #include "core/outputs.hpp"
 #include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
+#include "core/harness_rebalance.hpp"
 
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
@@ -180,7 +181,13 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   }
   const auto wall_start = std::chrono::steady_clock::now();
   const SolverSettings& settings = model.solver;
+  if (sensitivities && !model.harnesses.empty())
+    throw std::invalid_argument("forward sensitivities: harness belts are not covered yet (their rebalance has memory)");
   State state = make_state(model);
+  if (!model.harnesses.empty()) {
+    compute_kinematics(model, state);
+    initialize_harnesses(model, state);
+  }
   long events = unlock_overloaded_joints(model, state);
   Results results;
   results.case_name = model.name;
@@ -245,7 +252,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     CVodeGetNumRhsEvals(cvode.memory, &count);
     rhs_evaluations += count;
   };
-  double time = 0.0;
+  double time = 0.0, accepted_time = 0.0;
   while (next_output < output_count) {
     const int flag = CVode(cvode.memory, settings.end_time, cvode.y, &time, CV_ONE_STEP);
     check(flag, "CVode", time);
@@ -255,14 +262,18 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       record_at(output_time, N_VGetArrayPointer(cvode.interpolated));
       ++next_output;
     }
-    // Contacts remember their loading only at accepted steps.
-    if (!model.contacts.empty()) {
+    // Contacts remember their loading only at accepted steps; belts rebalance there.
+    if (!model.contacts.empty() || !model.harnesses.empty()) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
-      accept_contact_step(model, state);
-      track_unloading(state, unloading_at_maximum);
-      if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
+      if (!model.contacts.empty()) {
+        accept_contact_step(model, state);
+        track_unloading(state, unloading_at_maximum);
+        if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
+      }
+      if (!model.harnesses.empty()) accept_harness_step(model, state, time - accepted_time);
     }
+    accepted_time = time;
     if (flag == CV_ROOT_RETURN) {
       std::vector<int> found(integration.root_count());
       check(CVodeGetRootInfo(cvode.memory, found.data()), "CVodeGetRootInfo", time);
@@ -298,6 +309,17 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
 
   add_counters();
   report_unloading_fallbacks(model, unloading_at_maximum, results);
+  for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
+    const HarnessWorkspace& work = state.harnesses[h];
+    if (work.iteration_limit_hits == 0) continue;
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "harness %s: the belt balance stopped at its limit of %d passes, short of its tolerance %.3g, at %ld of "
+                  "%ld accepted steps; raise max_iterations or loosen tolerance",
+                  model.harnesses[h].name.c_str(), model.harnesses[h].max_iterations, model.harnesses[h].tolerance,
+                  work.iteration_limit_hits, steps);
+    results.messages.push_back(text);
+  }
   for (std::size_t c = 0; c < model.contacts.size(); ++c) {
     Scalar scalar;
     scalar.name = model.contacts[c].name + ".time_of_first_contact";

@@ -1,5 +1,7 @@
 #include "core/state.hpp"
 
+#include "core/belt_geometry.hpp"
+
 #include <Eigen/Geometry>
 
 namespace cvs {
@@ -62,6 +64,39 @@ State make_state(const Model& model) {
     state.planes.push_back(plane_from_points(plane.corner_1, plane.corner_2, plane.corner_3));
   state.contacts.resize(model.contacts.size());
   state.contact_histories.resize(model.contacts.size());
+  state.harnesses.resize(model.harnesses.size());
+  for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
+    const Harness& harness = model.harnesses[h];
+    HarnessWorkspace& work = state.harnesses[h];
+    // Points and ties start on their surfaces; core/harness_rebalance settles them at t = 0.
+    work.ties.resize(harness.ties.size());
+    for (std::size_t t = 0; t < harness.ties.size(); ++t) {
+      const TiePoint& tie = harness.ties[t];
+      work.ties[t].local = project_onto_ellipsoid(model.segments[tie.segment].ellipsoids[tie.ellipsoid], tie.position);
+      work.ties[t].initial_local = work.ties[t].local;
+    }
+    work.belts.resize(harness.belts.size());
+    for (std::size_t b = 0; b < harness.belts.size(); ++b) {
+      const HarnessBelt& belt = harness.belts[b];
+      BeltWorkspace& belt_work = work.belts[b];
+      const std::size_t count = belt.points.size() + 2;
+      belt_work.vertices.resize(count);
+      belt_work.stretches.resize(count);
+      belt_work.vertices.front().local = belt.first.position;
+      belt_work.vertices.back().local = belt.last.position;
+      for (std::size_t p = 0; p < belt.points.size(); ++p) {
+        const BeltPoint& point = belt.points[p];
+        belt_work.vertices[p + 1].local =
+            project_onto_ellipsoid(model.segments[point.segment].ellipsoids[point.ellipsoid], point.position);
+      }
+      belt_work.play.reserve(count);
+      for (std::size_t v = 0; v < count; ++v) belt_work.play.push_back(static_cast<int>(v));
+      for (auto* scratch : {&belt_work.lower, &belt_work.diagonal, &belt_work.upper, &belt_work.right, &belt_work.slip,
+                            &belt_work.previous_reference})
+        scratch->assign(count, 0.0);
+      belt_work.sliding.assign(count, 0);
+    }
+  }
 
   for (int j = 0; j < joint_count; ++j) {
     const Joint& joint = model.joints[j];

@@ -85,6 +85,60 @@ struct ContactWorkspace {
   Vec3 point = Vec3::Zero();   // contact point, reference axes
 };
 
+// One point of a belt now: the first end, the belt's points, the last end (core/harness_forces).
+struct BeltVertexWorkspace {
+  Vec3 local = Vec3::Zero();    // body point: on its ellipsoid, m, segment axes (moved by the rebalance)
+  bool in_play = true;          // lies on its surface (ends always)
+  Vec3 position = Vec3::Zero(); // m, reference axes
+  Vec3 velocity = Vec3::Zero(); // m/s, reference axes (of the material point under it)
+  Vec3 force = Vec3::Zero();    // N, of the belt on the segment under it (friction-limited), reference axes
+  double net_slip = 0.0;        // m of webbing passed through it towards the last end since the start
+};
+
+// One stretch of a belt, from a point in play to the next one in play (indexed by the first).
+struct BeltStretchWorkspace {
+  double reference_length = 0.0; // L0, m
+  double reference_rate = 0.0;   // dL0/dt over the last accepted step (slip, limiter), m/s
+  ForceDeflectionHistory history; // R/G memory, strain as its deflection
+  double length = 0.0;            // m
+  double length_rate = 0.0;       // m/s
+  double strain = 0.0;
+  double strain_rate = 0.0;       // 1/s
+  double force = 0.0;             // N, tension
+  double force_slope = 0.0;       // dF/d(strain) on the branch in use (0 on a limiter's plateau)
+  Vec3 direction = Vec3::UnitX(); // unit, from its first point to its second
+};
+
+struct BeltWorkspace {
+  std::vector<BeltVertexWorkspace> vertices;  // first end, the belt's points, last end
+  std::vector<BeltStretchWorkspace> stretches; // one per vertex (the last unused)
+  std::vector<int> play;                       // indices of the vertices in play, in order
+  std::array<double, 2> stroke{0.0, 0.0};      // limiter stroke at the first and last end, m
+  std::array<double, 2> end_force{0.0, 0.0};   // tension at the first and last end, N
+  // Scratch of the rebalance, sized once: a tridiagonal system in the slips at the points.
+  std::vector<double> lower, diagonal, upper, right, slip;
+  std::vector<signed char> sliding;          // per row: +1 or -1 sliding that way, 0 holding
+  std::vector<double> previous_reference;    // per vertex: L0 before the step's rebalance
+};
+
+struct TieWorkspace {
+  Vec3 local = Vec3::Zero();         // on its ellipsoid, m, segment axes
+  Vec3 initial_local = Vec3::Zero(); // at the start
+  Vec3 position = Vec3::Zero();      // m, reference axes
+  Vec3 velocity = Vec3::Zero();
+  Vec3 force = Vec3::Zero();         // N, on its segment (friction-limited), reference axes
+  Vec3 pull = Vec3::Zero();          // N, the belts' pull before the friction limit
+  double travel = 0.0;               // m, path length slid on its segment's surface
+};
+
+struct HarnessWorkspace {
+  std::vector<BeltWorkspace> belts;
+  std::vector<TieWorkspace> ties;
+  int last_iterations = 0;        // passes of the last rebalance
+  long iteration_limit_hits = 0;  // rebalances that stopped at the iteration limit
+  double last_relative_move = 0.0;
+};
+
 struct State {
   double time = 0.0;
   Eigen::VectorXd positions;            // q
@@ -103,6 +157,8 @@ struct State {
   std::vector<ContactWorkspace> contacts;    // one per Model::contacts
   // Loading memory of each contact, changed only at accepted integrator steps.
   std::vector<ForceDeflectionHistory> contact_histories;
+  // Belts' points, stretches and memory (core/harness_forces, core/harness_rebalance).
+  std::vector<HarnessWorkspace> harnesses;
   int position_size = 0;
   int velocity_size = 0;
 };

@@ -1,6 +1,7 @@
 #include "pipeline/case/case_loader.hpp"
 
 #include "pipeline/case/airbag_reader.hpp"
+#include "pipeline/case/harness_reader.hpp"
 #include "pipeline/case/case_files.hpp"
 #include "pipeline/case/comparison_reader.hpp"
 #include "pipeline/case/contact_reader.hpp"
@@ -50,6 +51,7 @@ LoadedCase load_case(const std::filesystem::path& file) {
   if (auto vehicle = top.find("vehicle")) model.vehicle = read_vehicle(*vehicle);
   if (auto solver = top.find("solver")) model.solver = read_solver(*solver);
   if (auto airbags = top.find("airbags")) read_airbags(*airbags, model);
+  if (auto harnesses = top.find("harnesses")) read_harnesses(*harnesses, model, functions);
   if (auto motions = top.find("prescribed_motions")) read_prescribed_motions(*motions, model);
   // The bag and the prescribed motions are solved quasi-statically only so far.
   if (model.solver.analysis == Analysis::dynamic) {

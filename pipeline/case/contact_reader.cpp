@@ -101,14 +101,10 @@ Contact read_contact(const NamedEntry& entry, const Model& model, const NamedFun
   }
 
   contact.force_deflection = read_function(object.at("force_deflection"), Dimension::length, Dimension::force, functions);
-  if (auto r = object.find("energy_absorption")) {
-    contact.has_energy_absorption = true;
-    contact.energy_absorption = read_function(*r, Dimension::length, Dimension::dimensionless, functions);
-  }
-  if (auto g = object.find("permanent_set")) {
-    contact.has_permanent_set = true;
-    contact.permanent_set = read_function(*g, Dimension::length, Dimension::dimensionless, functions);
-  }
+  contact.has_energy_absorption = read_optional_function(object, "energy_absorption", Dimension::length,
+                                                         Dimension::dimensionless, functions, contact.energy_absorption);
+  contact.has_permanent_set = read_optional_function(object, "permanent_set", Dimension::length, Dimension::dimensionless,
+                                                     functions, contact.permanent_set);
   if (auto friction = object.find("friction"))
     contact.friction = read_function(*friction, Dimension::length, Dimension::dimensionless, functions);
   contact.contact_point_factor = non_negative_or(object, "contact_point_factor", Dimension::dimensionless, 0.0);

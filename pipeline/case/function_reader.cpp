@@ -121,4 +121,12 @@ ForceFunction read_function(const JsonValue& value, Dimension x, Dimension y, co
   return read_function_object(value, x, y);
 }
 
+bool read_optional_function(const JsonObject& object, const std::string& key, Dimension x, Dimension y,
+                            const NamedFunctions& functions, ForceFunction& function) {
+  const auto value = object.find(key);
+  if (!value) return false;
+  function = read_function(*value, x, y, functions);
+  return true;
+}
+
 } // namespace cvs

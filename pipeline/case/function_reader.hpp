@@ -26,4 +26,9 @@ NamedFunctions named_functions(const std::vector<NamedEntry>& entries);
 // A function slot: a named function (string) or an inline function object.
 ForceFunction read_function(const JsonValue& value, Dimension x, Dimension y, const NamedFunctions& functions);
 
+// An optional slot of `object` (R or G of a contact or a belt): reads it into `function` and
+// returns true when the key is there; false (and `function` untouched) otherwise.
+bool read_optional_function(const JsonObject& object, const std::string& key, Dimension x, Dimension y,
+                            const NamedFunctions& functions, ForceFunction& function);
+
 } // namespace cvs

@@ -47,7 +47,10 @@ const std::vector<OutputKindInfo>& output_kinds() {
       // Quasi-static analyses (core/quasi_static.cpp's order).
       {"airbag", Kind::airbag, {"airbag"}, output_components(Kind::airbag)},
       {"airbag_contact", Kind::airbag_contact, {"airbag", "contact"}, output_components(Kind::airbag_contact)},
-      {"prescribed_motion", Kind::prescribed_motion, {"segment"}, output_components(Kind::prescribed_motion)}};
+      {"prescribed_motion", Kind::prescribed_motion, {"segment"}, output_components(Kind::prescribed_motion)},
+      // Harness belts (core/outputs.cpp's order).
+      {"belt", Kind::belt, {"belt"}, output_components(Kind::belt)},
+      {"tie_point", Kind::tie_point, {"tie"}, output_components(Kind::tie_point)}};
   return kinds;
 }
 
@@ -125,6 +128,18 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
       if (request.contact < 0) contact.fail("unknown contact " + in_quotes(contact_name));
     }
   }
+  // A belt or tie point by its name, unique in the case: its harness and its index in it.
+  auto find_in_harnesses = [&model](const JsonValue& value, bool tie, int& harness_index, int& index) {
+    for (int h = 0; h < static_cast<int>(model.harnesses.size()); ++h) {
+      const Harness& harness = model.harnesses[h];
+      const int count = static_cast<int>(tie ? harness.ties.size() : harness.belts.size());
+      for (int i = 0; i < count; ++i)
+        if ((tie ? harness.ties[i].name : harness.belts[i].name) == value.text()) harness_index = h, index = i;
+    }
+    if (index < 0) value.fail((tie ? "unknown tie point " : "unknown belt ") + in_quotes(value.text()));
+  };
+  if (has_key("belt")) find_in_harnesses(object.at("belt"), false, request.harness, request.belt);
+  if (has_key("tie")) find_in_harnesses(object.at("tie"), true, request.harness, request.tie);
   if (info.kind == OutputRequest::Kind::prescribed_motion) {
     for (int m = 0; m < static_cast<int>(model.prescribed_motions.size()); ++m)
       if (model.prescribed_motions[m].segment == request.segment) request.motion = m;

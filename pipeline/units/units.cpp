@@ -172,6 +172,11 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
       if (component == "volume") return Dimension::volume;
       return Dimension::force;
     case Kind::prescribed_motion: return Dimension::length;
+    case Kind::belt:
+      if (component == "strain" || component == "points_in_play") return Dimension::dimensionless;
+      if (component == "slip" || component == "stroke") return Dimension::length;
+      return Dimension::force;
+    case Kind::tie_point: return Dimension::length;
   }
   return Dimension::dimensionless;
 }

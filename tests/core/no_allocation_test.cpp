@@ -1,8 +1,11 @@
 // The integrator's right-hand side must not touch the heap: a counting global operator new
 // proves it for a 15-segment chain with every joint type and a contact in its unloading memory,
+// for the same chain wearing a harness (its right-hand side and its rebalance at accepted steps),
 // and for the forward sensitivities' right-hand side.
 #include "core/contact_forces.hpp"
 #include "core/forward_sensitivities.hpp"
+#include "core/harness_rebalance.hpp"
+#include "core/kinematics.hpp"
 #include "core/simulate.hpp"
 #include "tests/core/test_models.hpp"
 
@@ -69,6 +72,58 @@ TEST(RightHandSide, AllocatesNothing) {
   asm volatile("" : : "r"(probe.data()) : "memory");
   counting = false;
   EXPECT_GT(allocations.load(), 0);
+}
+
+TEST(HarnessBelts, RightHandSideAndRebalanceAllocateNothing) {
+  Model model = test::mixed_chain(15);
+  model.gravity = Vec3::Zero();
+  Ellipsoid surface;
+  surface.name = "surface";
+  surface.semi_axes = Vec3(0.1, 0.08, 0.12);
+  model.segments[0].ellipsoids.push_back(surface);
+  model.segments[3].ellipsoids.push_back(surface);
+  // Two belts over the root's ellipsoid and one over segment 3's, meeting at a tie on the root;
+  // friction, R and G memory, a limiter and pretension.
+  Harness harness;
+  harness.name = "harness";
+  harness.ties.push_back({"latch", 0, 0, Vec3(0.1, 0.0, 0.05), 0.5});
+  std::array<std::ptrdiff_t, 3> owner{0, 0, 3};
+  for (int b = 0; b < 3; ++b) {
+    HarnessBelt belt;
+    belt.name = "belt" + std::to_string(b);
+    belt.first.position = Vec3(0.5, b == 1 ? 0.4 : -0.4, b == 2 ? -0.5 : 0.1);
+    belt.first.limiter = {3000.0, 0.1};
+    belt.last.kind = BeltEnd::Kind::tie;
+    belt.last.tie = 0;
+    for (int p = 0; p < 3; ++p)
+      belt.points.push_back({static_cast<int>(owner[b]), 0, Vec3(0.1, (b == 1 ? 0.03 : -0.03) * (p + 1), 0.0), 0.5, 1.0, false});
+    std::array<double, 6> linear{};
+    linear[1] = 1e5;
+    belt.webbing = polynomial_function(linear, 0.0, 1.0);
+    belt.has_energy_absorption = true;
+    belt.energy_absorption = constant_function(0.3);
+    belt.has_permanent_set = true;
+    belt.permanent_set = constant_function(0.8);
+    belt.slack = -0.01;
+    harness.belts.push_back(belt);
+  }
+  model.harnesses.push_back(harness);
+  State state = make_state(model);
+  compute_kinematics(model, state);
+  initialize_harnesses(model, state);
+  std::vector<double> y(flat_state_size(state)), dydt(y.size());
+  store_state(state, y.data());
+  state_derivative(model, state, 0.0, y.data(), dydt.data());
+  ASSERT_GT(state.harnesses[0].belts[0].end_force[0], 0.0);
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 10; ++i) {
+    state_derivative(model, state, 0.001 * i, y.data(), dydt.data());
+    compute_kinematics(model, state);
+    accept_harness_step(model, state, 0.001);
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
 }
 
 int no_right_hand_side(sunrealtype, N_Vector, N_Vector, void*) { return 0; }

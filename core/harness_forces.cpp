@@ -1,0 +1,191 @@
+#include "core/harness_forces.hpp"
+
+#include "core/belt_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cvs {
+
+double webbing_force(const HarnessBelt& belt, const ForceDeflectionHistory& history, double strain, double strain_rate,
+                     double& slope) {
+  slope = 0.0;
+  if (strain <= 0.0) return 0.0;
+  if (belt.rate_dependent) {
+    const double rate_term = evaluate(belt.rate_function, strain_rate);
+    const double force = evaluate(belt.webbing, strain) + evaluate(belt.rate_factor, strain) * rate_term +
+                         evaluate(belt.rate_force, strain_rate);
+    if (force <= 0.0) return 0.0;
+    slope = cvs::slope(belt.webbing, strain) + cvs::slope(belt.rate_factor, strain) * rate_term;
+    return force;
+  }
+  slope = contact_force_slope(belt.webbing, history, strain);
+  return contact_force(belt.webbing, history, strain);
+}
+
+BeltVertexPlace belt_vertex_place(const Harness& harness, const HarnessBelt& belt, int vertex) {
+  const int last = static_cast<int>(belt.points.size()) + 1;
+  if (vertex > 0 && vertex < last) {
+    const BeltPoint& point = belt.points[vertex - 1];
+    return {point.segment, point.ellipsoid};
+  }
+  const BeltEnd& end = vertex == 0 ? belt.first : belt.last;
+  if (end.kind == BeltEnd::Kind::tie) {
+    const TiePoint& tie = harness.ties[end.tie];
+    return {tie.segment, tie.ellipsoid};
+  }
+  return {end.segment, -1};
+}
+
+namespace {
+
+// Reference-axes position and velocity of a point fixed in a segment at `local` (CG, segment axes).
+void place_segment_point(const SegmentWorkspace& segment, const Vec3& local, Vec3& position, Vec3& velocity) {
+  position = segment.position + segment.attitude.transpose() * local;
+  velocity = segment.attitude.transpose() *
+             (Vec3(segment.velocity.tail<3>()) + Vec3(segment.velocity.head<3>()).cross(local));
+}
+
+void place_harness_points(const Model& model, State& state, int h) {
+  const Harness& harness = model.harnesses[h];
+  HarnessWorkspace& work = state.harnesses[h];
+  for (std::size_t t = 0; t < harness.ties.size(); ++t) {
+    TieWorkspace& tie = work.ties[t];
+    place_segment_point(state.segments[harness.ties[t].segment], tie.local, tie.position, tie.velocity);
+  }
+  for (std::size_t b = 0; b < harness.belts.size(); ++b) {
+    const HarnessBelt& belt = harness.belts[b];
+    BeltWorkspace& belt_work = work.belts[b];
+    const int last = static_cast<int>(belt_work.vertices.size()) - 1;
+    for (int v = 0; v <= last; ++v) {
+      BeltVertexWorkspace& vertex = belt_work.vertices[v];
+      if (!vertex.in_play) continue;
+      const BeltEnd* end = v == 0 ? &belt.first : v == last ? &belt.last : nullptr;
+      if (end && end->kind == BeltEnd::Kind::tie) {
+        vertex.position = work.ties[end->tie].position;
+        vertex.velocity = work.ties[end->tie].velocity;
+      } else if (end && end->segment == reference_frame) {
+        vertex.position = end->position;
+        vertex.velocity.setZero();
+      } else {
+        const int segment = end ? end->segment : belt.points[v - 1].segment;
+        place_segment_point(state.segments[segment], vertex.local, vertex.position, vertex.velocity);
+      }
+    }
+  }
+}
+
+// Tension, length, strain and direction of every stretch in play of a belt.
+void compute_belt_stretches(const HarnessBelt& belt, BeltWorkspace& work) {
+  const int count = static_cast<int>(work.play.size());
+  for (int k = 0; k + 1 < count; ++k) {
+    const BeltVertexWorkspace& from = work.vertices[work.play[k]];
+    const BeltVertexWorkspace& to = work.vertices[work.play[k + 1]];
+    BeltStretchWorkspace& stretch = work.stretches[work.play[k]];
+    const Vec3 chord = to.position - from.position;
+    stretch.length = chord.norm();
+    stretch.direction = stretch.length > 0.0 ? Vec3(chord / stretch.length) : Vec3::UnitX();
+    stretch.length_rate = stretch.direction.dot(to.velocity - from.velocity);
+    const double reference = stretch.reference_length;
+    stretch.strain = stretch.length / reference - 1.0;
+    stretch.strain_rate =
+        (reference * stretch.length_rate - stretch.length * stretch.reference_rate) / (reference * reference);
+    stretch.force = webbing_force(belt, stretch.history, stretch.strain, stretch.strain_rate, stretch.force_slope);
+    // A limiter that can still stroke holds the stretch at its force.
+    const bool at_first = k == 0, at_last = k + 2 == count;
+    for (int side = 0; side < 2; ++side) {
+      if (!(side == 0 ? at_first : at_last)) continue;
+      const BeltEnd& end = side == 0 ? belt.first : belt.last;
+      if (end.kind != BeltEnd::Kind::anchor || !end.limiter.present()) continue;
+      if (work.stroke[side] >= end.limiter.max_stroke) continue;
+      if (stretch.force > end.limiter.force) {
+        stretch.force = end.limiter.force;
+        stretch.force_slope = 0.0;
+      }
+    }
+  }
+  if (count >= 2) {
+    work.end_force[0] = work.stretches[work.play[0]].force;
+    work.end_force[1] = work.stretches[work.play[count - 2]].force;
+  } else {
+    work.end_force = {0.0, 0.0};
+  }
+}
+
+void push_on_segment(SegmentWorkspace& segment, const Vec3& local, const Vec3& force) {
+  const Vec3 force_in_segment = segment.attitude * force;
+  segment.external_force.head<3>() += local.cross(force_in_segment);
+  segment.external_force.tail<3>() += force_in_segment;
+}
+
+} // namespace
+
+void compute_harness_geometry(const Model& model, State& state) {
+  for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
+    place_harness_points(model, state, static_cast<int>(h));
+    for (std::size_t b = 0; b < model.harnesses[h].belts.size(); ++b)
+      compute_belt_stretches(model.harnesses[h].belts[b], state.harnesses[h].belts[b]);
+  }
+}
+
+void apply_harness_forces(const Model& model, State& state) {
+  compute_harness_geometry(model, state);
+  for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
+    const Harness& harness = model.harnesses[h];
+    HarnessWorkspace& work = state.harnesses[h];
+    for (TieWorkspace& tie : work.ties) tie.pull.setZero();
+    for (std::size_t b = 0; b < harness.belts.size(); ++b) {
+      const HarnessBelt& belt = harness.belts[b];
+      BeltWorkspace& belt_work = work.belts[b];
+      const int count = static_cast<int>(belt_work.play.size());
+      for (int k = 0; k < count; ++k) {
+        const int v = belt_work.play[k];
+        BeltVertexWorkspace& vertex = belt_work.vertices[v];
+        const bool has_in = k > 0, has_out = k + 1 < count;
+        const BeltStretchWorkspace* in = has_in ? &belt_work.stretches[belt_work.play[k - 1]] : nullptr;
+        const BeltStretchWorkspace* out = has_out ? &belt_work.stretches[v] : nullptr;
+        Vec3 pull = Vec3::Zero();
+        if (out) pull += out->force * out->direction;
+        if (in) pull -= in->force * in->direction;
+        vertex.force.setZero();
+        const BeltVertexPlace place = belt_vertex_place(harness, belt, v);
+        if (has_in && has_out) {
+          // A point on a surface: what friction lets through.
+          const BeltPoint& point = belt.points[v - 1];
+          const Ellipsoid& ellipsoid = model.segments[point.segment].ellipsoids[point.ellipsoid];
+          const SegmentWorkspace& segment = state.segments[point.segment];
+          const Vec3 normal = segment.attitude.transpose() * ellipsoid_outward_normal(ellipsoid, vertex.local);
+          const BeltPointFrame frame = belt_point_frame(normal, in->direction, out->direction);
+          vertex.force = friction_limited_point_force(frame, pull, point.friction_along, point.friction_across);
+        } else {
+          const BeltEnd& end = k == 0 ? belt.first : belt.last;
+          if (end.kind == BeltEnd::Kind::tie) {
+            work.ties[end.tie].pull += pull;
+            continue;
+          }
+          vertex.force = pull; // an anchor takes the whole pull
+        }
+        if (place.segment == reference_frame) continue;
+        push_on_segment(state.segments[place.segment], vertex.local, vertex.force);
+        state.dissipation_power -= vertex.force.dot(vertex.velocity);
+      }
+    }
+    for (std::size_t t = 0; t < harness.ties.size(); ++t) {
+      const TiePoint& tie = harness.ties[t];
+      TieWorkspace& tie_work = work.ties[t];
+      const SegmentWorkspace& segment = state.segments[tie.segment];
+      const Vec3 normal =
+          segment.attitude.transpose() * ellipsoid_outward_normal(model.segments[tie.segment].ellipsoids[tie.ellipsoid], tie_work.local);
+      // A tie is held on its segment: all of the normal pull passes, the rest within friction.
+      const double normal_pull = tie_work.pull.dot(normal);
+      const Vec3 tangential = tie_work.pull - normal_pull * normal;
+      const double limit = tie.friction * std::max(0.0, -normal_pull);
+      const double magnitude = tangential.norm();
+      tie_work.force = normal_pull * normal + (magnitude > limit ? Vec3(tangential * (limit / magnitude)) : tangential);
+      push_on_segment(state.segments[tie.segment], tie_work.local, tie_work.force);
+      state.dissipation_power -= tie_work.force.dot(tie_work.velocity);
+    }
+  }
+}
+
+} // namespace cvs

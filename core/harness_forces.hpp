@@ -1,0 +1,35 @@
+// Forces of harness belts on the segments (ATB HBELT), every right-hand-side evaluation: the
+// points stay where the last rebalance (core/harness_rebalance) left them on their segments,
+// each stretch pulls with the webbing force of its strain, and each point passes on to its
+// segment what friction lets it (core/belt_geometry). Allocation-free.
+#pragma once
+
+#include "core/model.hpp"
+#include "core/state.hpp"
+
+namespace cvs {
+
+// Webbing tension of a stretch at `strain` and `strain_rate` (1/s): the belt's force-strain
+// function with the stretch's R/G memory, or its rate-dependent form F1 + F2 F3 + F4; never
+// negative, 0 while slack. `slope` gets dF/d(strain) on the branch used.
+double webbing_force(const HarnessBelt& belt, const ForceDeflectionHistory& history, double strain, double strain_rate,
+                     double& slope);
+
+// Positions and velocities of every point and tie, and each stretch in play's length, strain,
+// direction and tension (a limiter that can still stroke caps its stretch's tension).
+// Needs compute_kinematics.
+void compute_harness_geometry(const Model& model, State& state);
+
+// The same, then each point's friction-limited force on its segment and the anchors' reactions,
+// added to the segments' external forces; their power is added to State::dissipation_power.
+void apply_harness_forces(const Model& model, State& state);
+
+// Position of a belt vertex's material point (reference axes) and its arm from the segment's CG
+// (segment axes); for a vehicle anchor the arm is zero and the segment is reference_frame.
+struct BeltVertexPlace {
+  int segment = reference_frame;
+  int ellipsoid = -1; // body points and ties: the surface they lie on
+};
+BeltVertexPlace belt_vertex_place(const Harness& harness, const HarnessBelt& belt, int vertex);
+
+} // namespace cvs
