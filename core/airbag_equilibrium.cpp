@@ -1,6 +1,7 @@
 #include "core/airbag_equilibrium.hpp"
 
 #include "core/contact_forces.hpp"
+#include "core/dense_kinsol.hpp"
 #include "core/plane_geometry.hpp"
 
 #include <kinsol/kinsol.h>
@@ -31,21 +32,7 @@ PlacedEllipsoid placed(const Ellipsoid& ellipsoid, const SegmentPose& pose) {
 } // namespace
 
 // The SUNDIALS objects of one solver, made once.
-struct AirbagEquilibriumSolver::Kinsol {
-  SUNContext context = nullptr;
-  N_Vector unknowns = nullptr, scale = nullptr;
-  SUNMatrix matrix = nullptr;
-  SUNLinearSolver linear_solver = nullptr;
-  void* memory = nullptr;
-  ~Kinsol() {
-    if (memory) KINFree(&memory);
-    if (linear_solver) SUNLinSolFree(linear_solver);
-    if (matrix) SUNMatDestroy(matrix);
-    if (scale) N_VDestroy(scale);
-    if (unknowns) N_VDestroy(unknowns);
-    if (context) SUNContext_Free(&context);
-  }
-};
+struct AirbagEquilibriumSolver::Kinsol : DenseKinsol {};
 
 namespace {
 

@@ -134,6 +134,10 @@ double joint_event_function(const Model& model, const State& state, const JointE
   return 1.0;
 }
 
+double locked_torque_measure(const Model& model, const State& state, int joint, int dof) {
+  return torque_measure(model, state, joint, dof, joint_holding_torque(model, state, joint));
+}
+
 int unlock_overloaded_joints(const Model& model, State& state) {
   int unlocked = 0;
   for (;;) {

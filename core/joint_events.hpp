@@ -29,6 +29,11 @@ double joint_event_function(const Model& model, const State& state, const JointE
 // the joint point, child segment axes.
 Vec3 joint_holding_torque(const Model& model, const State& state, int joint);
 
+// The measure of a locked dof's holding torque that its maximum is compared with: |T| for a ball
+// joint, the component along the axis for a pin joint or an Euler axis, N m. Needs
+// forward_dynamics and compute_joint_reactions done.
+double locked_torque_measure(const Model& model, const State& state, int joint, int dof);
+
 // Unlocks every locked dof whose holding torque already exceeds its maximum, repeating until
 // none does (CVS tests the lock conditions at the start of every step, a root finder sees only
 // crossings: a joint overloaded from the start would otherwise stay locked). Runs the dynamics

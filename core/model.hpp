@@ -407,6 +407,7 @@ struct OutputRequest {
     airbag,                       // pressure, absolute_pressure, volume, volume_change, relative_volume_change, penetration_volume
     airbag_contact,               // force, x, y, z (on the body, reference axes), area, depth, volume
     prescribed_motion,            // displacement along the motion's direction
+    plane_forces,                 // normal, tangential, total, x, y, z: every contact's force on the segments, one plane
     belt,                         // force (at the anchor), force_first, force_last, strain, slip, stroke, points_in_play
     tie_point                     // x, y, z (reference axes), travel (on its segment's surface)
   };
@@ -417,6 +418,7 @@ struct OutputRequest {
   int contact = -1;                         // contact, or the airbag's contact (airbag_contact)
   int airbag = -1;
   int motion = -1;                          // prescribed_motion
+  int plane = -1;                           // plane_forces
   int harness = -1;                         // belt, tie_point
   int belt = -1;                            // belt
   int tie = -1;                             // tie_point
@@ -439,6 +441,21 @@ struct OutputRequest {
   std::vector<SensorTerm> sensor_terms;
 };
 
+// Seating an occupant before t = 0 (CVS-IV's positioning routine; ATB EQUILB): the root segment
+// (on its free joint) moves along x and z and pitches, and every unlocked pin or Euler axis turns,
+// until the accelerations of those dofs vanish at rest under gravity and the contacts (KINSOL on
+// the static balance). Then each locked axis whose maximum torque is unset (0), or every locked
+// axis with `all_locked_joints`, gets `locked_torque_factor` times its static holding torque as
+// its maximum (the report's 150 % rule, L1260; ATB EQUILB sets VISC(4) = 1.5 |T|).
+// Belts are put on after: the balance leaves them out.
+struct SeatingEquilibrium {
+  bool enabled = false;
+  int segment = 0;            // the root segment moved (a free joint)
+  std::array<bool, 3> move{true, true, true}; // x, z, pitch
+  double locked_torque_factor = 1.5;
+  bool all_locked_joints = false;
+};
+
 // The whole system. Joints are stored so that every parent precedes its child (tree order).
 struct Model {
   std::string name;
@@ -452,6 +469,7 @@ struct Model {
   std::vector<Contact> contacts;
   std::vector<Airbag> airbags;
   std::vector<Harness> harnesses;
+  SeatingEquilibrium seating;
   std::vector<PrescribedMotion> prescribed_motions;
   std::vector<OutputRequest> outputs;
   // Index of the joint whose child is each segment (every segment has exactly one).

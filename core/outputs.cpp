@@ -53,6 +53,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> prescribed_motion{"displacement"};
   static const std::vector<std::string> belt{"force", "force_first", "force_last", "strain", "slip", "stroke", "points_in_play"};
   static const std::vector<std::string> tie_point{"x", "y", "z", "travel"};
+  static const std::vector<std::string> plane_forces{"normal", "tangential", "total", "x", "y", "z"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
     case Kind::segment_position:
@@ -75,6 +76,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
     case Kind::prescribed_motion: return prescribed_motion;
     case Kind::belt: return belt;
     case Kind::tie_point: return tie_point;
+    case Kind::plane_forces: return plane_forces;
   }
   return none;
 }
@@ -111,6 +113,9 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::belt, "slip", "webbing slipped through the belt's points since the start, summed over the points"},
     {OutputRequest::Kind::belt, "stroke", "stroke of the belt's force limiters"},
     {OutputRequest::Kind::belt, "points_in_play", "points of the belt lying on their surfaces"},
+    {OutputRequest::Kind::plane_forces, "normal", "sum of the contacts' normal forces on the segments, along the plane's normal"},
+    {OutputRequest::Kind::plane_forces, "tangential", "magnitude of the contacts' summed force along the plane"},
+    {OutputRequest::Kind::plane_forces, "total", "magnitude of the contacts' summed force on the segments"},
     {OutputRequest::Kind::tie_point, "travel", "path the tie point has slid on its segment's surface since the start"},
 };
 
@@ -140,6 +145,7 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
     case Kind::belt: return "belt " + component;
     case Kind::tie_point: return "tie point position " + component + ", reference axes";
+    case Kind::plane_forces: return "summed contact force on the segments, reference axes, " + component;
   }
   return component;
 }
@@ -191,6 +197,7 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results)
         channel.source = "air bag " + bag.name;
         if (request.contact >= 0) channel.source += ", contact " + bag.contacts[request.contact].name;
       }
+      if (request.plane >= 0) channel.source = "plane " + model.planes[request.plane].name;
       if (request.harness >= 0) {
         const Harness& harness = model.harnesses[request.harness];
         channel.source = "harness " + harness.name;
@@ -339,6 +346,19 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
                                  slip,
                                  work.stroke[0] + work.stroke[1],
                                  static_cast<double>(work.play.size()) - 2.0};
+        value = values[c];
+        break;
+      }
+      case Kind::plane_forces: {
+        // Sums the contacts with this plane: their forces on the segments, split on its normal.
+        Vec3 total = Vec3::Zero();
+        for (std::size_t k = 0; k < model.contacts.size(); ++k)
+          if (model.contacts[k].target == Contact::Target::plane && model.contacts[k].plane == request.plane)
+            total += state.contacts[k].force;
+        const Vec3& normal = state.planes[request.plane].normal;
+        const double normal_part = total.dot(normal);
+        const double values[] = {normal_part, (total - normal_part * normal).norm(), total.norm(),
+                                 total.x(), total.y(), total.z()};
         value = values[c];
         break;
       }

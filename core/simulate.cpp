@@ -8,6 +8,7 @@
 #include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
 #include "core/harness_rebalance.hpp"
+#include "core/seated_equilibrium.hpp"
 
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
@@ -174,7 +175,59 @@ void report_unloading_fallbacks(const Model& model, const std::vector<UnloadingA
 
 } // namespace
 
+namespace {
+
+// The report's acceptance of a seated start (L2331, "acceptable low initial accelerations"): the
+// surfaces carry the weight within 1 % and no segment accelerates more than 0.05 g at t = 0.
+constexpr double seating_weight_tolerance = 0.01;
+constexpr double seating_acceleration_limit = 0.05 * standard_gravity;
+
+void add_seating_figures(const SeatedEquilibrium& seated, Results& results) {
+  auto scalar = [&results](const std::string& name, double value, const std::string& unit, const std::string& text) {
+    results.scalars.push_back({"seating." + name, value, unit, text});
+  };
+  scalar("vertical_force", seated.vertical_contact_force, "N", "upward force of the vehicle's surfaces on the seated occupant at t = 0");
+  scalar("weight", seated.weight, "N", "weight of every segment");
+  scalar("largest_acceleration", seated.largest_acceleration, "m/s^2",
+         "largest segment CG acceleration at t = 0 (" + seated.largest_acceleration_segment + ")");
+  scalar("iterations", seated.iterations, "", "KINSOL iterations of the seating balance");
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "seating: the surfaces carry %.2f %% of the weight (%.1f of %.1f N) and the largest segment acceleration "
+                "at t = 0 is %.4f g (%s), after %d KINSOL iterations",
+                100.0 * seated.vertical_contact_force / seated.weight, seated.vertical_contact_force, seated.weight,
+                seated.largest_acceleration / standard_gravity, seated.largest_acceleration_segment.c_str(), seated.iterations);
+  results.messages.push_back(text);
+  for (const auto& locked : seated.locked_torques) {
+    std::snprintf(text, sizeof text, "seating: locked %s holds %.4g N m at rest; its maximum torque is now %.4g N m",
+                  locked.joint.c_str(), locked.static_torque, locked.max_torque);
+    results.messages.push_back(text);
+  }
+}
+
+} // namespace
+
 Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
+  if (model.seating.enabled) {
+    if (sensitivities) throw std::invalid_argument("forward sensitivities: a seated start is not covered yet (it moves the initial state)");
+    Model seated = model;
+    const SeatedEquilibrium equilibrium = settle_seated_occupant(seated);
+    seated.seating.enabled = false;
+    const double weight_error = std::abs(equilibrium.vertical_contact_force / equilibrium.weight - 1.0);
+    if (weight_error > seating_weight_tolerance || equilibrium.largest_acceleration > seating_acceleration_limit) {
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "seating equilibrium not accepted: the surfaces carry %.2f %% of the weight (within %.0f %% needed) "
+                    "and %s accelerates %.3f g at t = 0 (below %.2f g needed; %d locked axes break at the start)",
+                    100.0 * equilibrium.vertical_contact_force / equilibrium.weight, 100.0 * seating_weight_tolerance,
+                    equilibrium.largest_acceleration_segment.c_str(), equilibrium.largest_acceleration / standard_gravity,
+                    seating_acceleration_limit / standard_gravity, equilibrium.unlocked_at_start);
+      throw std::runtime_error(text);
+    }
+    Results results = simulate(seated, nullptr);
+    add_seating_figures(equilibrium, results);
+    return results;
+  }
   if (model.solver.analysis == Analysis::quasi_static) {
     if (sensitivities) throw std::invalid_argument("forward sensitivities: a quasi-static analysis has no time integration");
     return simulate_quasi_static(model);

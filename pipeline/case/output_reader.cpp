@@ -2,6 +2,7 @@
 
 #include "core/outputs.hpp"
 #include "pipeline/case/case_fields.hpp"
+#include "pipeline/case/contact_reader.hpp"
 #include "pipeline/units/units.hpp"
 
 #include <algorithm>
@@ -50,7 +51,8 @@ const std::vector<OutputKindInfo>& output_kinds() {
       {"prescribed_motion", Kind::prescribed_motion, {"segment"}, output_components(Kind::prescribed_motion)},
       // Harness belts (core/outputs.cpp's order).
       {"belt", Kind::belt, {"belt"}, output_components(Kind::belt)},
-      {"tie_point", Kind::tie_point, {"tie"}, output_components(Kind::tie_point)}};
+      {"tie_point", Kind::tie_point, {"tie"}, output_components(Kind::tie_point)},
+      {"plane_forces", Kind::plane_forces, {"plane"}, output_components(Kind::plane_forces)}};
   return kinds;
 }
 
@@ -138,6 +140,7 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
     }
     if (index < 0) value.fail((tie ? "unknown tie point " : "unknown belt ") + in_quotes(value.text()));
   };
+  if (has_key("plane")) request.plane = read_plane_name(object.at("plane"), model);
   if (has_key("belt")) find_in_harnesses(object.at("belt"), false, request.harness, request.belt);
   if (has_key("tie")) find_in_harnesses(object.at("tie"), true, request.harness, request.tie);
   if (info.kind == OutputRequest::Kind::prescribed_motion) {

@@ -177,6 +177,7 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
       if (component == "slip" || component == "stroke") return Dimension::length;
       return Dimension::force;
     case Kind::tie_point: return Dimension::length;
+    case Kind::plane_forces: return Dimension::force;
   }
   return Dimension::dimensionless;
 }

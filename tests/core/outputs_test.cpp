@@ -153,3 +153,34 @@ TEST(VehicleMotion, FreeBodyInADeceleratingVehicleMovesForwardRelativeToIt) {
 
 } // namespace
 } // namespace cvs
+
+namespace cvs {
+namespace {
+
+TEST(PlaneForces, SumTheContactsOnOnePlaneAndSplitThemOnItsNormal) {
+  // A sphere resting on the floor (seated there by the balance) with friction: the floor's summed
+  // force is its weight, straight up (Z down: along the floor's normal, -z).
+  Model model = test::sphere_over_floor("resting", 2.0, 0.1, Vec3(0.0, 0.0, -0.1), Vec3::Zero(),
+                                        test::linear_force_deflection(2.0e4));
+  model.contacts[0].friction = constant_function(0.3);
+  model.seating.enabled = true;
+  model.seating.move = {false, true, false};
+  model.solver.end_time = 0.01;
+  model.solver.output_interval = 0.005;
+  OutputRequest floor;
+  floor.name = "floor";
+  floor.kind = OutputRequest::Kind::plane_forces;
+  floor.plane = 0;
+  floor.components = {"normal", "tangential", "total", "z"};
+  model.outputs.push_back(floor);
+  finalize_model(model);
+  const Results results = simulate(model);
+  const double weight = 2.0 * standard_gravity;
+  EXPECT_NEAR(results.find_channel("floor.normal")->values.back(), weight, 1e-6 * weight);
+  EXPECT_NEAR(results.find_channel("floor.total")->values.back(), weight, 1e-6 * weight);
+  EXPECT_NEAR(results.find_channel("floor.z")->values.back(), -weight, 1e-6 * weight);
+  EXPECT_LT(results.find_channel("floor.tangential")->values.back(), 1e-9 * weight);
+}
+
+} // namespace
+} // namespace cvs
