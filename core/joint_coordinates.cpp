@@ -35,14 +35,14 @@ std::string degrees_text(const Vec3& angles) {
 Mat3 euler_rate_matrix(const Vec3& angles) {
   Mat3 rates;
   rates.col(0) = euler_joint_rotation(angles) * Vec3::UnitZ();
-  rates.col(1) = passive_z(angles[2]) * Vec3::UnitY();
+  rates.col(1) = passive_z(angles[2]) * Vec3::UnitX();
   rates.col(2) = Vec3::UnitZ();
   return rates;
 }
 
 Vec3 euler_angles_near(const Mat3& r, const Vec3& center) {
-  // R = Rz(s) Ry(n) Rz(p): R(2,2) = cos n, R(2,0) = sin n cos p, R(2,1) = sin n sin p,
-  // R(0,2) = -cos s sin n, R(1,2) = sin s sin n.
+  // R = Rz(s) Rx(n) Rz(p) (ATB EULRAD): R(2,2) = cos n, R(2,0) = sin n sin p, R(2,1) = -sin n cos p,
+  // R(0,2) = sin s sin n, R(1,2) = cos s sin n.
   const double nutation = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
   auto wrapped = [&center](Vec3 angles) {
     for (int i = 0; i < 3; ++i) angles[i] = nearest_turn(angles[i], center[i]);
@@ -51,12 +51,12 @@ Vec3 euler_angles_near(const Mat3& r, const Vec3& center) {
   if (std::sin(nutation) < 1e-9) {
     // Gimbal lock: only precession + spin (or their difference) is defined; keep the centre's precession.
     Vec3 angles(center[0], nutation, 0.0);
-    const Mat3 spin_only = r * (passive_y(angles[1]) * passive_z(angles[0])).transpose();
+    const Mat3 spin_only = r * (passive_x(angles[1]) * passive_z(angles[0])).transpose();
     angles[2] = std::atan2(spin_only(0, 1), spin_only(0, 0));
     return wrapped(angles);
   }
-  const Vec3 first = wrapped({std::atan2(r(2, 1), r(2, 0)), nutation, std::atan2(r(1, 2), -r(0, 2))});
-  const Vec3 second = wrapped({std::atan2(-r(2, 1), -r(2, 0)), -nutation, std::atan2(-r(1, 2), r(0, 2))});
+  const Vec3 first = wrapped({std::atan2(r(2, 0), -r(2, 1)), nutation, std::atan2(r(0, 2), r(1, 2))});
+  const Vec3 second = wrapped({std::atan2(-r(2, 0), r(2, 1)), -nutation, std::atan2(-r(0, 2), -r(1, 2))});
   return (first - center).squaredNorm() <= (second - center).squaredNorm() ? first : second;
 }
 

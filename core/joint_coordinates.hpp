@@ -5,8 +5,8 @@
 // D1/D2 the joint frames in the parent/child and C = D_child * D_parent^T:
 //   R_rel = D2 * C * D1^T                  (x_child_joint = R_rel * x_parent_joint)
 //   w_rel = D2 * (w_child - C * w_parent)  (each w in its own segment's axes; w_rel in child joint axes)
-// Pin: R_rel = passive_y(angle), rate = w_rel.y. Euler: R_rel = passive_z(spin) passive_y(nutation)
-// passive_z(precession) and w_rel = A * rates with columns R_rel e_z, passive_z(spin) e_y, e_z.
+// Pin: R_rel = passive_y(angle), rate = w_rel.y. Euler (z-x-z, ATB EULRAD): R_rel = passive_z(spin) passive_x(nutation)
+// passive_z(precession) and w_rel = A * rates with columns R_rel e_z, passive_z(spin) e_x, e_z.
 // Free: R_rel = D_child, angular and linear velocity in reference axes.
 #pragma once
 

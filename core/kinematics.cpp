@@ -6,8 +6,9 @@
 
 namespace cvs {
 
+// CVS/ATB's z-x-z sequence (ATB EULRAD: D = D(S) D(N) D(P), D(N) a turn about x).
 Mat3 euler_joint_rotation(const Vec3& angles) {
-  return passive_z(angles[2]) * passive_y(angles[1]) * passive_z(angles[0]);
+  return passive_z(angles[2]) * passive_x(angles[1]) * passive_z(angles[0]);
 }
 
 namespace {
@@ -56,21 +57,21 @@ void compute_kinematics(const Model& model, State& state) {
           break;
         case JointType::euler: {
           const Mat3 spin_turn = passive_z(q[2]);
-          const Mat3 nutation_turn = passive_y(q[1]);
+          const Mat3 nutation_turn = passive_x(q[1]);
           work.relative_rotation = spin_turn * nutation_turn * passive_z(q[0]);
           // Axes in child joint axes: precession (parent z), line of nodes, child z.
           const Vec3 nodes_before_spin = nutation_turn * Vec3::UnitZ();
           const Vec3 precession_axis = spin_turn * nodes_before_spin;
-          const Vec3 nutation_axis = spin_turn * Vec3::UnitY();
+          const Vec3 nutation_axis = spin_turn * Vec3::UnitX();
           set_rotational_column(work, 0, joint, precession_axis);
           set_rotational_column(work, 1, joint, nutation_axis);
           set_rotational_column(work, 2, joint, Vec3::UnitZ());
           // Their rates of change in the child joint frame at the current angle rates
-          // (d/dt passive_z(a) = -a' [e_z]x passive_z(a), likewise for y).
+          // (d/dt passive_z(a) = -a' [e_z]x passive_z(a), likewise for x).
           const double precession_rate = v[0], nutation_rate = v[1], spin_rate = v[2];
           const Vec3 precession_axis_rate =
               -spin_rate * Vec3::UnitZ().cross(precession_axis) +
-              spin_turn * (-nutation_rate * Vec3::UnitY().cross(nodes_before_spin));
+              spin_turn * (-nutation_rate * Vec3::UnitX().cross(nodes_before_spin));
           const Vec3 nutation_axis_rate = -spin_rate * Vec3::UnitZ().cross(nutation_axis);
           const Vec3 angular = joint.frame_in_child.transpose() *
                                (precession_rate * precession_axis_rate + nutation_rate * nutation_axis_rate);

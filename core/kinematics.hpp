@@ -10,7 +10,7 @@ namespace cvs {
 void compute_kinematics(const Model& model, State& state);
 
 // Rotation of the child joint frame against the parent's for an Euler joint's angles:
-// passive_z(spin) * passive_y(nutation) * passive_z(precession).
+// passive_z(spin) * passive_x(nutation) * passive_z(precession) (ATB EULRAD: z-x-z).
 Mat3 euler_joint_rotation(const Vec3& precession_nutation_spin);
 
 } // namespace cvs

@@ -133,7 +133,7 @@ inline constexpr int reference_frame = -1;
 // Its frames (YPR1 in the parent, YPR2 in the child) are given as rows of joint axes in the
 // segment's axes. The pin turns about the joint y axis; the ball's flexure is the angle between
 // the two z axes and its torsion the twist about them; the Euler joint is precession about the
-// parent z, nutation about the line of nodes (y), spin about the child z.
+// parent z, nutation about the line of nodes (x, as ATB EULRAD), spin about the child z.
 struct Joint {
   std::string name;
   JointType type = JointType::ball;

@@ -68,10 +68,11 @@ TEST_F(CaseLoaderTest, AbsoluteAttitudesRoundTripThroughJointCoordinates) {
     attitude = parent_to_child * parent_attitude;
     omega = parent_to_child * parent_omega + joint.frame_in_child.transpose() * relative_rate;
   };
-  // Euler: R = Rz(spin) Ry(nutation) Rz(precession); rates along precession, nutation and spin axes.
+  // Euler (ATB EULRAD, z-x-z): R = Rz(spin) Rx(nutation) Rz(precession); rates along the precession,
+  // nutation and spin axes.
   const Vec3 angles = model.initial_state[1].angles, rates = model.initial_state[1].rates;
-  const Mat3 euler = passive_z(angles[2]) * passive_y(angles[1]) * passive_z(angles[0]);
-  const Vec3 euler_rate = rates[0] * (euler * Vec3::UnitZ()) + rates[1] * (passive_z(angles[2]) * Vec3::UnitY()) +
+  const Mat3 euler = passive_z(angles[2]) * passive_x(angles[1]) * passive_z(angles[0]);
+  const Vec3 euler_rate = rates[0] * (euler * Vec3::UnitZ()) + rates[1] * (passive_z(angles[2]) * Vec3::UnitX()) +
                           rates[2] * Vec3::UnitZ();
   expect_matrix_near(model.initial_state[1].relative_rotation, euler, 1e-12);
   Mat3 attitude_b;
