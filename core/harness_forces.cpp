@@ -23,21 +23,15 @@ double webbing_force(const HarnessBelt& belt, const ForceDeflectionHistory& hist
   return contact_force(belt.webbing, history, strain);
 }
 
-BeltVertexPlace belt_vertex_place(const Harness& harness, const HarnessBelt& belt, int vertex) {
-  const int last = static_cast<int>(belt.points.size()) + 1;
-  if (vertex > 0 && vertex < last) {
-    const BeltPoint& point = belt.points[vertex - 1];
-    return {point.segment, point.ellipsoid};
-  }
-  const BeltEnd& end = vertex == 0 ? belt.first : belt.last;
-  if (end.kind == BeltEnd::Kind::tie) {
-    const TiePoint& tie = harness.ties[end.tie];
-    return {tie.segment, tie.ellipsoid};
-  }
-  return {end.segment, -1};
-}
-
 namespace {
+
+// The segment a belt's anchor or body point is fixed in (reference_frame: a vehicle anchor); tie
+// ends take their tie's.
+int belt_vertex_segment(const HarnessBelt& belt, int vertex) {
+  const int last = static_cast<int>(belt.points.size()) + 1;
+  if (vertex > 0 && vertex < last) return belt.points[vertex - 1].segment;
+  return (vertex == 0 ? belt.first : belt.last).segment;
+}
 
 // Reference-axes position and velocity of a point fixed in a segment at `local` (CG, segment axes).
 void place_segment_point(const SegmentWorkspace& segment, const Vec3& local, Vec3& position, Vec3& velocity) {
@@ -64,11 +58,10 @@ void place_harness_points(const Model& model, State& state, int h) {
       if (end && end->kind == BeltEnd::Kind::tie) {
         vertex.position = work.ties[end->tie].position;
         vertex.velocity = work.ties[end->tie].velocity;
-      } else if (end && end->segment == reference_frame) {
+      } else if (const int segment = belt_vertex_segment(belt, v); segment == reference_frame) {
         vertex.position = end->position;
         vertex.velocity.setZero();
       } else {
-        const int segment = end ? end->segment : belt.points[v - 1].segment;
         place_segment_point(state.segments[segment], vertex.local, vertex.position, vertex.velocity);
       }
     }
@@ -120,12 +113,14 @@ void push_on_segment(SegmentWorkspace& segment, const Vec3& local, const Vec3& f
 
 } // namespace
 
+void compute_harness_geometry(const Model& model, State& state, int harness) {
+  place_harness_points(model, state, harness);
+  for (std::size_t b = 0; b < model.harnesses[harness].belts.size(); ++b)
+    compute_belt_stretches(model.harnesses[harness].belts[b], state.harnesses[harness].belts[b]);
+}
+
 void compute_harness_geometry(const Model& model, State& state) {
-  for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
-    place_harness_points(model, state, static_cast<int>(h));
-    for (std::size_t b = 0; b < model.harnesses[h].belts.size(); ++b)
-      compute_belt_stretches(model.harnesses[h].belts[b], state.harnesses[h].belts[b]);
-  }
+  for (std::size_t h = 0; h < model.harnesses.size(); ++h) compute_harness_geometry(model, state, static_cast<int>(h));
 }
 
 void apply_harness_forces(const Model& model, State& state) {
@@ -148,7 +143,6 @@ void apply_harness_forces(const Model& model, State& state) {
         if (out) pull += out->force * out->direction;
         if (in) pull -= in->force * in->direction;
         vertex.force.setZero();
-        const BeltVertexPlace place = belt_vertex_place(harness, belt, v);
         if (has_in && has_out) {
           // A point on a surface: what friction lets through.
           const BeltPoint& point = belt.points[v - 1];
@@ -165,8 +159,9 @@ void apply_harness_forces(const Model& model, State& state) {
           }
           vertex.force = pull; // an anchor takes the whole pull
         }
-        if (place.segment == reference_frame) continue;
-        push_on_segment(state.segments[place.segment], vertex.local, vertex.force);
+        const int segment = belt_vertex_segment(belt, v);
+        if (segment == reference_frame) continue;
+        push_on_segment(state.segments[segment], vertex.local, vertex.force);
         state.dissipation_power -= vertex.force.dot(vertex.velocity);
       }
     }

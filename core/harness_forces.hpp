@@ -16,20 +16,13 @@ double webbing_force(const HarnessBelt& belt, const ForceDeflectionHistory& hist
                      double& slope);
 
 // Positions and velocities of every point and tie, and each stretch in play's length, strain,
-// direction and tension (a limiter that can still stroke caps its stretch's tension).
-// Needs compute_kinematics.
+// direction and tension (a limiter that can still stroke caps its stretch's tension), of one
+// harness or of all. Needs compute_kinematics.
+void compute_harness_geometry(const Model& model, State& state, int harness);
 void compute_harness_geometry(const Model& model, State& state);
 
 // The same, then each point's friction-limited force on its segment and the anchors' reactions,
 // added to the segments' external forces; their power is added to State::dissipation_power.
 void apply_harness_forces(const Model& model, State& state);
-
-// Position of a belt vertex's material point (reference axes) and its arm from the segment's CG
-// (segment axes); for a vehicle anchor the arm is zero and the segment is reference_frame.
-struct BeltVertexPlace {
-  int segment = reference_frame;
-  int ellipsoid = -1; // body points and ties: the surface they lie on
-};
-BeltVertexPlace belt_vertex_place(const Harness& harness, const HarnessBelt& belt, int vertex);
 
 } // namespace cvs

@@ -243,7 +243,7 @@ void update_points_in_play(const Model& model, State& state, int h) {
     // Leaving: at most one point per pass, the geometry recomputed after each.
     for (bool dropped = true; dropped;) {
       dropped = false;
-      compute_harness_geometry(model, state);
+      compute_harness_geometry(model, state, h);
       const int count = static_cast<int>(belt_work.play.size());
       for (int k = 1; k + 1 < count && !dropped; ++k) {
         const int v = belt_work.play[k];
@@ -339,22 +339,22 @@ int balance_passes(const Model& model, State& state, int h, int max_iterations, 
   int pass = 0;
   while (pass < max_iterations) {
     ++pass;
-    compute_harness_geometry(model, state);
+    compute_harness_geometry(model, state, h);
     // Block by block, each on the geometry the one before left (Gauss-Seidel): the points, the
     // slips of each belt, the ties.
     double largest = 0.0;
     for (std::size_t b = 0; b < harness.belts.size(); ++b) {
       const double moved = move_belt_points(model, state, harness.belts[b], work.belts[b], settling);
-      compute_harness_geometry(model, state);
+      compute_harness_geometry(model, state, h);
       const double slipped = slip_belt(model, state, harness.belts[b], work.belts[b]);
-      compute_harness_geometry(model, state);
+      compute_harness_geometry(model, state, h);
       largest = std::max({largest, moved, slipped});
     }
     if (!settling) largest = std::max(largest, move_ties(model, state, h));
     relative_move = largest;
     if (largest <= tolerance) break;
   }
-  compute_harness_geometry(model, state);
+  compute_harness_geometry(model, state, h);
   return pass;
 }
 
@@ -370,7 +370,7 @@ void initialize_harnesses(const Model& model, State& state) {
     const Harness& harness = model.harnesses[h];
     HarnessWorkspace& work = state.harnesses[h];
     // Unloaded (reference lengths huge), the points settle where a taut frictionless belt lies.
-    compute_harness_geometry(model, state);
+    compute_harness_geometry(model, state, static_cast<int>(h));
     for (BeltWorkspace& belt : work.belts)
       for (BeltStretchWorkspace& stretch : belt.stretches) stretch.reference_length = 1e30;
     // Settled with every point on its surface first, so that a point placed badly is not lost.
@@ -414,7 +414,7 @@ void accept_harness_step(const Model& model, State& state, double interval) {
                                              harness.tolerance, work.last_relative_move);
     if (work.last_relative_move > harness.tolerance) ++work.iteration_limit_hits;
     stroke_limiters(model, state, static_cast<int>(h));
-    compute_harness_geometry(model, state);
+    compute_harness_geometry(model, state, static_cast<int>(h));
     for (std::size_t b = 0; b < harness.belts.size(); ++b) {
       const HarnessBelt& belt = harness.belts[b];
       BeltWorkspace& belt_work = work.belts[b];
