@@ -31,8 +31,8 @@ void RightHandSidePart572(benchmark::State& run) {
 }
 BENCHMARK(RightHandSidePart572);
 
-void FreeFallPart572(benchmark::State& run) {
-  const cvs::Model& model = dummy_model();
+// Whole runs of a model, with the solver's step and right-hand-side counts.
+void time_whole_runs(benchmark::State& run, const cvs::Model& model) {
   long steps = 0, evaluations = 0;
   for (auto _ : run) {
     const cvs::Results results = cvs::simulate(model);
@@ -43,7 +43,19 @@ void FreeFallPart572(benchmark::State& run) {
   run.counters["steps"] = static_cast<double>(steps);
   run.counters["rhs_evaluations"] = static_cast<double>(evaluations);
 }
+
+void FreeFallPart572(benchmark::State& run) { time_whole_runs(run, dummy_model()); }
 BENCHMARK(FreeFallPart572)->Unit(benchmark::kMillisecond);
+
+// The belted sled (report Section 5.1, cases/belted_sled/run2049_harness.json): the seated start
+// and 140 ms of the dummy in a three-belt harness under a 30 mph pulse, the belts rebalanced every
+// 0.1 ms. The target: under 2 s on one core.
+void BeltedSledRun(benchmark::State& run) {
+  static const cvs::Model model =
+      cvs::load_case(std::string(CVS_SOURCE_DIR) + "/cases/belted_sled/run2049_harness.json").model;
+  time_whole_runs(run, model);
+}
+BENCHMARK(BeltedSledRun)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The rubber-spine torso pendulum (run 16: contacts with R/G memory, Coulomb friction) alone and
 // with forward sensitivities to the weights of 1 or 3 segments, against the one or three extra runs forward differences would take.

@@ -14,6 +14,11 @@ namespace {
 constexpr int settling_pass_factor = 20;
 // A pass moves nothing by more than this part of a stretch (ATB's step scaling, HPTURB).
 constexpr double largest_move_fraction = 0.25;
+// Ties move half of the way their own balance asks for in a pass: the full move, taken after the
+// points and slips of the same pass, overshoots and cycles with them.
+constexpr double tie_relaxation = 0.5;
+// A tie pulled by less than this (N) stays put: the balance is indeterminate as the belts go slack.
+constexpr double smallest_tie_pull = 1.0;
 
 const Ellipsoid& point_ellipsoid(const Model& model, const BeltPoint& point) {
   return model.segments[point.segment].ellipsoids[point.ellipsoid];
@@ -108,16 +113,24 @@ double slip_belt(const Model& model, State& state, const HarnessBelt& belt, Belt
       }
     if (!reversed) break;
   }
+  // One factor for the whole belt, so that no stretch gives up more than the allowed part of its
+  // reference length to the slips on either side of it in one pass.
+  double factor = 1.0;
+  for (int j = 0; j <= n; ++j) {
+    const double gained = (j > 0 && work.sliding[j - 1] ? work.slip[j - 1] : 0.0) - (j < n && work.sliding[j] ? work.slip[j] : 0.0);
+    const double room = largest_move_fraction * work.stretches[work.play[j]].reference_length;
+    if (gained < -room) factor = std::min(factor, room / -gained);
+  }
   double largest = 0.0;
   for (int i = 0; i < n; ++i) {
     if (!work.sliding[i]) continue;
     BeltStretchWorkspace& in = work.stretches[work.play[i]];
     BeltStretchWorkspace& out = work.stretches[work.play[i + 1]];
-    const double room = largest_move_fraction * 2.0 * std::min(in.reference_length, out.reference_length);
-    const double slip = std::clamp(work.slip[i], -room, room);
+    const double slip = factor * work.slip[i];
     in.reference_length -= slip;
     out.reference_length += slip;
     work.vertices[work.play[i + 1]].net_slip += slip;
+    work.vertices[work.play[i + 1]].slip_travel += std::abs(slip);
     largest = std::max(largest, std::abs(slip) / std::min(in.reference_length, out.reference_length));
   }
   return largest;
@@ -171,6 +184,18 @@ double move_belt_points(const Model& model, State& state, const HarnessBelt& bel
     const double size = move.norm();
     if (size <= 0.0) continue;
     if (size > largest_move_fraction * shortest) move *= largest_move_fraction * shortest / size;
+    // The point is where the belt touches, not a mark on the webbing: moving it along the belt
+    // takes the webbing's reference length with it, so the strains stay and only slip (below)
+    // moves webbing between stretches.
+    if (!settling) {
+      BeltStretchWorkspace& before = work.stretches[work.play[k - 1]];
+      BeltStretchWorkspace& after = work.stretches[v];
+      const double shifted = move.dot(frame.along) / (1.0 + 0.5 * (before.strain + after.strain));
+      const double room = largest_move_fraction * std::min(before.reference_length, after.reference_length);
+      const double transfer = std::clamp(shifted, -room, room);
+      before.reference_length += transfer;
+      after.reference_length -= transfer;
+    }
     vertex.local = project_onto_ellipsoid(ellipsoid, vertex.local + segment.attitude * move);
     largest = std::max(largest, std::min(size, largest_move_fraction * shortest) / shortest);
   }
@@ -207,6 +232,8 @@ double move_ties(const Model& model, State& state, int h) {
       }
     }
     if (!std::isfinite(shortest) || shortest <= 0.0) continue;
+    // Belts all but slack hold the tie where it is: nothing worth a move pulls it.
+    if (pull.norm() < smallest_tie_pull) continue;
     const Ellipsoid& ellipsoid = model.segments[tie.segment].ellipsoids[tie.ellipsoid];
     const SegmentWorkspace& segment = state.segments[tie.segment];
     const Vec3 normal = segment.attitude.transpose() * ellipsoid_outward_normal(ellipsoid, tie_work.local);
@@ -221,7 +248,7 @@ double move_ties(const Model& model, State& state, int h) {
     basis << first, second;
     const Eigen::Matrix2d tangent_stiffness = basis.transpose() * stiffness * basis;
     if (std::abs(tangent_stiffness.determinant()) < 1e-300) continue;
-    Vec3 move = basis * tangent_stiffness.inverse() * (basis.transpose() * excess);
+    Vec3 move = tie_relaxation * (basis * tangent_stiffness.inverse() * (basis.transpose() * excess));
     const double size = move.norm();
     if (size > largest_move_fraction * shortest) move *= largest_move_fraction * shortest / size;
     const Vec3 before = tie_work.local;
@@ -396,7 +423,7 @@ void initialize_harnesses(const Model& model, State& state) {
       tie.travel = 0.0;
     }
     for (BeltWorkspace& belt : work.belts)
-      for (BeltVertexWorkspace& vertex : belt.vertices) vertex.net_slip = 0.0;
+      for (BeltVertexWorkspace& vertex : belt.vertices) vertex.net_slip = vertex.slip_travel = 0.0;
   }
 }
 
@@ -412,6 +439,7 @@ void accept_harness_step(const Model& model, State& state, double interval) {
       }
     work.last_iterations = rebalance_harness(model, state, static_cast<int>(h), harness.max_iterations,
                                              harness.tolerance, work.last_relative_move);
+    ++work.rebalances;
     if (work.last_relative_move > harness.tolerance) ++work.iteration_limit_hits;
     stroke_limiters(model, state, static_cast<int>(h));
     compute_harness_geometry(model, state, static_cast<int>(h));

@@ -8,6 +8,10 @@ namespace cvs {
 namespace {
 // Full-Coulomb speed used when a case gives zero: the ramp becomes a step (rad/s).
 constexpr double smallest_full_coulomb_speed = 1e-6;
+// Rebound speed over which a stop's torque falls from its loading value to its unloading share
+// (rad/s, 1 deg/s). CVS switches at once when the rate turns; a joint held in its stop by a steady
+// load then chatters between the two branches and an implicit integrator cannot step past it.
+constexpr double stop_unloading_speed = 0.017453292519943295;
 
 double stop_torque_magnitude(const JointSpring& spring, double excess) {
   return excess * excess * (spring.quadratic + spring.cubic * excess);
@@ -26,7 +30,10 @@ double spring_torque(const JointSpring& spring, double angle, double rate) {
   const double excess = std::abs(angle) - spring.stop;
   if (excess > 0.0) {
     double stop_part = stop_torque_magnitude(spring, excess);
-    if (angle * rate < 0.0) stop_part *= spring.energy_dissipation;
+    if (angle * rate < 0.0) {
+      const double x = std::min(1.0, std::abs(rate) / stop_unloading_speed);
+      stop_part *= 1.0 - (1.0 - spring.energy_dissipation) * x * (2.0 - x);
+    }
     torque += std::copysign(stop_part, angle);
   }
   return torque;

@@ -274,6 +274,11 @@ struct Harness {
   std::vector<TiePoint> ties;
   int max_iterations = 15;
   double tolerance = 0.001;
+  // The belts are rebalanced every this many seconds, and the integrator restarts there; between
+  // updates the points hold in their segments and the reference lengths are fixed, so the forces
+  // are smooth functions of the bodies' motion (a rebalance at every accepted step instead
+  // changes the right-hand side under the integrator at every step and stalls it).
+  double update_interval = 1e-4;
 };
 
 // ---- Air bags (report Section 4.3; ATB card D.4, a pre-inflated bag) ----------------------

@@ -51,7 +51,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
                                                "travel"};
   static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume", "friction"};
   static const std::vector<std::string> prescribed_motion{"displacement"};
-  static const std::vector<std::string> belt{"force", "force_first", "force_last", "strain", "slip", "stroke", "points_in_play"};
+  static const std::vector<std::string> belt{"force", "force_first", "force_last", "strain", "slip", "slip_travel", "stroke", "points_in_play"};
   static const std::vector<std::string> tie_point{"x", "y", "z", "travel"};
   static const std::vector<std::string> plane_forces{"normal", "tangential", "total", "x", "y", "z"};
   using Kind = OutputRequest::Kind;
@@ -111,6 +111,7 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::belt, "force_last", "webbing tension at the belt's last end"},
     {OutputRequest::Kind::belt, "strain", "largest strain of the belt's stretches"},
     {OutputRequest::Kind::belt, "slip", "webbing slipped through the belt's points since the start, summed over the points"},
+    {OutputRequest::Kind::belt, "slip_travel", "webbing slipped through the belt's points either way since the start (every slip counted), summed over the points"},
     {OutputRequest::Kind::belt, "stroke", "stroke of the belt's force limiters"},
     {OutputRequest::Kind::belt, "points_in_play", "points of the belt lying on their surfaces"},
     {OutputRequest::Kind::plane_forces, "normal", "sum of the contacts' normal forces on the segments, along the plane's normal"},
@@ -335,15 +336,19 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       case Kind::belt: {
         const HarnessBelt& belt = model.harnesses[request.harness].belts[request.belt];
         const BeltWorkspace& work = state.harnesses[request.harness].belts[request.belt];
-        double strain = 0.0, slip = 0.0;
+        double strain = 0.0, slip = 0.0, slip_travel = 0.0;
         for (std::size_t k = 0; k + 1 < work.play.size(); ++k) strain = std::max(strain, work.stretches[work.play[k]].strain);
-        for (std::size_t v = 1; v + 1 < work.vertices.size(); ++v) slip += std::abs(work.vertices[v].net_slip);
+        for (std::size_t v = 1; v + 1 < work.vertices.size(); ++v) {
+          slip += std::abs(work.vertices[v].net_slip);
+          slip_travel += work.vertices[v].slip_travel;
+        }
         const bool first_is_anchor = belt.first.kind == BeltEnd::Kind::anchor;
         const double values[] = {first_is_anchor ? work.end_force[0] : work.end_force[1],
                                  work.end_force[0],
                                  work.end_force[1],
                                  strain,
                                  slip,
+                                 slip_travel,
                                  work.stroke[0] + work.stroke[1],
                                  static_cast<double>(work.play.size()) - 2.0};
         value = values[c];

@@ -305,7 +305,16 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     CVodeGetNumRhsEvals(cvode.memory, &count);
     rhs_evaluations += count;
   };
-  double time = 0.0, accepted_time = 0.0;
+  double time = 0.0, belt_update_time = 0.0;
+  // Belts rebalance at fixed intervals, the integrator stopping and restarting there.
+  double belt_interval = 0.0;
+  for (const Harness& harness : model.harnesses)
+    belt_interval = belt_interval > 0.0 ? std::min(belt_interval, harness.update_interval) : harness.update_interval;
+  double next_belt_update = belt_interval > 0.0 ? belt_interval : settings.end_time;
+  auto set_stop_time = [&] {
+    check(CVodeSetStopTime(cvode.memory, std::min(next_belt_update, settings.end_time)), "CVodeSetStopTime", time);
+  };
+  set_stop_time();
   while (next_output < output_count) {
     const int flag = CVode(cvode.memory, settings.end_time, cvode.y, &time, CV_ONE_STEP);
     check(flag, "CVode", time);
@@ -315,8 +324,9 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       record_at(output_time, N_VGetArrayPointer(cvode.interpolated));
       ++next_output;
     }
-    // Contacts remember their loading only at accepted steps; belts rebalance there.
-    if (!model.contacts.empty() || !model.harnesses.empty()) {
+    // Contacts remember their loading at accepted steps; belts rebalance at their update times.
+    const bool belt_update = belt_interval > 0.0 && time >= next_belt_update * (1.0 - 1e-12);
+    if (!model.contacts.empty() || belt_update) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
       if (!model.contacts.empty()) {
@@ -324,9 +334,19 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
         track_unloading(state, unloading_at_maximum);
         if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
       }
-      if (!model.harnesses.empty()) accept_harness_step(model, state, time - accepted_time);
     }
-    accepted_time = time;
+    if (belt_update) {
+      accept_harness_step(model, state, time - belt_update_time);
+      belt_update_time = time;
+      while (next_belt_update <= time * (1.0 + 1e-12)) next_belt_update += belt_interval;
+      if (time < settings.end_time) {
+        add_counters();
+        check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
+        register_events(cvode, integration);
+        ++reinitializations;
+      }
+      set_stop_time();
+    }
     if (flag == CV_ROOT_RETURN) {
       std::vector<int> found(integration.root_count());
       check(CVodeGetRootInfo(cvode.memory, found.data()), "CVodeGetRootInfo", time);
@@ -368,9 +388,9 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     char text[400];
     std::snprintf(text, sizeof text,
                   "harness %s: the belt balance stopped at its limit of %d passes, short of its tolerance %.3g, at %ld of "
-                  "%ld accepted steps; raise max_iterations or loosen tolerance",
+                  "%ld belt updates; raise max_iterations or loosen tolerance",
                   model.harnesses[h].name.c_str(), model.harnesses[h].max_iterations, model.harnesses[h].tolerance,
-                  work.iteration_limit_hits, steps);
+                  work.iteration_limit_hits, work.rebalances);
     results.messages.push_back(text);
   }
   for (std::size_t c = 0; c < model.contacts.size(); ++c) {

@@ -93,6 +93,7 @@ struct BeltVertexWorkspace {
   Vec3 velocity = Vec3::Zero(); // m/s, reference axes (of the material point under it)
   Vec3 force = Vec3::Zero();    // N, of the belt on the segment under it (friction-limited), reference axes
   double net_slip = 0.0;        // m of webbing passed through it towards the last end since the start
+  double slip_travel = 0.0;     // m of webbing passed through it either way since the start
 };
 
 // One stretch of a belt, from a point in play to the next one in play (indexed by the first).
@@ -136,6 +137,7 @@ struct HarnessWorkspace {
   std::vector<TieWorkspace> ties;
   int last_iterations = 0;        // passes of the last rebalance
   long iteration_limit_hits = 0;  // rebalances that stopped at the iteration limit
+  long rebalances = 0;            // rebalances since the start (one per belt update)
   double last_relative_move = 0.0;
 };
 

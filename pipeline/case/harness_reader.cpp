@@ -31,6 +31,10 @@ void read_convergence(const JsonObject& object, Harness& harness) {
     harness.tolerance = tolerance->number();
     if (!(harness.tolerance > 0.0 && harness.tolerance < 1.0)) tolerance->fail("expected a relative move between 0 and 1");
   }
+  if (object.find("update_interval")) {
+    harness.update_interval = object.quantity("update_interval", Dimension::time);
+    if (!(harness.update_interval > 0.0)) object.at("update_interval").fail("expected a positive time");
+  }
 }
 
 ForceLimiter read_limiter(const JsonValue& value) {
@@ -130,7 +134,7 @@ void read_harnesses(const JsonValue& harnesses, Model& model, const NamedFunctio
   std::set<std::string> harness_names, belt_names, tie_names;
   for (const auto& item : harnesses.elements()) {
     const JsonObject object = item.object();
-    check_keys_and_notes(object, {"name", "notes", "convergence", "max_iterations", "tolerance", "tie_points", "belts"});
+    check_keys_and_notes(object, {"name", "notes", "convergence", "max_iterations", "tolerance", "update_interval", "tie_points", "belts"});
     Harness harness;
     harness.name = object.text("name");
     if (harness.name.empty()) object.at("name").fail("expected a non-empty name");

@@ -174,7 +174,7 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
     case Kind::prescribed_motion: return Dimension::length;
     case Kind::belt:
       if (component == "strain" || component == "points_in_play") return Dimension::dimensionless;
-      if (component == "slip" || component == "stroke") return Dimension::length;
+      if (component == "slip" || component == "slip_travel" || component == "stroke") return Dimension::length;
       return Dimension::force;
     case Kind::tie_point: return Dimension::length;
     case Kind::plane_forces: return Dimension::force;

@@ -1,5 +1,7 @@
 #include "core/joint_characteristics.hpp"
 #include "core/rotation.hpp"
+#include "core/simulate.hpp"
+#include "tests/core/test_models.hpp"
 
 #include <gtest/gtest.h>
 
@@ -87,6 +89,58 @@ TEST(DampingCoefficient, FiniteAtRestAndConsistentWithTorque) {
   EXPECT_DOUBLE_EQ(damping_coefficient(damping, 0.0), 0.5 + 2.0 * 20.0 / 10.0);
   for (double speed : {0.1, 3.0, 9.99, 10.0, 50.0})
     EXPECT_NEAR(damping_coefficient(damping, speed) * speed, 0.5 * speed + coulomb_torque(damping, speed), 1e-12);
+}
+
+} // namespace
+} // namespace cvs
+
+namespace cvs {
+namespace {
+
+TEST(SpringTorque, StopTorqueFallsContinuouslyToItsUnloadingShareWithinOneDegreePerSecond) {
+  const JointSpring spring = pin_spine_run2();
+  const double loading = spring_torque(spring, 60.0, 0.0);
+  const double unloading = spring_torque(spring, 60.0, -1.0);
+  // Just turned back: still (almost) the loading torque; from 1 deg/s on the dissipated share.
+  EXPECT_NEAR(spring_torque(spring, 60.0, -1e-9), loading, 1e-6 * loading);
+  EXPECT_DOUBLE_EQ(spring_torque(spring, 60.0, -1.0 * degree), unloading);
+  double previous = loading;
+  for (double rate = 0.05; rate <= 1.0; rate += 0.05) {
+    const double torque = spring_torque(spring, 60.0, -rate * degree);
+    EXPECT_LT(torque, previous);
+    EXPECT_GT(torque, unloading);
+    previous = torque;
+  }
+}
+
+TEST(SpringTorque, PendulumHeldInAStopWithoutRecoveryComesToRestThere) {
+  // Gravity leaning 45 deg pushes a pendulum into its 10 deg stop, which returns nothing of its
+  // energy (dissipation 0). At rest in the stop the torque may be anything from the unloading
+  // share (0) to the loading value q (|a| - stop)^2, so the pendulum must come to rest (within the
+  // 1 deg/s of the switch) where the loading torque is at least the gravity torque
+  // m g' r sin(45 deg - |a|), instead of chattering between the stop's two branches.
+  const double mass = 2.0, arm = 0.3, stop = 10.0 * degree, quadratic = 40.0;
+  Model model = test::pin_pendulum(mass, 0.05, arm, 0.0, 0.0);
+  model.gravity = Vec3(standard_gravity, 0.0, standard_gravity);
+  JointSpring& spring = model.joints[0].axes[0].spring;
+  spring.stop = stop;
+  spring.quadratic = quadratic;
+  spring.energy_dissipation = 0.0;
+  model.joints[0].axes[0].damping.viscous = 0.5;
+  model.solver.method = IntegrationMethod::bdf;
+  model.solver.end_time = 3.0;
+  model.solver.output_interval = 1e-2;
+  model.solver.relative_tolerance = 1e-6;
+  model.solver.absolute_tolerance = 1e-8;
+  model.outputs.push_back(test::output_request("angle", OutputRequest::Kind::joint_angle, 0, {"flexure", "flexure_rate"}));
+  const Results results = simulate(model);
+  EXPECT_LT(results.solver.steps, 20000);
+  const double angle = std::abs(results.find_channel("angle.flexure")->values.back());
+  const double rate = std::abs(results.find_channel("angle.flexure_rate")->values.back());
+  const double lean = std::sqrt(2.0) * standard_gravity;
+  EXPECT_GT(angle, stop);
+  EXPECT_LT(rate, 1.0 * degree);
+  EXPECT_GE(quadratic * (angle - stop) * (angle - stop), 0.999 * mass * lean * arm * std::sin(0.25 * M_PI - angle));
 }
 
 } // namespace

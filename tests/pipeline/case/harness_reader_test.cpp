@@ -39,6 +39,7 @@ TEST_F(CaseLoaderTest, HarnessLoadsInSIWithItsDefaultsAndOverrides) {
   const Harness& harness = model.harnesses[0];
   EXPECT_EQ(harness.max_iterations, 10);
   EXPECT_DOUBLE_EQ(harness.tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(harness.update_interval, 1e-4) << "default: every 0.1 ms";
   ASSERT_EQ(harness.ties.size(), 1u);
   EXPECT_EQ(harness.ties[0].segment, 1);
   expect_vector_near(harness.ties[0].position, Vec3(0, 4, 0) * inch, 1e-15);
@@ -71,6 +72,13 @@ TEST_F(CaseLoaderTest, HarnessLoadsInSIWithItsDefaultsAndOverrides) {
   EXPECT_EQ(model.outputs[2].tie, 0);
 }
 
+TEST_F(CaseLoaderTest, HarnessUpdateIntervalIsATimeInTheCaseUnits) {
+  json text = harness_case();
+  text["units"]["time"] = "ms";
+  text["harnesses"][0]["update_interval"] = 0.25;
+  EXPECT_DOUBLE_EQ(load_case(write("case.json", text)).model.harnesses[0].update_interval, 2.5e-4);
+}
+
 TEST_F(CaseLoaderTest, BadHarnessesAreNamedByTheirJsonPointer) {
   auto error_with_change = [&](auto change) {
     json text = harness_case();
@@ -93,6 +101,8 @@ TEST_F(CaseLoaderTest, BadHarnessesAreNamedByTheirJsonPointer) {
             prefix + "tie_points: tie point \"latch\" joins 1 belt end(s); a tie point joins two or more");
   EXPECT_EQ(error_with_change([](json& t) { t["harnesses"][0]["convergence"] = "fast"; }),
             prefix + "convergence: unknown value \"fast\"; expected one of: atb, cvs_1980");
+  EXPECT_EQ(error_with_change([](json& t) { t["harnesses"][0]["update_interval"] = -1; }),
+            prefix + "update_interval: expected a positive time");
   EXPECT_EQ(error_with_change([](json& t) { t["outputs"][0]["belt"] = "sash"; }),
             file_prefix() + "/outputs/0/belt: unknown belt \"sash\"");
 }
