@@ -8,6 +8,7 @@
 #include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
 #include "core/harness_rebalance.hpp"
+#include "core/restart_jacobian.hpp"
 #include "core/seated_equilibrium.hpp"
 
 #include <cvodes/cvodes.h>
@@ -65,6 +66,7 @@ struct Integration {
   State* state = nullptr;
   std::vector<JointEvent> events;
   ForwardSensitivities* sensitivities = nullptr; // null: no forward sensitivities
+  RestartJacobian* jacobian = nullptr;           // null: CVODE's own difference quotients
   // After the joint events' roots come one per contact: its contact measure (contact onset).
   int root_count() const { return static_cast<int>(events.size() + model->contacts.size()); }
 };
@@ -73,6 +75,12 @@ int right_hand_side(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* integration = static_cast<Integration*>(user_data);
   state_derivative(*integration->model, *integration->state, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   return 0;
+}
+
+int jacobian_function(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data, N_Vector work_1,
+                      N_Vector work_2, N_Vector work_3) {
+  auto* integration = static_cast<Integration*>(user_data);
+  return evaluate_restart_jacobian(*integration->jacobian, t, y, fy, jacobian, work_1, work_2, work_3);
 }
 
 // CVODES's sensitivity right-hand side, forwarded to the run's ForwardSensitivities.
@@ -248,6 +256,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   Integration integration{&model, &state, {}, sensitivities};
 
   Cvode cvode;
+  RestartJacobian restart_jacobian; // after cvode: its matrix goes before CVODE's context
   check(SUNContext_Create(nullptr, &cvode.context), "SUNContext_Create", 0.0);
   const int size = flat_state_size(state);
   cvode.y = N_VNew_Serial(size, cvode.context);
@@ -263,6 +272,14 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     cvode.matrix = SUNDenseMatrix(size, size, cvode.context);
     cvode.linear_solver = SUNLinSol_Dense(cvode.y, cvode.matrix, cvode.context);
     check(CVodeSetLinearSolver(cvode.memory, cvode.linear_solver, cvode.matrix), "CVodeSetLinearSolver", 0.0);
+    // Belts restart the integrator every update: keep the Jacobian across those restarts.
+    if (!model.harnesses.empty()) {
+      restart_jacobian.memory = cvode.memory;
+      restart_jacobian.right_hand_side = right_hand_side;
+      restart_jacobian.user_data = &integration;
+      integration.jacobian = &restart_jacobian;
+      check(CVodeSetJacFn(cvode.memory, jacobian_function), "CVodeSetJacFn", 0.0);
+    }
   } else {
     cvode.nonlinear_solver = SUNNonlinSol_FixedPoint(cvode.y, 0, cvode.context);
     check(CVodeSetNonlinearSolver(cvode.memory, cvode.nonlinear_solver), "CVodeSetNonlinearSolver", 0.0);
@@ -343,6 +360,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
         add_counters();
         check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
         register_events(cvode, integration);
+        restart_jacobian.reuse_next = true;
         ++reinitializations;
       }
       set_stop_time();
@@ -370,6 +388,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
         if (sensitivities)
           sensitivities->apply_events(cvode.memory, time, before.data(), N_VGetArrayPointer(cvode.y), pending, found, state);
         add_counters();
+        restart_jacobian.reuse_next = false;
         check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
         if (sensitivities) sensitivities->reinitialize(cvode.memory);
         register_events(cvode, integration);
