@@ -46,6 +46,30 @@ struct SensorRecord {
   std::vector<std::array<double, 3>> rigid_acceleration; // segment axes
 };
 
+// Where the model's bodies and belts are at a few times, for side views and animations (the
+// report compared the model with the films by the VIEW program's drawings, Figures 5-1 and 5-3).
+// Reference axes, m. Attitudes are rows = segment axes in reference axes (as State).
+struct KinematicEllipsoid {
+  int segment = 0;
+  std::array<double, 3> semi_axes{};
+  std::array<double, 3> center{};          // in the segment, from its CG
+  std::array<double, 9> orientation{};     // rows: the ellipsoid's axes in segment axes
+};
+struct KinematicFrame {
+  double time = 0.0;
+  std::vector<std::array<double, 3>> positions;  // per segment, its CG
+  std::vector<std::array<double, 9>> attitudes;  // per segment, row-major
+  std::vector<std::vector<std::array<double, 3>>> belts; // per belt, its vertices in play, in order
+};
+struct Kinematics {
+  std::vector<std::string> segments;
+  std::vector<KinematicEllipsoid> ellipsoids;
+  std::vector<std::string> planes;
+  std::vector<std::array<double, 9>> plane_corners; // P1, P2, P3
+  std::vector<std::string> belts;
+  std::vector<KinematicFrame> frames;
+};
+
 struct Results {
   std::string case_name;
   std::vector<double> time;  // s
@@ -54,6 +78,7 @@ struct Results {
   SolverStatistics solver;
   std::vector<std::string> messages; // warnings the run produced (e.g. inconsistent input)
   std::vector<SensorRecord> sensor_records; // one per accelerometer request
+  Kinematics kinematics;                    // frames at kinematic_frame_interval (empty for quasi-static runs)
 
   const Channel* find_channel(const std::string& name) const {
     for (const auto& channel : channels)

@@ -3,6 +3,7 @@
 #include "core/forward_dynamics.hpp"
 #include "core/forward_sensitivities.hpp"
 #include "core/joint_events.hpp"
+#include "core/kinematic_frames.hpp"
 #include "core/kinematics.hpp"
 #include "core/outputs.hpp"
 #include "core/quasi_static.hpp"
@@ -298,10 +299,16 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   const long output_count = static_cast<long>(std::floor(settings.end_time / interval + 1e-9)) + 1;
   // Outputs of positions and velocities only (a fixture's yaw) need no dynamics at each sample.
   const bool outputs_need_dynamics = any_output_needs_dynamics(model);
+  // Kinematic frames every few outputs (Results::kinematics).
+  results.kinematics = describe_kinematics(model);
+  const long frame_every =
+      std::lround(kinematic_frame_interval(settings.end_time, interval) / interval);
+  long sample = 0;
   auto record_at = [&](double time, const double* y) {
     load_state(state, time, y);
     prepare_outputs(model, state, outputs_need_dynamics);
     recorder.record(model, state, time);
+    if (sample++ % frame_every == 0) record_kinematic_frame(model, state, time, results.kinematics);
     if (sensitivities) sensitivities->record(cvode.memory, time, y);
   };
   record_at(0.0, N_VGetArrayPointer(cvode.y));

@@ -1,5 +1,7 @@
 #include "reports/report_case_page.hpp"
 
+#include "reports/kinematics_view.hpp"
+
 #include "reports/gnuplot_plot.hpp"
 #include "reports/report_format.hpp"
 #include "reports/text_escape.hpp"
@@ -142,6 +144,8 @@ std::string case_page(const CasePlan& plan) {
     }
     html += "</table>\n";
   }
+
+  html += kinematics_section(plan.validation->kinematics);
 
   if (!plan.trends.empty()) {
     html += "<h2>Rating history</h2>\n";

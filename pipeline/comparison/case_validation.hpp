@@ -84,6 +84,7 @@ struct CaseValidation {
   std::vector<ScalarComparison> scalars;
   std::vector<InjuryEvaluation> injuries;
   std::vector<CurvePlot> plots;        // in the case's order
+  Kinematics kinematics;               // the run's frames, for the side views
 };
 
 } // namespace cvs

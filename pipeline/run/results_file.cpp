@@ -6,9 +6,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <ctime>
 #include <stdexcept>
+#include <limits>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -181,6 +183,65 @@ Handle write_scalar_dataset(hid_t parent, const std::string& name, double value)
   check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value),
         "writing dataset " + name);
   return dataset;
+}
+
+// A rows x columns table of doubles, row-major.
+void write_table_dataset(hid_t parent, const std::string& name, std::size_t rows, std::size_t columns,
+                         const std::vector<double>& values, const std::string& unit) {
+  const hsize_t dimensions[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
+  const Handle space(H5Screate_simple(2, dimensions, nullptr), H5Sclose, "creating a dataspace");
+  const Handle dataset(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                  H5P_DEFAULT),
+                       H5Dclose, "creating dataset " + name);
+  if (!values.empty())
+    check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          "writing dataset " + name);
+  write_string_attribute(dataset.get(), "unit", unit);
+}
+
+void write_string_dataset(hid_t parent, const std::string& name, const std::vector<std::string>& values);
+
+// /kinematics: the frames of Results::kinematics as tables a viewer can read: per frame the
+// segments' CG positions (frames x 3 segments) and attitudes (frames x 9 segments, rows = segment
+// axes), per belt its vertices (frames x 3 vertices, NaN past the vertices in play); the
+// ellipsoids (segment, semi-axes, centre, orientation) and the planes' corners.
+void write_kinematics(hid_t root, const Kinematics& kinematics) {
+  if (kinematics.frames.empty()) return;
+  const Handle group = create_ordered_group(root, "kinematics");
+  const std::size_t frames = kinematics.frames.size(), segments = kinematics.segments.size();
+  std::vector<double> time, positions, attitudes;
+  for (const KinematicFrame& frame : kinematics.frames) {
+    time.push_back(frame.time);
+    for (const auto& p : frame.positions) positions.insert(positions.end(), p.begin(), p.end());
+    for (const auto& a : frame.attitudes) attitudes.insert(attitudes.end(), a.begin(), a.end());
+  }
+  write_table_dataset(group.get(), "time", frames, 1, time, "s");
+  write_string_dataset(group.get(), "segments", kinematics.segments);
+  write_table_dataset(group.get(), "segment_positions", frames, 3 * segments, positions, "m");
+  write_table_dataset(group.get(), "segment_attitudes", frames, 9 * segments, attitudes, "1");
+  std::vector<double> ellipsoids;
+  for (const KinematicEllipsoid& e : kinematics.ellipsoids) {
+    ellipsoids.push_back(e.segment);
+    ellipsoids.insert(ellipsoids.end(), e.semi_axes.begin(), e.semi_axes.end());
+    ellipsoids.insert(ellipsoids.end(), e.center.begin(), e.center.end());
+    ellipsoids.insert(ellipsoids.end(), e.orientation.begin(), e.orientation.end());
+  }
+  write_table_dataset(group.get(), "ellipsoids", kinematics.ellipsoids.size(), 16, ellipsoids, "m");
+  write_string_dataset(group.get(), "planes", kinematics.planes);
+  std::vector<double> corners;
+  for (const auto& c : kinematics.plane_corners) corners.insert(corners.end(), c.begin(), c.end());
+  write_table_dataset(group.get(), "plane_corners", kinematics.planes.size(), 9, corners, "m");
+  write_string_dataset(group.get(), "belts", kinematics.belts);
+  for (std::size_t b = 0; b < kinematics.belts.size(); ++b) {
+    std::size_t most = 0;
+    for (const KinematicFrame& frame : kinematics.frames) most = std::max(most, frame.belts[b].size());
+    std::vector<double> vertices(frames * 3 * most, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t f = 0; f < frames; ++f)
+      for (std::size_t v = 0; v < kinematics.frames[f].belts[b].size(); ++v)
+        for (int k = 0; k < 3; ++k) vertices[f * 3 * most + 3 * v + k] = kinematics.frames[f].belts[b][v][k];
+    check_member_name(kinematics.belts[b], "belt");
+    write_table_dataset(group.get(), "belt_" + kinematics.belts[b], frames, 3 * most, vertices, "m");
+  }
 }
 
 void write_string_dataset(hid_t parent, const std::string& name, const std::vector<std::string>& values) {
@@ -405,6 +466,7 @@ void write_layout(const Results& results, const ResultsMetadata& metadata, const
   }
 
   write_string_dataset(root.get(), "messages", results.messages);
+  write_kinematics(root.get(), results.kinematics);
   root.close("closing the file");
 }
 

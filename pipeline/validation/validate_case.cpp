@@ -23,7 +23,10 @@ CaseValidation validate_case(const std::filesystem::path& case_file, const std::
   validation.succeeded = run.succeeded;
   validation.error = run.error;
   validation.warnings = run.warnings;
-  if (run.results) validation.solver = run.results->solver;
+  if (run.results) {
+    validation.solver = run.results->solver;
+    validation.kinematics = run.results->kinematics;
+  }
   if (run.succeeded) {
     try {
       compare_with_measurements(*run.loaded, *run.results, validation);

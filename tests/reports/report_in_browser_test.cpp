@@ -47,6 +47,12 @@ for (const page of pages) {
     ++checked;
     if (load(target.href.split('#')[0]) === null) problems.push('broken link ' + target.href + ' in ' + page);
   }
+  for (const view of document_of_page.querySelectorAll('svg.side-view')) {
+    ++checked;
+    const bodies = view.querySelectorAll('ellipse');
+    if (bodies.length === 0 || !(bodies[0] instanceof SVGEllipseElement) || !(bodies[0].rx.baseVal.value > 0))
+      problems.push('side view without bodies in ' + page);
+  }
   for (const element of document_of_page.querySelectorAll('[src]')) {
     const target = new URL(element.getAttribute('src'), base);
     if (target.protocol !== 'file:') { problems.push('network resource ' + target.href + ' in ' + page); continue; }
@@ -76,15 +82,17 @@ TEST(ReportInBrowser, EveryPagePlotAndLinkResolvesInHeadlessChromium) {
   fs::remove_all(directory);
   fs::create_directories(directory);
   // A real report: verification cases with reference curves, one with scalars, a static air-bag
-  // test with simulated curves and no measurements, and a failed case.
+  // test with simulated curves and no measurements, a head-neck pendulum with its side views, and
+  // a failed case.
   std::vector<CaseValidation> validations;
   for (const char* name : {"verification/compound_pendulum", "verification/neck_torsion_fixture_3",
-                           "airbag_static/configuration_1_031psi"}) {
+                           "airbag_static/configuration_1_031psi", "head_neck_pendulum/head_0deg_test8"}) {
     const fs::path case_file = fs::path(CVS_SOURCE_DIR) / "cases" / (std::string(name) + ".json");
     validations.push_back(validate_case(case_file, directory / "results" / (std::string(name) + ".h5")));
     ASSERT_TRUE(validations.back().succeeded) << validations.back().error;
   }
   ASSERT_FALSE(validations[2].plots.empty()) << "the simulated curves' plots are among those checked";
+  ASSERT_FALSE(validations[3].kinematics.frames.empty()) << "a case with side views is among those checked";
   std::ofstream(directory / "broken.json") << "{\"name\": 1}";
   validations.push_back(validate_case(directory / "broken.json", directory / "results" / "broken.h5"));
   const fs::path report = directory / "report";

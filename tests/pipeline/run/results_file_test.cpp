@@ -273,5 +273,50 @@ TEST_F(ResultsFileTest, ReaderAcceptsFixedLengthStringAttributes) {
   EXPECT_EQ(read_results_file(file).case_name, "renamed_case");
 }
 
+TEST_F(ResultsFileTest, KinematicsGoToTablesAViewerReads) {
+  Results written = results_to_write();
+  written.kinematics.segments = {"PEND", "BOB"};
+  written.kinematics.ellipsoids = {{1, {0.1, 0.1, 0.2}, {0, 0, 0.05}, {1, 0, 0, 0, 1, 0, 0, 0, 1}}};
+  written.kinematics.planes = {"floor"};
+  written.kinematics.plane_corners = {{0, 0, 1, 1, 0, 1, 0, 1, 1}};
+  written.kinematics.belts = {"lap"};
+  for (int f = 0; f < 3; ++f) {
+    KinematicFrame frame;
+    frame.time = 0.001 * f;
+    frame.positions = {{0, 0, 0}, {0.1 * f, 0, 0.5}};
+    frame.attitudes = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    frame.belts = {std::vector<std::array<double, 3>>(f == 1 ? 2 : 3, {0.0, 0.0, 0.0})};
+    written.kinematics.frames.push_back(frame);
+  }
+  const fs::path file = directory_ / "kinematics.h5";
+  write_results_file(written, sample_metadata(), file);
+  const hid_t handle = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(handle, 0);
+  auto dimensions = [&](const std::string& name) {
+    const hid_t dataset = H5Dopen2(handle, name.c_str(), H5P_DEFAULT);
+    EXPECT_GE(dataset, 0) << name;
+    const hid_t space = H5Dget_space(dataset);
+    hsize_t dims[2] = {0, 0};
+    const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+    H5Sclose(space);
+    H5Dclose(dataset);
+    return std::vector<hsize_t>(dims, dims + rank);
+  };
+  EXPECT_EQ(dimensions("/kinematics/time"), (std::vector<hsize_t>{3, 1}));
+  EXPECT_EQ(dimensions("/kinematics/segment_positions"), (std::vector<hsize_t>{3, 6}));
+  EXPECT_EQ(dimensions("/kinematics/segment_attitudes"), (std::vector<hsize_t>{3, 18}));
+  EXPECT_EQ(dimensions("/kinematics/ellipsoids"), (std::vector<hsize_t>{1, 16}));
+  EXPECT_EQ(dimensions("/kinematics/plane_corners"), (std::vector<hsize_t>{1, 9}));
+  EXPECT_EQ(dimensions("/kinematics/belt_lap"), (std::vector<hsize_t>{3, 9})) << "the most vertices in play, NaN past them";
+  std::vector<double> positions(18);
+  const hid_t dataset = H5Dopen2(handle, "/kinematics/segment_positions", H5P_DEFAULT);
+  ASSERT_GE(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, positions.data()), 0);
+  H5Dclose(dataset);
+  H5Fclose(handle);
+  EXPECT_DOUBLE_EQ(positions[2 * 6 + 3], 0.2) << "frame 2, BOB's x";
+  // The channels and scalars read back as before.
+  expect_same_results(written, read_results_file(file));
+}
+
 } // namespace
 } // namespace cvs
