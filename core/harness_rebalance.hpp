@@ -1,8 +1,9 @@
-// The quasi-static balance of harness belts (ATB HBPLAY, HPTURB), once per accepted integrator
-// step and at the start: which points lie on their surfaces, the webbing slipping through the
-// points, the points and ties sliding on the surfaces, the limiters stroking, and each stretch's
-// R/G memory. The right-hand side (core/harness_forces) then holds them fixed on their segments
-// until the next accepted step. Works in the State's prepared workspaces: allocation-free.
+// The quasi-static balance of harness belts (ATB HBPLAY, HPTURB), at every belt update (each
+// Harness::update_interval, where the integrator stops and restarts) and at the start: which
+// points lie on their surfaces, the webbing slipping through the points, the points and ties
+// sliding on the surfaces, the limiters stroking, and each stretch's R/G memory. The right-hand
+// side (core/harness_forces) then holds them fixed on their segments until the next update.
+// Works in the State's prepared workspaces: allocation-free.
 #pragma once
 
 #include "core/model.hpp"
@@ -14,7 +15,7 @@ namespace cvs {
 // stretch's reference length from the belt's slack and balances the belts (pretension).
 void initialize_harnesses(const Model& model, State& state);
 
-// After an accepted step of `interval` s (kinematics done at its end).
+// At a belt update, `interval` s after the last (kinematics done at its time).
 void accept_harness_step(const Model& model, State& state, double interval);
 
 // One harness's balance alone, in at most `max_iterations` passes: the webbing slips through each

@@ -99,7 +99,7 @@ struct BeltVertexWorkspace {
 // One stretch of a belt, from a point in play to the next one in play (indexed by the first).
 struct BeltStretchWorkspace {
   double reference_length = 0.0; // L0, m
-  double reference_rate = 0.0;   // dL0/dt over the last accepted step (slip, limiter), m/s
+  double reference_rate = 0.0;   // dL0/dt over the last belt update interval (slip, limiter), m/s
   ForceDeflectionHistory history; // R/G memory, strain as its deflection
   double length = 0.0;            // m
   double length_rate = 0.0;       // m/s

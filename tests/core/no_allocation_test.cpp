@@ -1,6 +1,6 @@
 // The integrator's right-hand side must not touch the heap: a counting global operator new
 // proves it for a 15-segment chain with every joint type and a contact in its unloading memory,
-// for the same chain wearing a harness (its right-hand side and its rebalance at accepted steps),
+// for the same chain wearing a harness (its right-hand side and its rebalance at belt updates),
 // and for the forward sensitivities' right-hand side.
 #include "core/contact_forces.hpp"
 #include "core/forward_sensitivities.hpp"
