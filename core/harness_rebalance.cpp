@@ -14,9 +14,11 @@ namespace {
 constexpr int settling_pass_factor = 20;
 // A pass moves nothing by more than this part of a stretch (ATB's step scaling, HPTURB).
 constexpr double largest_move_fraction = 0.25;
-// Ties move half of the way their own balance asks for in a pass: the full move, taken after the
-// points and slips of the same pass, overshoots and cycles with them.
-constexpr double tie_relaxation = 0.5;
+// Ties move a quarter of the way their own balance asks for in a pass: the full move, taken after
+// the points and slips of the same pass, overshoots and cycles with them. On the belted sled a
+// full move gave the latch plate 5900 in of travel in 140 ms, half of it 127 in, a quarter 16 in,
+// with fewer balances stopping short (414, 236, 148 of 1400).
+constexpr double tie_relaxation = 0.25;
 // A tie pulled by less than this (N) stays put: the balance is indeterminate as the belts go slack.
 constexpr double smallest_tie_pull = 1.0;
 
