@@ -12,15 +12,15 @@ std::array<double, 9> as_array(const Mat3& m) {
 }
 } // namespace
 
-double kinematic_frame_interval(double end_time, double output_interval) {
-  const double wanted = std::max(end_time / 100.0, output_interval);
-  const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
-  double interval = 10.0 * decade;
+double round_up_to_1_2_5(double value) {
+  const double decade = std::pow(10.0, std::floor(std::log10(value)));
   for (const double mantissa : {1.0, 2.0, 5.0})
-    if (mantissa * decade >= wanted * (1.0 - 1e-9)) {
-      interval = mantissa * decade;
-      break;
-    }
+    if (mantissa * decade >= value * (1.0 - 1e-9)) return mantissa * decade;
+  return 10.0 * decade;
+}
+
+double kinematic_frame_interval(double end_time, double output_interval) {
+  const double interval = round_up_to_1_2_5(std::max(end_time / 100.0, output_interval));
   // A whole number of output intervals.
   const double samples = std::max(1.0, std::round(interval / output_interval));
   return samples * output_interval;

@@ -9,6 +9,9 @@
 
 namespace cvs {
 
+// The smallest 1, 2 or 5 x 10^n at or above `value` (> 0).
+double round_up_to_1_2_5(double value);
+
 // The frames' spacing for a run: a round 1, 2 or 5 x 10^n s giving about 100 frames over the run
 // and a whole number of output intervals (0.14 s at 0.1 ms: 2 ms, so every 20 ms is a frame).
 double kinematic_frame_interval(double end_time, double output_interval);

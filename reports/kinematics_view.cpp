@@ -1,5 +1,7 @@
 #include "reports/kinematics_view.hpp"
 
+#include "core/kinematic_frames.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -123,12 +125,8 @@ std::string kinematics_section(const Kinematics& kinematics) {
   // Snapshots at a round spacing, at most eight.
   const double end = kinematics.frames.back().time;
   const double step = kinematics.frames.size() > 1 ? kinematics.frames[1].time - kinematics.frames[0].time : end;
-  double spacing = step;
-  for (const double candidate : {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
-    if (candidate >= step * (1.0 - 1e-9) && end / candidate < most_snapshots) {
-      spacing = candidate;
-      break;
-    }
+  // Fewer than most_snapshots intervals over the run, never finer than the frames.
+  const double spacing = round_up_to_1_2_5(std::max(end / most_snapshots * (1.0 + 1e-9), step * (1.0 - 1e-9)));
   html += "<div class=\"snapshots\">\n";
   double next = 0.0;
   for (const KinematicFrame& frame : kinematics.frames) {
