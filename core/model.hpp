@@ -277,7 +277,8 @@ struct Harness {
   // The belts are rebalanced every this many seconds, and the integrator restarts there; between
   // updates the points hold in their segments and the reference lengths are fixed, so the forces
   // are smooth functions of the bodies' motion (a rebalance at every accepted step instead
-  // changes the right-hand side under the integrator at every step and stalls it).
+  // changes the right-hand side under the integrator at every step and stalls it). With several
+  // harnesses, all rebalance together at the smallest of their intervals.
   double update_interval = 1e-4;
 };
 
