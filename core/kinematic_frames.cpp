@@ -45,6 +45,7 @@ Kinematics describe_kinematics(const Model& model) {
   }
   for (const Harness& harness : model.harnesses)
     for (const HarnessBelt& belt : harness.belts) kinematics.belts.push_back(belt.name);
+  for (const StandardBelt& belt : model.standard_belts) kinematics.belts.push_back(belt.name);
   return kinematics;
 }
 
@@ -61,6 +62,11 @@ void record_kinematic_frame(const Model& model, const State& state, double time,
       for (const int v : belt.play) vertices.push_back(as_array(belt.vertices[v].position));
       frame.belts.push_back(std::move(vertices));
     }
+  // A standard belt as anchor A, its tangent point, the fixed point, B's tangent point, anchor B
+  // (as its workspace last found them).
+  for (const StandardBeltWorkspace& belt : state.standard_belts)
+    frame.belts.push_back({as_array(belt.anchor_point[0]), as_array(belt.tangent_point[0]), as_array(belt.fixed_point_position),
+                           as_array(belt.tangent_point[1]), as_array(belt.anchor_point[1])});
   kinematics.frames.push_back(std::move(frame));
 }
 

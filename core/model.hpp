@@ -282,6 +282,35 @@ struct Harness {
   double update_interval = 1e-4;
 };
 
+// ---- Standard two-point belt (CVS-IV's older belt, run R2049K; ATB BELTRT/BELTG) ----------
+
+// A belt from anchor A over one ellipsoid, through its fixed point C, to anchor B, in the plane
+// of the three (core/standard_belt_geometry). It cannot model a three-point belt: the report's
+// R2049K failed when C fell outside the tangent points (L2343), and the run stops there.
+// Frictionless, one strain e = (L_A + L_B) / L0 - 1 pulls both sides, F_A = F_B = f(max(e, 0));
+// with full friction (C holds the webbing) each side keeps its own reference length once the
+// slack is taken up. Forces act from the tangent points towards the anchors; no rate effect.
+struct StandardBelt {
+  struct Anchor {
+    int segment = reference_frame; // or the vehicle (reference_frame)
+    Vec3 position = Vec3::Zero();  // m, from the segment's CG in its axes, or reference axes
+  };
+  std::string name;
+  int segment = 0;
+  int ellipsoid = 0;
+  Vec3 fixed_point = Vec3::Zero(); // C, m, segment axes: projected onto the ellipsoid at the start
+  Anchor anchor_a, anchor_b;
+  ForceFunction webbing;              // N against strain
+  bool has_energy_absorption = false; // R against strain
+  ForceFunction energy_absorption;
+  bool has_permanent_set = false;     // G against strain
+  ForceFunction permanent_set;
+  bool friction = false;              // full friction at C (ATB's friction function non-zero)
+  // ATB BELT(11): slack >= 0, m; or a total belt length (slack = length - L at t = 0, at least 0).
+  double slack = 0.0;
+  double total_length = -1.0;         // m; negative: slack given
+};
+
 // ---- Air bags (report Section 4.3; ATB card D.4, a pre-inflated bag) ----------------------
 
 // What an effect on a bag's fabric sees: the rise of the gauge pressure above the initial one
@@ -415,7 +444,8 @@ struct OutputRequest {
     prescribed_motion,            // displacement along the motion's direction
     plane_forces,                 // normal, tangential, total, x, y, z: every contact's force on the segments, one plane
     belt,                         // force (at the anchor), force_first, force_last, strain, slip, stroke, points_in_play
-    tie_point                     // x, y, z (reference axes), travel (on its segment's surface)
+    tie_point,                    // x, y, z (reference axes), travel (on its segment's surface)
+    standard_belt                 // force (at A), force_a, force_b, strain, length, wrap_margin
   };
   std::string name;
   Kind kind = Kind::segment_position;
@@ -428,6 +458,7 @@ struct OutputRequest {
   int harness = -1;                         // belt, tie_point
   int belt = -1;                            // belt
   int tie = -1;                             // tie_point
+  int standard_belt = -1;                   // standard_belt
   Vec3 point = Vec3::Zero();                // m, from the CG, segment axes
   bool in_segment_axes = false;
   Mat3 sensor_axes = Mat3::Identity();      // accelerometer: rows are sensor axes in segment axes
@@ -475,6 +506,7 @@ struct Model {
   std::vector<Contact> contacts;
   std::vector<Airbag> airbags;
   std::vector<Harness> harnesses;
+  std::vector<StandardBelt> standard_belts;
   SeatingEquilibrium seating;
   std::vector<PrescribedMotion> prescribed_motions;
   std::vector<OutputRequest> outputs;

@@ -53,6 +53,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> prescribed_motion{"displacement"};
   static const std::vector<std::string> belt{"force", "force_first", "force_last", "strain", "slip", "slip_travel", "stroke", "points_in_play"};
   static const std::vector<std::string> tie_point{"x", "y", "z", "travel"};
+  static const std::vector<std::string> standard_belt{"force", "force_a", "force_b", "strain", "length", "wrap_margin"};
   static const std::vector<std::string> plane_forces{"normal", "tangential", "total", "x", "y", "z"};
   using Kind = OutputRequest::Kind;
   switch (kind) {
@@ -76,6 +77,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
     case Kind::prescribed_motion: return prescribed_motion;
     case Kind::belt: return belt;
     case Kind::tie_point: return tie_point;
+    case Kind::standard_belt: return standard_belt;
     case Kind::plane_forces: return plane_forces;
   }
   return none;
@@ -118,6 +120,12 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::plane_forces, "tangential", "magnitude of the contacts' summed force along the plane"},
     {OutputRequest::Kind::plane_forces, "total", "magnitude of the contacts' summed force on the segments"},
     {OutputRequest::Kind::tie_point, "travel", "path the tie point has slid on its segment's surface since the start"},
+    {OutputRequest::Kind::standard_belt, "force", "webbing tension at anchor A (its load cell)"},
+    {OutputRequest::Kind::standard_belt, "force_a", "webbing tension of side A"},
+    {OutputRequest::Kind::standard_belt, "force_b", "webbing tension of side B"},
+    {OutputRequest::Kind::standard_belt, "strain", "largest strain of the belt's sides"},
+    {OutputRequest::Kind::standard_belt, "length", "length of the belt from anchor A over the body to anchor B"},
+    {OutputRequest::Kind::standard_belt, "wrap_margin", "how far the fixed point lies inside the arc between the tangent points, angle on the section's unit circle (negative: the belt has lost its path)"},
 };
 
 std::string describe(const OutputRequest& request, const std::string& component) {
@@ -146,6 +154,7 @@ std::string describe(const OutputRequest& request, const std::string& component)
     case Kind::prescribed_motion: return "prescribed displacement along the motion's direction";
     case Kind::belt: return "belt " + component;
     case Kind::tie_point: return "tie point position " + component + ", reference axes";
+    case Kind::standard_belt: return "standard belt " + component;
     case Kind::plane_forces: return "summed contact force on the segments, reference axes, " + component;
   }
   return component;
@@ -205,6 +214,7 @@ OutputRecorder::OutputRecorder(const Model& model, Results& results)
         if (request.belt >= 0) channel.source += ", belt " + harness.belts[request.belt].name;
         if (request.tie >= 0) channel.source += ", tie point " + harness.ties[request.tie].name;
       }
+      if (request.standard_belt >= 0) channel.source = "standard belt " + model.standard_belts[request.standard_belt].name;
       if (request.motion >= 0)
         channel.source = "segment " + model.segments[model.prescribed_motions[request.motion].segment].name;
       sources_.push_back({r, static_cast<int>(found - names.begin()), static_cast<int>(results.channels.size())});
@@ -370,6 +380,13 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       case Kind::tie_point: {
         const TieWorkspace& tie = state.harnesses[request.harness].ties[request.tie];
         value = c < 3 ? tie.position[c] : tie.travel;
+        break;
+      }
+      case Kind::standard_belt: {
+        const StandardBeltWorkspace& belt = state.standard_belts[request.standard_belt];
+        const double values[] = {belt.force[0], belt.force[0], belt.force[1], std::max(belt.strain[0], belt.strain[1]),
+                                 belt.side_length[0] + belt.side_length[1], belt.wrap_margin};
+        value = values[c];
         break;
       }
       case Kind::energy: {

@@ -33,6 +33,9 @@ struct SolverStatistics {
   long events = 0;           // root-found events handled (locks, unlocks, stop impulses)
   long reinitializations = 0;
   double wall_seconds = 0.0;
+  // Empty when the run reached its end time; else why it stopped before, with the time (the
+  // channels end there).
+  std::string stopped_early;
 };
 
 // One accelerometer's rigid-body reading before its sensor axes and terms (effects) act: the

@@ -108,6 +108,7 @@ SeatedEquilibrium settle_seated_occupant(Model& model) {
   SeatingProblem problem;
   problem.model = model;
   problem.model.harnesses.clear();
+  problem.model.standard_belts.clear();
   problem.start = problem.model;
   problem.root_joint = model.joint_of_segment.at(seating.segment);
   if (model.joints[problem.root_joint].type != JointType::free)

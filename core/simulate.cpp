@@ -11,6 +11,7 @@
 #include "core/harness_rebalance.hpp"
 #include "core/restart_jacobian.hpp"
 #include "core/seated_equilibrium.hpp"
+#include "core/standard_belt_forces.hpp"
 
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
@@ -245,10 +246,13 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   const SolverSettings& settings = model.solver;
   if (sensitivities && !model.harnesses.empty())
     throw std::invalid_argument("forward sensitivities: harness belts are not covered yet (their rebalance has memory)");
+  if (sensitivities && !model.standard_belts.empty())
+    throw std::invalid_argument("forward sensitivities: standard belts are not covered yet");
   State state = make_state(model);
-  if (!model.harnesses.empty()) {
+  if (!model.harnesses.empty() || !model.standard_belts.empty()) {
     compute_kinematics(model, state);
     initialize_harnesses(model, state);
+    initialize_standard_belts(model, state);
   }
   long events = unlock_overloaded_joints(model, state);
   Results results;
@@ -350,13 +354,23 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     }
     // Contacts remember their loading at accepted steps; belts rebalance at their update times.
     const bool belt_update = belt_interval > 0.0 && time >= next_belt_update * (1.0 - 1e-12);
-    if (!model.contacts.empty() || belt_update) {
+    if (!model.contacts.empty() || belt_update || !model.standard_belts.empty()) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
       if (!model.contacts.empty()) {
         accept_contact_step(model, state);
         track_unloading(state, unloading_at_maximum);
         if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
+      }
+      // A standard belt that has lost its path stops the run; the results so far are kept.
+      if (!model.standard_belts.empty()) {
+        std::string stop = accept_standard_belt_step(model, state);
+        if (!stop.empty()) {
+          stop += "; the run stops there and keeps its results up to then";
+          results.solver.stopped_early = stop;
+          results.messages.push_back(stop);
+          break;
+        }
       }
     }
     if (belt_update) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -77,8 +78,10 @@ StandardBeltPath standard_belt_path(const Vec3& semi_axes, const Vec3& anchor_a,
   const double theta_c = std::atan2(c.y() / p2, c.x() / p1);
   StandardBeltPath path;
   // C must be hidden from both anchors: outside each one's seen arc.
-  auto hidden = [&](const Sight& s) { return std::abs(turn(theta_c - s.phi + M_PI) - M_PI) > s.alpha; };
-  path.wraps_fixed_point = hidden(from_a) && hidden(from_b);
+  auto hidden_by = [&](const Sight& s) { return std::abs(turn(theta_c - s.phi + M_PI) - M_PI) - s.alpha; };
+  const double margin = std::min(hidden_by(from_a), hidden_by(from_b));
+  path.wraps_fixed_point = margin > 0.0;
+  path.wrap_margin = margin;
   if (!path.wraps_fixed_point) return path;
   // From C the belt runs one way round to A's tangent point and the other way to B's; of the two
   // ways the taut belt takes the shorter.
@@ -91,8 +94,8 @@ StandardBeltPath standard_belt_path(const Vec3& semi_axes, const Vec3& anchor_a,
     const double arc_a = direction > 0 ? ellipse_arc(p1, p2, theta_c, t_a) : ellipse_arc(p1, p2, t_a, theta_c);
     const double arc_b = direction > 0 ? ellipse_arc(p1, p2, t_b, theta_c) : ellipse_arc(p1, p2, theta_c, t_b);
     const Vec3 tangent_a = on_section(t_a), tangent_b = on_section(t_b);
-    const StandardBeltPath candidate{true, tangent_a, tangent_b, arc_a, arc_b,
-                                     arc_a + (anchor_a - tangent_a).norm(), arc_b + (anchor_b - tangent_b).norm()};
+    const StandardBeltPath candidate{true,  tangent_a, tangent_b, arc_a, arc_b, arc_a + (anchor_a - tangent_a).norm(),
+                                     arc_b + (anchor_b - tangent_b).norm(), margin};
     if (candidate.length_a + candidate.length_b < best) {
       best = candidate.length_a + candidate.length_b;
       path = candidate;

@@ -19,6 +19,9 @@ struct StandardBeltPath {
   double arc_b = 0.0;
   double length_a = 0.0;          // arc_a + |A - tangent_a|
   double length_b = 0.0;
+  // How far C lies inside the arc hidden from both anchors, as an angle on the section's unit
+  // circle (x1/p1, x2/p2), rad: positive while the belt wraps through C, negative past the failure.
+  double wrap_margin = 0.0;
 };
 
 // In the ellipsoid's own axes, from its centre; `fixed_point` on its surface, the anchors outside

@@ -97,6 +97,15 @@ State make_state(const Model& model) {
       belt_work.sliding.assign(count, 0);
     }
   }
+  // Standard belts: C on its ellipsoid, in the ellipsoid's axes; the reference lengths at t = 0
+  // (core/standard_belt_forces).
+  state.standard_belts.resize(model.standard_belts.size());
+  for (std::size_t b = 0; b < model.standard_belts.size(); ++b) {
+    const StandardBelt& belt = model.standard_belts[b];
+    const Ellipsoid& ellipsoid = model.segments[belt.segment].ellipsoids[belt.ellipsoid];
+    state.standard_belts[b].fixed_point =
+        ellipsoid.orientation * (project_onto_ellipsoid(ellipsoid, belt.fixed_point) - ellipsoid.center);
+  }
 
   for (int j = 0; j < joint_count; ++j) {
     const Joint& joint = model.joints[j];

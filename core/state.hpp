@@ -141,6 +141,27 @@ struct HarnessWorkspace {
   double last_relative_move = 0.0;
 };
 
+// A standard belt now (core/standard_belt_forces).
+struct StandardBeltWorkspace {
+  Vec3 fixed_point = Vec3::Zero();      // C on the ellipsoid, m, ellipsoid axes
+  double reference_length = 0.0;        // L0 of the whole belt, m
+  std::array<double, 2> side_reference{0.0, 0.0}; // L0 of side A and B once friction holds, m
+  bool taken_up = false;                // friction: the slack is taken up and the sides are apart
+  std::array<ForceDeflectionHistory, 2> history; // R/G memory of side A (the whole belt unless friction) and B
+  // The last path found (kept while a trial state has none).
+  std::array<Vec3, 2> tangent_local{Vec3::Zero(), Vec3::Zero()}; // m, segment axes
+  std::array<Vec3, 2> tangent_point{Vec3::Zero(), Vec3::Zero()}; // m, reference axes
+  std::array<Vec3, 2> anchor_point{Vec3::Zero(), Vec3::Zero()};  // m, reference axes
+  std::array<double, 2> side_length{0.0, 0.0}; // arc + straight, m
+  std::array<double, 2> strain{0.0, 0.0};
+  std::array<double, 2> force{0.0, 0.0};       // N, tension of side A and B
+  Vec3 fixed_point_position = Vec3::Zero();    // m, reference axes
+  double wrap_margin = 0.0;                    // rad (StandardBeltPath::wrap_margin)
+  // The geometry failed at the last evaluation: 0 no, 1 C outside the tangent points, 2 anchor A
+  // inside the ellipsoid, 3 anchor B inside, 4 anchors and C in line.
+  int failure = 0;
+};
+
 struct State {
   double time = 0.0;
   Eigen::VectorXd positions;            // q
@@ -161,6 +182,7 @@ struct State {
   std::vector<ForceDeflectionHistory> contact_histories;
   // Belts' points, stretches and memory (core/harness_forces, core/harness_rebalance).
   std::vector<HarnessWorkspace> harnesses;
+  std::vector<StandardBeltWorkspace> standard_belts; // one per Model::standard_belts
   int position_size = 0;
   int velocity_size = 0;
 };

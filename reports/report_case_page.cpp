@@ -92,8 +92,10 @@ std::string case_page(const CasePlan& plan) {
   std::string html = page_start(v.case_name + " \u2014 CVS validation");
   html += "<p><a href=\"../index.html\">\u2190 all cases</a></p>\n";
   html += "<h1>" + html_escape(or_dash(v.case_name)) + "</h1>\n";
-  if (v.succeeded)
-    html += "<p>Status: <span class=\"status-passed\">passed</span></p>\n";
+  if (v.succeeded && !v.solver.stopped_early.empty())
+    html += "<p>Status: " + status_html(v) + ": " + html_escape(v.solver.stopped_early) + "</p>\n";
+  else if (v.succeeded)
+    html += "<p>Status: " + status_html(v) + "</p>\n";
   else
     html += "<p class=\"failed\">Status: <span class=\"status-failed\">FAILED</span>: " + html_escape(or_dash(v.error)) +
             "</p>\n";

@@ -19,6 +19,7 @@ h3 { font-size: 1.05em; margin-top: 1.4em; }
                               R"(.failed { background: #fde3e0; }
 .status-failed { color: #b0170a; font-weight: bold; }
 .status-passed { color: #1f6e25; font-weight: bold; }
+.status-stopped { color: #9a5b00; font-weight: bold; }
 .notice { color: #7a4d00; }
 .count { font-size: 1.1em; font-weight: bold; }
 img.plot { max-width: 100%; height: auto; border: 1px solid #e0e0e0; }
@@ -67,8 +68,10 @@ std::string uncertainty_text(const ScalarComparison& scalar) {
 }
 
 std::string status_html(const CaseValidation& validation) {
-  return validation.succeeded ? "<span class=\"status-passed\">passed</span>"
-                              : "<span class=\"status-failed\">FAILED</span>";
+  if (!validation.succeeded) return "<span class=\"status-failed\">FAILED</span>";
+  // A run that stopped before its end time (its channels end there) is not a pass.
+  if (!validation.solver.stopped_early.empty()) return "<span class=\"status-stopped\">stopped early</span>";
+  return "<span class=\"status-passed\">passed</span>";
 }
 
 } // namespace cvs::validation_report

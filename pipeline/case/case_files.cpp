@@ -22,8 +22,8 @@ const std::vector<std::string> case_keys{"name",     "description", "notes",    
                                          "exclude",  "gravity",     "segments",      "joints",  "planes",
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
                                          "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
-                                         "injury",   "effects",     "airbags",       "harnesses",   "seating",     "prescribed_motions",
-                                         "plots"};
+                                         "injury",   "effects",     "airbags",       "harnesses",
+                                         "standard_belts", "seating", "prescribed_motions", "plots"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};

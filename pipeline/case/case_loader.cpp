@@ -2,6 +2,7 @@
 
 #include "pipeline/case/airbag_reader.hpp"
 #include "pipeline/case/harness_reader.hpp"
+#include "pipeline/case/standard_belt_reader.hpp"
 #include "pipeline/case/seating_reader.hpp"
 #include "pipeline/case/case_files.hpp"
 #include "pipeline/case/comparison_reader.hpp"
@@ -53,6 +54,7 @@ LoadedCase load_case(const std::filesystem::path& file) {
   if (auto solver = top.find("solver")) model.solver = read_solver(*solver);
   if (auto airbags = top.find("airbags")) read_airbags(*airbags, model);
   if (auto harnesses = top.find("harnesses")) read_harnesses(*harnesses, model, functions);
+  if (auto belts = top.find("standard_belts")) read_standard_belts(*belts, model, functions);
   if (auto seating = top.find("seating")) model.seating = read_seating(*seating, model);
   if (auto motions = top.find("prescribed_motions")) read_prescribed_motions(*motions, model);
   // The bag and the prescribed motions are solved quasi-statically only so far.

@@ -52,6 +52,7 @@ const std::vector<OutputKindInfo>& output_kinds() {
       // Harness belts (core/outputs.cpp's order).
       {"belt", Kind::belt, {"belt"}, output_components(Kind::belt)},
       {"tie_point", Kind::tie_point, {"tie"}, output_components(Kind::tie_point)},
+      {"standard_belt", Kind::standard_belt, {"belt"}, output_components(Kind::standard_belt)},
       {"plane_forces", Kind::plane_forces, {"plane"}, output_components(Kind::plane_forces)}};
   return kinds;
 }
@@ -141,7 +142,14 @@ std::vector<OutputRequest> read_output(const JsonValue& value, const Model& mode
     if (index < 0) value.fail((tie ? "unknown tie point " : "unknown belt ") + in_quotes(value.text()));
   };
   if (has_key("plane")) request.plane = read_plane_name(object.at("plane"), model);
-  if (has_key("belt")) find_in_harnesses(object.at("belt"), false, request.harness, request.belt);
+  if (has_key("belt") && info.kind == OutputRequest::Kind::standard_belt) {
+    const JsonValue belt = object.at("belt");
+    for (int b = 0; b < static_cast<int>(model.standard_belts.size()); ++b)
+      if (model.standard_belts[b].name == belt.text()) request.standard_belt = b;
+    if (request.standard_belt < 0) belt.fail("unknown standard belt " + in_quotes(belt.text()));
+  } else if (has_key("belt")) {
+    find_in_harnesses(object.at("belt"), false, request.harness, request.belt);
+  }
   if (has_key("tie")) find_in_harnesses(object.at("tie"), true, request.harness, request.tie);
   if (info.kind == OutputRequest::Kind::prescribed_motion) {
     for (int m = 0; m < static_cast<int>(model.prescribed_motions.size()); ++m)

@@ -47,6 +47,7 @@ int show_command(const std::vector<std::string>& arguments) {
   else
     std::printf("solver %s: %ld steps, %ld right-hand sides, %ld events, %.3f s\n", results.solver.method.c_str(),
                 results.solver.steps, results.solver.rhs_evaluations, results.solver.events, results.solver.wall_seconds);
+  if (!results.solver.stopped_early.empty()) std::printf("STOPPED EARLY: %s\n", results.solver.stopped_early.c_str());
   for (const auto& scalar : results.scalars)
     std::printf("scalar  %-40s %14.6g %s\n", scalar.name.c_str(), scalar.value, scalar.unit.c_str());
   for (const auto& channel : results.channels) {

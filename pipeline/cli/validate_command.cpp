@@ -18,9 +18,11 @@ namespace {
 // The progress lines of one finished case: status and time, then each comparison's rating or why
 // it was not made, and the simulated curves that could not be plotted.
 void print_case_progress(std::size_t finished, std::size_t total, const CaseValidation& validation) {
+  const bool stopped = validation.succeeded && !validation.solver.stopped_early.empty();
   std::printf("[%zu/%zu] %-60s %s %.2f s\n", finished, total, validation.case_file.string().c_str(),
-              validation.succeeded ? "ok    " : "FAILED", validation.wall_seconds);
+              !validation.succeeded ? "FAILED" : stopped ? "STOPPED" : "ok    ", validation.wall_seconds);
   if (!validation.succeeded) std::printf("        %s\n", validation.error.c_str());
+  if (stopped) std::printf("        %s\n", validation.solver.stopped_early.c_str());
   for (const auto& curve : validation.curves) {
     // Rated over time even when plotted against another channel.
     const std::string& name = curve.channel;

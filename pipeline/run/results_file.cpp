@@ -463,6 +463,7 @@ void write_layout(const Results& results, const ResultsMetadata& metadata, const
     write_integer_attribute(solver.get(), "rhs_evals", statistics.rhs_evaluations);
     write_integer_attribute(solver.get(), "events", statistics.events);
     write_integer_attribute(solver.get(), "reinitializations", statistics.reinitializations);
+    if (!statistics.stopped_early.empty()) write_string_attribute(solver.get(), "stopped_early", statistics.stopped_early);
   }
 
   write_string_dataset(root.get(), "messages", results.messages);
@@ -529,6 +530,8 @@ Results read_layout(const std::filesystem::path& file, ResultsMetadata* metadata
     statistics.rhs_evaluations = static_cast<long>(read_integer_attribute(solver.get(), "rhs_evals"));
     statistics.events = static_cast<long>(read_integer_attribute(solver.get(), "events"));
     statistics.reinitializations = static_cast<long>(read_integer_attribute(solver.get(), "reinitializations"));
+    if (H5Aexists(solver.get(), "stopped_early") > 0)
+      statistics.stopped_early = read_string_attribute(solver.get(), "stopped_early");
   }
 
   if (has_link(root.get(), "messages")) results.messages = read_string_dataset(root.get(), "messages");

@@ -177,6 +177,11 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
       if (component == "slip" || component == "slip_travel" || component == "stroke") return Dimension::length;
       return Dimension::force;
     case Kind::tie_point: return Dimension::length;
+    case Kind::standard_belt:
+      if (component == "strain") return Dimension::dimensionless;
+      if (component == "length") return Dimension::length;
+      if (component == "wrap_margin") return Dimension::angle;
+      return Dimension::force;
     case Kind::plane_forces: return Dimension::force;
   }
   return Dimension::dimensionless;

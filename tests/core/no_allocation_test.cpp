@@ -7,7 +7,8 @@
 #include "core/harness_rebalance.hpp"
 #include "core/kinematics.hpp"
 #include "core/simulate.hpp"
-#include "tests/core/test_models.hpp"
+#include "core/standard_belt_forces.hpp"
+#include "tests/core/harness_test_models.hpp"
 
 #include <cvodes/cvodes.h>
 #include <gtest/gtest.h>
@@ -74,14 +75,19 @@ TEST(RightHandSide, AllocatesNothing) {
   EXPECT_GT(allocations.load(), 0);
 }
 
-TEST(HarnessBelts, RightHandSideAndRebalanceAllocateNothing) {
+// The 15-segment chain without gravity, an ellipsoid on each of `segments` for belts to wrap.
+Model chain_for_belts(std::initializer_list<int> segments) {
   Model model = test::mixed_chain(15);
   model.gravity = Vec3::Zero();
   Ellipsoid surface;
   surface.name = "surface";
   surface.semi_axes = Vec3(0.1, 0.08, 0.12);
-  model.segments[0].ellipsoids.push_back(surface);
-  model.segments[3].ellipsoids.push_back(surface);
+  for (const int segment : segments) model.segments[segment].ellipsoids.push_back(surface);
+  return model;
+}
+
+TEST(HarnessBelts, RightHandSideAndRebalanceAllocateNothing) {
+  Model model = chain_for_belts({0, 3});
   // Two belts over the root's ellipsoid and one over segment 3's, meeting at a tie on the root;
   // friction, R and G memory, a limiter and pretension.
   Harness harness;
@@ -97,9 +103,7 @@ TEST(HarnessBelts, RightHandSideAndRebalanceAllocateNothing) {
     belt.last.tie = 0;
     for (int p = 0; p < 3; ++p)
       belt.points.push_back({static_cast<int>(owner[b]), 0, Vec3(0.1, (b == 1 ? 0.03 : -0.03) * (p + 1), 0.0), 0.5, 1.0, false});
-    std::array<double, 6> linear{};
-    linear[1] = 1e5;
-    belt.webbing = polynomial_function(linear, 0.0, 1.0);
+    belt.webbing = test::linear_webbing(1e5);
     belt.has_energy_absorption = true;
     belt.energy_absorption = constant_function(0.3);
     belt.has_permanent_set = true;
@@ -124,6 +128,48 @@ TEST(HarnessBelts, RightHandSideAndRebalanceAllocateNothing) {
   }
   counting = false;
   EXPECT_EQ(allocations.load(), 0);
+}
+
+TEST(StandardBelts, RightHandSideAndAcceptedStepsAllocateNothing) {
+  Model model = chain_for_belts({0});
+  // A taut frictional belt over the root's ellipsoid, one anchor in the vehicle and one in segment 3.
+  StandardBelt belt;
+  belt.name = "lap";
+  belt.fixed_point = Vec3(-0.1, 0.0, 0.0);
+  belt.anchor_a = {reference_frame, Vec3(0.4, -0.4, 0.05)};
+  // Anchor B in segment 3 where it sits in front of the root at the start.
+  {
+    State probe = make_state(model);
+    compute_kinematics(model, probe);
+    belt.anchor_b = {3, probe.segments[3].attitude * (Vec3(0.4, 0.4, 0.05) - probe.segments[3].position)};
+  }
+  belt.webbing = test::linear_webbing(1e5);
+  belt.has_energy_absorption = true;
+  belt.energy_absorption = constant_function(0.3);
+  belt.friction = true;
+  belt.total_length = 0.5;
+  model.standard_belts.push_back(belt);
+  State state = make_state(model);
+  compute_kinematics(model, state);
+  initialize_standard_belts(model, state);
+  // The root 2 cm back from where the belt was put on: taut.
+  state.positions.segment<3>(state.layout[0].position_offset) -= Vec3(0.02, 0.0, 0.0);
+  std::vector<double> y(flat_state_size(state)), dydt(y.size());
+  store_state(state, y.data());
+  state_derivative(model, state, 0.0, y.data(), dydt.data());
+  ASSERT_EQ(state.standard_belts[0].failure, 0);
+  ASSERT_GT(state.standard_belts[0].force[0], 0.0);
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 10; ++i) {
+    state_derivative(model, state, 0.001 * i, y.data(), dydt.data());
+    compute_kinematics(model, state);
+    const std::string stop = accept_standard_belt_step(model, state);
+    asm volatile("" : : "r"(stop.data()) : "memory");
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_TRUE(state.standard_belts[0].taken_up);
 }
 
 int no_right_hand_side(sunrealtype, N_Vector, N_Vector, void*) { return 0; }

@@ -3,7 +3,9 @@
 // weight, 161.64 lb, within 1 % with every segment below 0.05 g; the 140 ms run completes; the
 // belts take up load in the first 20-30 ms of the pulse; and the friction set the report rejected,
 // 0.1 along / 1.0 at the tie point, runs through (its slip and tie-point travel are not more than
-// the 0.5 / 0.5 set's of run R2050G here, against the report's L2349).
+// the 0.5 / 0.5 set's of run R2050G here, against the report's L2349: its tie point's higher
+// friction holds the latch plate; the lower body-point friction alone does slip more); and the
+// standard two-point belt of run R2049K stops where its fixed point leaves the tangent points.
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "tests/test_support/committed_cases.hpp"
@@ -80,6 +82,42 @@ TEST_F(BeltedSled, LowFrictionRunCompletesAndLoadsTheChestHarder) {
   const std::vector<double>& chest = sled_channel(*harness, "chest.accel.r");
   const std::vector<double>& chest_low = sled_channel(*low_friction, "chest.accel.r");
   EXPECT_GT(*std::max_element(chest_low.begin(), chest_low.end()), 1.2 * *std::max_element(chest.begin(), chest.end()));
+}
+
+TEST_F(BeltedSled, LowerFrictionAlongTheBeltAloneSlipsMoreAndMovesTheTiePointFurther) {
+  // The harness case with only the body points' friction along the belt lowered to the rejected
+  // set's 0.1 (the tie point keeps 0.5): the webbing slips more through the points, and the latch
+  // plate travels further.
+  Model model = load_case(test::committed_case_file("belted_sled/run2049_harness")).model;
+  for (HarnessBelt& belt : model.harnesses[0].belts)
+    for (BeltPoint& point : belt.points) point.friction_along = 0.1;
+  const Results slippery = simulate(model);
+  ASSERT_NEAR(slippery.time.back(), 0.14, 1e-9);
+  double slip = 0.0, slip_slippery = 0.0;
+  for (const std::string belt : {"lap_left", "lap_right", "shoulder"}) {
+    slip += sled_channel(*harness, "belt." + belt + ".slip_travel").back();
+    slip_slippery += sled_channel(slippery, "belt." + belt + ".slip_travel").back();
+  }
+  EXPECT_GT(slip_slippery, 1.2 * slip);
+  EXPECT_GT(sled_channel(slippery, "latch_plate.travel").back(), sled_channel(*harness, "latch_plate.travel").back());
+}
+
+TEST(BeltedSledStandardBelt, RunStopsWhereAFixedPointLeavesTheTangentPointsAndKeepsItsResults) {
+  // The report's R2049K: the standard belt "was not designed to model a three-point belt" and the
+  // runs failed on "the location of the fixed point falling outside of the tangent points" (L2343).
+  const Results results = simulate(load_case(test::committed_case_file("belted_sled/run2049_standard_belt")).model);
+  const std::string& stop = results.solver.stopped_early;
+  ASSERT_FALSE(stop.empty()) << "the run went through its 200 ms";
+  EXPECT_EQ(stop.rfind("standard belt ", 0), 0u) << stop;
+  EXPECT_NE(stop.find("outside the tangent points"), std::string::npos) << stop;
+  EXPECT_NE(std::find(results.messages.begin(), results.messages.end(), stop), results.messages.end());
+  // Stopped inside the pulse's aftermath with the belts loaded; every channel kept up to then.
+  ASSERT_FALSE(results.time.empty());
+  EXPECT_GT(results.time.back(), 0.05);
+  EXPECT_LT(results.time.back(), 0.2);
+  for (const Channel& channel : results.channels) EXPECT_EQ(channel.values.size(), results.time.size()) << channel.name;
+  const std::vector<double>& lap = sled_channel(results, "belt.lap.force");
+  EXPECT_GT(*std::max_element(lap.begin(), lap.end()), 500.0 * pound);
 }
 
 } // namespace

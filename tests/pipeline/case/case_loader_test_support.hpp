@@ -92,6 +92,15 @@ class CaseLoaderTest : public ScratchFolderTest {
   std::string file_prefix() const { return (directory_ / "case.json").string() + ": "; }
 };
 
+// The pendulum case with an ellipsoid "body" on BOB and a function "webbing" (25,000 lb per unit
+// strain) for belts to wrap and pull with.
+inline json pendulum_case_for_belts() {
+  json text = json::parse(pendulum_case);
+  text["segments"][1]["ellipsoids"] = json::parse(R"([{"name": "body", "semi_axes": [5, 4, 6]}])");
+  text["functions"] = json::parse(R"({"webbing": {"polynomial": [0, 25000], "end": 1}})");
+  return text;
+}
+
 inline void expect_matrix_near(const Mat3& actual, const Mat3& expected, double tolerance) {
   EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tolerance) << "actual\n" << actual << "\nexpected\n" << expected;
 }

@@ -11,9 +11,7 @@ namespace {
 // The pendulum case (PEND, BOB) wearing a two-belt harness: a lap belt from a vehicle anchor with a
 // limiter over two points of BOB's ellipsoid to a tie point, and a strap from PEND to the tie.
 json harness_case() {
-  json text = json::parse(pendulum_case);
-  text["segments"][1]["ellipsoids"] = json::parse(R"([{"name": "body", "semi_axes": [5, 4, 6]}])");
-  text["functions"] = json::parse(R"({"webbing": {"polynomial": [0, 25000], "end": 1}})");
+  json text = pendulum_case_for_belts();
   text["harnesses"] = json::parse(R"([{
     "name": "restraint", "convergence": "cvs_1980",
     "tie_points": [{"name": "latch", "segment": "BOB", "ellipsoid": "body", "position": [0, 4, 0], "friction": 0.5}],
