@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/force_function.hpp"
+#include "core/spatial.hpp"
 
 #include <Eigen/Core>
 
@@ -14,8 +15,6 @@
 
 namespace cvs {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
 
 // Standard gravity in the report's units, 386.088 in/s^2, here in m/s^2.
 inline constexpr double standard_gravity = 9.80665;

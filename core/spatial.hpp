@@ -10,6 +10,8 @@
 
 namespace cvs {
 
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 

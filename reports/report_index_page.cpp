@@ -35,6 +35,28 @@ std::string simulated_curves_note(const CasePlan& plan) {
   return "; " + std::to_string(count) + " simulated curve" + (count == 1 ? "" : "s") + " (no measurements)";
 }
 
+// A case rated by scalars only (e.g. the pin-spine runs against Table 4-1): each scalar's error
+// beside the "no curve comparisons", worst first; the Scalars table below has the values.
+std::string scalar_comparisons_note(const CasePlan& plan) {
+  std::vector<const ScalarComparison*> rated;
+  std::size_t not_compared = 0;
+  for (const ScalarComparison& scalar : plan.validation->scalars) {
+    if (scalar.error.empty())
+      rated.push_back(&scalar);
+    else
+      ++not_compared;
+  }
+  if (rated.empty() && not_compared == 0) return {};
+  std::stable_sort(rated.begin(), rated.end(), [](const ScalarComparison* a, const ScalarComparison* b) {
+    return std::abs(a->relative_error) > std::abs(b->relative_error);
+  });
+  std::string note = "; scalars: ";
+  for (std::size_t k = 0; k < rated.size(); ++k)
+    note += (k > 0 ? ", " : "") + html_escape(rated[k]->name) + " " + html_escape(percent(rated[k]->relative_error));
+  if (not_compared > 0) note += std::string(rated.empty() ? "" : ", ") + std::to_string(not_compared) + " not compared";
+  return note;
+}
+
 } // namespace
 
 std::string index_page(const std::vector<CasePlan>& plans, const std::vector<DiagnosisSummary>& diagnoses,
@@ -106,7 +128,8 @@ std::string index_page(const std::vector<CasePlan>& plans, const std::vector<Dia
         break;
       case 3:
         html += "<tr>" + case_cell + "<td colspan=\"9\">" + status_html(*row.plan->validation) +
-                "; no curve comparisons" + simulated_curves_note(*row.plan) + "</td></tr>\n";
+                "; no curve comparisons" + scalar_comparisons_note(*row.plan) + simulated_curves_note(*row.plan) +
+                "</td></tr>\n";
         break;
       default:
         html += "<tr>" + case_cell + td(comparison_name(*row.curve)) + metric_cells(*row.curve) + "</tr>\n";

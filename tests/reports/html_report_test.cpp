@@ -335,6 +335,39 @@ TEST(HtmlReportSimulatedCurves, ACaseWithoutPlotsHasNoSuchSection) {
   EXPECT_NE(index.find("no curve comparisons</td>"), std::string::npos);
 }
 
+TEST(HtmlReportScalars, ACaseRatedByScalarsOnlyShowsTheirErrorsOnTheFrontPageWorstFirst) {
+  // Like the pin-spine runs against Table 4-1, or the air-bag sled's HIC against 1109.
+  CaseValidation v = verification_case();
+  for (const auto& [name, error] : std::vector<std::pair<std::string, double>>{{"HIC36", 0.071}, {"time_full", -0.25}}) {
+    ScalarComparison scalar;
+    scalar.name = name;
+    scalar.relative_error = error;
+    v.scalars.push_back(scalar);
+  }
+  ScalarComparison missing;
+  missing.name = "peak";
+  missing.error = "no channel";
+  v.scalars.push_back(missing);
+  ScratchDirectory scratch;
+  write_html_report({v}, scratch.path() / "report");
+  const std::string index = read_all(scratch.path() / "report" / "index.html");
+  EXPECT_NE(index.find("no curve comparisons; scalars: time_full -25.0 %, HIC36 +7.1 %, 1 not compared</td>"),
+            std::string::npos)
+      << index;
+}
+
+TEST(HtmlReportStatus, ARunThatStoppedEarlyIsNotShownAsPassedAndItsPageSaysWhy) {
+  CaseValidation v = verification_case();
+  v.solver.stopped_early = "standard belt lap: at t = 0.1110 s its fixed point on LT has fallen outside the tangent points";
+  ScratchDirectory scratch;
+  write_html_report({v}, scratch.path() / "report");
+  const std::string index = read_all(scratch.path() / "report" / "index.html");
+  EXPECT_NE(index.find("<span class=\"status-stopped\">stopped early</span>"), std::string::npos);
+  EXPECT_EQ(index.find("status-passed\">passed"), std::string::npos) << index;
+  const std::string page = read_all(scratch.path() / "report" / "cases" / "verification_free_fall.html");
+  EXPECT_NE(page.find("stopped early</span>: standard belt lap: at t = 0.1110 s"), std::string::npos);
+}
+
 TEST(HtmlReportEdges, NoCasesAndDuplicateNames) {
   ScratchDirectory scratch;
   write_html_report({}, scratch.path() / "empty");
