@@ -2,6 +2,7 @@
 
 #include "pipeline/json/case_error.hpp"
 #include "pipeline/measured/measured_data_error.hpp"
+#include "tests/test_support/committed_cases.hpp"
 #include "tests/test_support/error_message.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
@@ -186,6 +187,26 @@ TEST_F(MeasuredCsvTest, WriterRejectsChannelsWithDifferentTimes) {
 // The message of the error reading the scalar file `file` raises.
 std::string scalars_error(const fs::path& file) {
   return test::error_message<CaseError>([&] { read_measured_scalars(file); }, "CaseError");
+}
+
+TEST(MeasuredReportScalars, EveryFileOfTheReportsNumbersReadsAndTheAirbagSledsAreAsPrinted) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(test::source_directory / "measured/report")) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    EXPECT_FALSE(read_measured_scalars(entry.path()).empty()) << entry.path();
+  }
+  EXPECT_GE(files, 5u);
+  // Section 5.2 (seed line 2590): HIC 1109 from the test, 2120 from CVS-IV; 0 to 1.3 psi in 2 ms at about 66 ms.
+  const std::vector<MeasuredScalar> sled = read_measured_scalars(test::source_directory / "measured/report/section_5_2_airbag_sled.json");
+  ASSERT_EQ(sled.size(), 5u);
+  EXPECT_EQ(sled[0].name, "test.head_hic");
+  EXPECT_EQ(sled[0].value, 1109);
+  EXPECT_EQ(sled[1].value, 2120);
+  EXPECT_EQ(sled[2].value, 66);
+  EXPECT_EQ(sled[2].unit, "ms");
+  EXPECT_EQ(sled[3].value, 1.3);
+  EXPECT_EQ(sled[3].unit, "psi");
 }
 
 TEST_F(MeasuredCsvTest, ScalarsAreRead) {
