@@ -9,6 +9,7 @@
 #include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
 #include "core/harness_rebalance.hpp"
+#include "core/integrator_failure.hpp"
 #include "core/restart_jacobian.hpp"
 #include "core/seated_equilibrium.hpp"
 #include "core/standard_belt_forces.hpp"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -133,6 +135,8 @@ struct Cvode {
     if (context) SUNContext_Free(&context);
   }
 };
+
+void quiet_error_handler(int, const char*, const char*, char*, void*) {}
 
 void check(int flag, const char* call, double time) {
   if (flag < 0)
@@ -272,6 +276,8 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   cvode.memory = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, cvode.context);
   check(CVodeInit(cvode.memory, right_hand_side, 0.0, cvode.y), "CVodeInit", 0.0);
   check(CVodeSetUserData(cvode.memory, &integration), "CVodeSetUserData", 0.0);
+  // CVODE's own error printout is left out: a failure is reported by the run's message instead.
+  check(CVodeSetErrHandlerFn(cvode.memory, quiet_error_handler, nullptr), "CVodeSetErrHandlerFn", 0.0);
   check(CVodeSStolerances(cvode.memory, settings.relative_tolerance, settings.absolute_tolerance), "CVodeSStolerances", 0.0);
   if (bdf) {
     cvode.matrix = SUNDenseMatrix(size, size, cvode.context);
@@ -345,7 +351,27 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   set_stop_time();
   while (next_output < output_count) {
     const int flag = CVode(cvode.memory, settings.end_time, cvode.y, &time, CV_ONE_STEP);
-    check(flag, "CVode", time);
+    // CVODE gave up: say where and in what, and keep the results up to the last step reached.
+    if (flag < 0) {
+      std::vector<double> errors(size), weights(size);
+      N_Vector errors_vector = N_VMake_Serial(size, errors.data(), cvode.context);
+      N_Vector weights_vector = N_VMake_Serial(size, weights.data(), cvode.context);
+      CVodeGetEstLocalErrors(cvode.memory, errors_vector);
+      CVodeGetErrWeights(cvode.memory, weights_vector);
+      N_VDestroy(errors_vector);
+      N_VDestroy(weights_vector);
+      double last_step = 0.0;
+      CVodeGetLastStep(cvode.memory, &last_step);
+      load_state(state, time, N_VGetArrayPointer(cvode.y));
+      char* flag_name = CVodeGetReturnFlagName(flag);
+      const std::string stop = describe_integrator_failure(model, state, flag_name, time, last_step, errors.data(),
+                                                           weights.data(), size) +
+                               "; the run stops there and keeps its results up to then";
+      std::free(flag_name);
+      results.solver.stopped_early = stop;
+      results.messages.push_back(stop);
+      break;
+    }
     while (next_output < output_count && next_output * interval <= time * (1.0 + 1e-12)) {
       const double output_time = std::min(next_output * interval, time);
       check(CVodeGetDky(cvode.memory, output_time, 0, cvode.interpolated), "CVodeGetDky", output_time);
