@@ -8,6 +8,7 @@
 #include "core/outputs.hpp"
 #include "core/quasi_static.hpp"
 #include "core/contact_forces.hpp"
+#include "core/contact_pass_through.hpp"
 #include "core/harness_rebalance.hpp"
 #include "core/integrator_failure.hpp"
 #include "core/restart_jacobian.hpp"
@@ -327,6 +328,9 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   long reinitializations = 0, steps = 0, rhs_evaluations = 0;
   std::vector<double> first_contact_time(model.contacts.size(), -1.0);
   std::vector<UnloadingAtMaximum> unloading_at_maximum(model.contacts.size());
+  // Contacts whose ellipsoid goes through its plane between accepted steps.
+  compute_kinematics(model, state);
+  PassThroughWatch pass_through = start_pass_through_watch(model, state, 0.0);
   // A contact that holds from the start has its first contact at t = 0.
   for (std::size_t c = 0; c < model.contacts.size(); ++c)
     if (state.contacts[c].in_contact) first_contact_time[c] = 0.0;
@@ -386,6 +390,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       if (!model.contacts.empty()) {
         accept_contact_step(model, state);
         track_unloading(state, unloading_at_maximum);
+        watch_pass_through(model, state, time, pass_through);
         if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
       }
       // A standard belt that has lost its path stops the run; the results so far are kept.
@@ -448,6 +453,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
 
   add_counters();
   report_unloading_fallbacks(model, unloading_at_maximum, results);
+  for (std::string& message : pass_through_messages(model, pass_through)) results.messages.push_back(std::move(message));
   for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
     const HarnessWorkspace& work = state.harnesses[h];
     if (work.iteration_limit_hits == 0) continue;
