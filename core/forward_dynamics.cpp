@@ -3,6 +3,7 @@
 #include "core/joint_torque.hpp"
 #include "core/kinematics.hpp"
 #include "core/contact_forces.hpp"
+#include "core/airbag_forces.hpp"
 #include "core/harness_forces.hpp"
 #include "core/standard_belt_forces.hpp"
 #include "core/vehicle_motion.hpp"
@@ -207,6 +208,7 @@ void forward_dynamics(const Model& model, State& state) {
   apply_contact_forces(model, state);
   apply_harness_forces(model, state);
   apply_standard_belt_forces(model, state);
+  apply_airbag_forces(model, state);
   articulated_body_passes(model, state, true, -1, Vec6::Zero());
   compute_position_derivatives(model, state);
 }

@@ -3,6 +3,8 @@
 // Axes follow CVS: X forward, Y right, Z down; gravity is (0, 0, +g) in the reference frame.
 #pragma once
 
+#include "core/airbag_gas_law.hpp"
+#include "core/airbag_gas_supply.hpp"
 #include "core/force_function.hpp"
 #include "core/spatial.hpp"
 
@@ -365,6 +367,18 @@ struct Airbag {
   double friction = 0.0;
   std::vector<AirbagContact> contacts;
   std::vector<AirbagVolumeTerm> volume_terms; // enabled fabric effects
+  // Inflating from a gas supply in a dynamic run (ATB's bag; report Section 5.2), else
+  // pre-inflated. The bag is fixed in the vehicle (its own rigid-body motion is still to come): it
+  // grows from `deployment_point` along its x axis (orientation row 0) with zero gauge pressure
+  // until full (core/airbag_deployment), then its gas follows core/airbag_gas_law.
+  bool inflating = false;
+  GasSupply supply;
+  Vec3 deployment_point = Vec3::Zero(); // m, reference (vehicle) axes
+  // ATB V.3 counts what the bodies press into the deploying bag as volume it fills (the pressure
+  // then rises gradually from full); CVS-IV of 1980 did not, and its bag's pressure stepped (the
+  // report's 0 to 1.3 psi in 2 ms, L2590).
+  bool accommodate_penetration_during_deployment = true;
+  BagVent vent;
 };
 
 // A segment moved along a straight line by a table of displacement against time (the

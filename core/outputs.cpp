@@ -1,5 +1,7 @@
 #include "core/outputs.hpp"
 
+#include "core/airbag_penetration.hpp"
+
 #include "core/rotation.hpp"
 
 #include <algorithm>
@@ -338,10 +340,38 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
         value = values[c];
         break;
       }
-      // Air bags and prescribed motions are solved by the quasi-static analysis only (the loader
-      // refuses them in a dynamic one).
-      case Kind::airbag:
-      case Kind::airbag_contact:
+      // Air bags in a dynamic run (core/airbag_forces); the quasi-static analysis records its own.
+      case Kind::airbag: {
+        const AirbagWorkspace& bag = state.airbags[request.airbag];
+        const double gas_volume = ellipsoid_volume(bag.semi_axes) - bag.penetration_volume;
+        const Vec3 axis = model.airbags[request.airbag].orientation.row(0).transpose();
+        const double values[] = {bag.gauge_pressure,
+                                 bag.absolute_pressure,
+                                 gas_volume,
+                                 gas_volume - bag.start_gas_volume,
+                                 (gas_volume - bag.start_gas_volume) / bag.start_gas_volume,
+                                 bag.penetration_volume,
+                                 (bag.center - bag.start_center).dot(axis)};
+        value = values[c];
+        break;
+      }
+      case Kind::airbag_contact: {
+        const AirbagWorkspace& bag = state.airbags[request.airbag];
+        const BagPenetration& penetration = bag.contacts[request.contact];
+        const Vec3& force = bag.contact_forces[request.contact];
+        const bool touching = penetration.in_contact();
+        const double values[] = {force.norm(),
+                                 force.x(),
+                                 force.y(),
+                                 force.z(),
+                                 touching ? penetration.area : 0.0,
+                                 penetration.depth,
+                                 touching ? penetration.volume : 0.0,
+                                 0.0};
+        value = values[c];
+        break;
+      }
+      // Prescribed motions drive the quasi-static analysis only (the loader refuses them in a dynamic one).
       case Kind::prescribed_motion: value = std::numeric_limits<double>::quiet_NaN(); break;
       case Kind::belt: {
         const HarnessBelt& belt = model.harnesses[request.harness].belts[request.belt];

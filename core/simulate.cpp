@@ -7,6 +7,7 @@
 #include "core/kinematics.hpp"
 #include "core/outputs.hpp"
 #include "core/quasi_static.hpp"
+#include "core/airbag_forces.hpp"
 #include "core/contact_forces.hpp"
 #include "core/contact_pass_through.hpp"
 #include "core/harness_rebalance.hpp"
@@ -72,8 +73,9 @@ struct Integration {
   std::vector<JointEvent> events;
   ForwardSensitivities* sensitivities = nullptr; // null: no forward sensitivities
   RestartJacobian* jacobian = nullptr;           // null: CVODE's own difference quotients
-  // After the joint events' roots come one per contact: its contact measure (contact onset).
-  int root_count() const { return static_cast<int>(events.size() + model->contacts.size()); }
+  // After the joint events' roots come one per contact (its contact measure: contact onset) and
+  // one per air bag (its full inflation).
+  int root_count() const { return static_cast<int>(events.size() + model->contacts.size() + model->airbags.size()); }
 };
 
 int right_hand_side(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -114,6 +116,13 @@ int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) 
   for (std::size_t i = 0; i < joint_events; ++i)
     g[i] = joint_event_function(*integration->model, state, integration->events[i]);
   for (std::size_t c = 0; c < state.contacts.size(); ++c) g[joint_events + c] = state.contacts[c].contact_measure;
+  if (!integration->model->airbags.empty()) {
+    if (joint_events == 0) compute_kinematics(*integration->model, state);
+    compute_airbags(*integration->model, state);
+    const std::size_t first = joint_events + state.contacts.size();
+    for (std::size_t b = 0; b < state.airbags.size(); ++b)
+      g[first + b] = airbag_inflation_root(*integration->model, state, static_cast<int>(b));
+  }
   return 0;
 }
 
@@ -251,6 +260,8 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   const SolverSettings& settings = model.solver;
   if (sensitivities && !model.harnesses.empty())
     throw std::invalid_argument("forward sensitivities: harness belts are not covered yet (their rebalance has memory)");
+  if (sensitivities && !model.airbags.empty())
+    throw std::invalid_argument("forward sensitivities: air bags in a dynamic run are not covered yet");
   if (sensitivities && !model.standard_belts.empty())
     throw std::invalid_argument("forward sensitivities: standard belts are not covered yet");
   State state = make_state(model);
@@ -258,6 +269,10 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     compute_kinematics(model, state);
     initialize_harnesses(model, state);
     initialize_standard_belts(model, state);
+  }
+  if (!model.airbags.empty()) {
+    compute_kinematics(model, state);
+    initialize_airbags(model, state);
   }
   long events = unlock_overloaded_joints(model, state);
   Results results;
@@ -343,7 +358,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     CVodeGetNumRhsEvals(cvode.memory, &count);
     rhs_evaluations += count;
   };
-  double time = 0.0, belt_update_time = 0.0;
+  double time = 0.0, belt_update_time = 0.0, accepted_time = 0.0;
   // Belts rebalance at fixed intervals, the integrator stopping and restarting there.
   double belt_interval = 0.0;
   for (const Harness& harness : model.harnesses)
@@ -384,7 +399,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     }
     // Contacts remember their loading at accepted steps; belts rebalance at their update times.
     const bool belt_update = belt_interval > 0.0 && time >= next_belt_update * (1.0 - 1e-12);
-    if (!model.contacts.empty() || belt_update || !model.standard_belts.empty()) {
+    if (!model.contacts.empty() || belt_update || !model.standard_belts.empty() || !model.airbags.empty()) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       compute_kinematics(model, state);
       if (!model.contacts.empty()) {
@@ -392,6 +407,12 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
         track_unloading(state, unloading_at_maximum);
         watch_pass_through(model, state, time, pass_through);
         if (sensitivities) sensitivities->accept_step(cvode.memory, time, N_VGetArrayPointer(cvode.y));
+      }
+      // Bags let gas out through their vents, and deploying ones take in what the bodies press.
+      if (!model.airbags.empty()) {
+        compute_airbags(model, state);
+        accept_airbag_step(model, state, time - accepted_time);
+        accepted_time = time;
       }
       // A standard belt that has lost its path stops the run; the results so far are kept.
       if (!model.standard_belts.empty()) {
@@ -433,6 +454,13 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       if (state_changed) events += unlock_overloaded_joints(model, state);
       for (std::size_t c = 0; c < model.contacts.size(); ++c)
         if (found[pending.size() + c] != 0 && first_contact_time[c] < 0.0) first_contact_time[c] = time;
+      // A bag that has just become full: its gas carries pressure from here; the integrator restarts.
+      for (std::size_t b = 0; b < model.airbags.size(); ++b)
+        if (found[pending.size() + model.contacts.size() + b] != 0) {
+          fill_airbag(model, state, static_cast<int>(b), time);
+          state_changed = true;
+          ++events;
+        }
       if (state_changed) {
         std::vector<double> before;
         if (sensitivities) before.assign(N_VGetArrayPointer(cvode.y), N_VGetArrayPointer(cvode.y) + size);
@@ -465,6 +493,11 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
                   work.iteration_limit_hits, work.rebalances);
     results.messages.push_back(text);
   }
+  for (std::size_t b = 0; b < model.airbags.size(); ++b)
+    if (model.airbags[b].inflating)
+      results.scalars.push_back({model.airbags[b].name + ".time_full", state.airbags[b].full_time, "s",
+                                 state.airbags[b].full_time < 0.0 ? "the bag did not become full during the run (-1)"
+                                                                  : "time the deploying bag became full"});
   for (std::size_t c = 0; c < model.contacts.size(); ++c) {
     Scalar scalar;
     scalar.name = model.contacts[c].name + ".time_of_first_contact";

@@ -97,6 +97,12 @@ State make_state(const Model& model) {
       belt_work.sliding.assign(count, 0);
     }
   }
+  // Air bags of a dynamic run (core/airbag_forces): their contacts' workspaces, sized once.
+  state.airbags.resize(model.airbags.size());
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    state.airbags[b].contacts.resize(model.airbags[b].contacts.size());
+    state.airbags[b].contact_forces.assign(model.airbags[b].contacts.size(), Vec3::Zero());
+  }
   // Standard belts: C on its ellipsoid, in the ellipsoid's axes; the reference lengths at t = 0
   // (core/standard_belt_forces).
   state.standard_belts.resize(model.standard_belts.size());

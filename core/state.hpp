@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/force_deflection_history.hpp"
+#include "core/airbag_penetration.hpp"
 #include "core/model.hpp"
 #include "core/plane_geometry.hpp"
 #include "core/spatial.hpp"
@@ -141,6 +142,27 @@ struct HarnessWorkspace {
   double last_relative_move = 0.0;
 };
 
+// An air bag in a dynamic run now (core/airbag_forces).
+struct AirbagWorkspace {
+  bool full = false;                // deployed: its gas carries pressure
+  double full_time = -1.0;          // s, when it became full (-1: not yet)
+  double specific_volume = 0.0;     // v_s, m^3/kg at ambient pressure, fixed at full inflation
+  double vented_mass = 0.0;         // m_out, kg (advanced at accepted steps, ATB's explicit update)
+  double accommodated_volume = 0.0; // V_pen of the last accepted step while deploying, m^3
+  double scale = 0.0;               // of the semi-axes
+  Vec3 semi_axes = Vec3::Zero();    // m
+  Vec3 center = Vec3::Zero();       // m, reference axes
+  double delivered_volume = 0.0;    // V_g, m^3 at ambient pressure
+  double delivered_mass = 0.0;      // m_in, kg
+  double penetration_volume = 0.0;  // m^3
+  double gauge_pressure = 0.0;      // Pa
+  double absolute_pressure = 0.0;   // Pa
+  double start_gas_volume = 0.0;    // m^3, at t = 0
+  Vec3 start_center = Vec3::Zero(); // m, at t = 0
+  std::vector<BagPenetration> contacts; // one per Airbag::contacts, sized once
+  std::vector<Vec3> contact_forces;      // N, on each body, reference axes
+};
+
 // A standard belt now (core/standard_belt_forces).
 struct StandardBeltWorkspace {
   Vec3 fixed_point = Vec3::Zero();      // C on the ellipsoid, m, ellipsoid axes
@@ -183,6 +205,7 @@ struct State {
   // Belts' points, stretches and memory (core/harness_forces, core/harness_rebalance).
   std::vector<HarnessWorkspace> harnesses;
   std::vector<StandardBeltWorkspace> standard_belts; // one per Model::standard_belts
+  std::vector<AirbagWorkspace> airbags;              // dynamic runs: one per Model::airbags
   int position_size = 0;
   int velocity_size = 0;
 };

@@ -1,0 +1,175 @@
+#include "core/airbag_forces.hpp"
+
+#include "core/airbag_deployment.hpp"
+#include "core/airbag_penetration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cvs {
+
+namespace {
+
+// A segment's ellipsoid where it is now.
+PlacedEllipsoid placed_body(const Model& model, const State& state, const AirbagContact& contact) {
+  const SegmentWorkspace& segment = state.segments[contact.segment];
+  const Ellipsoid& ellipsoid = model.segments[contact.segment].ellipsoids[contact.ellipsoid];
+  return {segment.position + segment.attitude.transpose() * ellipsoid.center, ellipsoid.orientation * segment.attitude,
+          ellipsoid.semi_axes};
+}
+
+// The gas at ambient pressure and the supply's temperature, kg/m^3 (the vent's orifice density).
+double ambient_density(const Airbag& bag) {
+  return bag.supply.ambient_pressure / (bag.supply.gas_constant * bag.supply.temperature);
+}
+
+void push_on_segment(SegmentWorkspace& segment, const Vec3& local, const Vec3& force) {
+  const Vec3 force_in_segment = segment.attitude * force;
+  segment.external_force.head<3>() += local.cross(force_in_segment);
+  segment.external_force.tail<3>() += force_in_segment;
+}
+
+// The bag's size and place for `volume` (deploying) or full, and what the bodies press into it.
+void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorkspace& work, bool deploying, double volume) {
+  if (deploying) {
+    const DeploymentGeometry geometry =
+        deployment_geometry(bag.semi_axes, bag.orientation.row(0).transpose(), bag.deployment_point, volume);
+    work.scale = geometry.scale;
+    work.semi_axes = geometry.semi_axes;
+    work.center = geometry.center;
+  } else {
+    work.scale = 1.0;
+    work.semi_axes = bag.semi_axes;
+    work.center =
+        bag.inflating ? Vec3(bag.deployment_point + bag.semi_axes.x() * bag.orientation.row(0).transpose()) : bag.center;
+  }
+  const PlacedEllipsoid placed{work.center, bag.orientation, work.semi_axes};
+  work.penetration_volume = 0.0;
+  for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
+    const AirbagContact& contact = bag.contacts[c];
+    if (contact.target == AirbagContact::Target::plane) {
+      const PlaneGeometry& plane = state.planes[contact.plane];
+      work.contacts[c] = plane_bag_penetration(placed, plane.origin, plane.normal, bag.lens);
+    } else {
+      work.contacts[c] = ellipsoid_bag_penetration(placed, placed_body(model, state, contact), bag.lens);
+    }
+    if (work.contacts[c].in_contact()) work.penetration_volume += work.contacts[c].volume;
+  }
+}
+
+} // namespace
+
+void compute_airbags(const Model& model, State& state) {
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    const Airbag& bag = model.airbags[b];
+    AirbagWorkspace& work = state.airbags[b];
+    if (bag.inflating) {
+      const GasSupplyState gas = gas_supply_state(bag.supply, state.time);
+      work.delivered_volume = gas.delivered_volume;
+      work.delivered_mass = gas.delivered_mass;
+    }
+    const bool deploying = bag.inflating && !work.full;
+    if (deploying && bag.accommodate_penetration_during_deployment) {
+      // ATB V.3: the bag encloses its gas and what the bodies press in at its own size, a fixed
+      // point in that volume (ATB lags it by a step), from the last accepted step's.
+      double pressed = work.accommodated_volume;
+      const double tolerance = 1e-12 * ellipsoid_volume(bag.semi_axes);
+      for (int iteration = 0; iteration < 50; ++iteration) {
+        place_bag(model, state, bag, work, true, work.delivered_volume + pressed);
+        const bool settled = std::abs(work.penetration_volume - pressed) <= tolerance;
+        pressed = work.penetration_volume;
+        if (settled) break;
+      }
+    } else {
+      place_bag(model, state, bag, work, deploying, work.delivered_volume);
+    }
+    // The pressure: none while deploying; the full bag's gas compressed into what is left.
+    work.absolute_pressure = bag.ambient_pressure;
+    if (work.full) {
+      const double gas = work.delivered_mass - work.vented_mass;
+      const double free_volume = std::max(ellipsoid_volume(bag.semi_axes) - work.penetration_volume, 1e-12);
+      work.absolute_pressure =
+          full_bag_pressure(bag.ambient_pressure, std::max(gas, 0.0), work.specific_volume, free_volume, bag.polytropic_exponent);
+    }
+    work.gauge_pressure = std::max(0.0, work.absolute_pressure - bag.ambient_pressure);
+    for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
+      const BagPenetration& penetration = work.contacts[c];
+      work.contact_forces[c] =
+          penetration.in_contact() ? Vec3(work.gauge_pressure * penetration.area * penetration.direction) : Vec3::Zero();
+    }
+  }
+}
+
+void apply_airbag_forces(const Model& model, State& state) {
+  if (model.airbags.empty()) return;
+  compute_airbags(model, state);
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    const Airbag& bag = model.airbags[b];
+    const AirbagWorkspace& work = state.airbags[b];
+    for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
+      const AirbagContact& contact = bag.contacts[c];
+      if (contact.target != AirbagContact::Target::ellipsoid || work.gauge_pressure <= 0.0) continue;
+      if (!work.contacts[c].in_contact()) continue;
+      // On the body at its point deepest in the bag; the vehicle takes the reaction.
+      SegmentWorkspace& segment = state.segments[contact.segment];
+      const Vec3 local = segment.attitude * (work.contacts[c].body_point - segment.position);
+      push_on_segment(segment, local, work.contact_forces[c]);
+      const Vec3 velocity =
+          segment.attitude.transpose() * (Vec3(segment.velocity.tail<3>()) + Vec3(segment.velocity.head<3>()).cross(local));
+      state.dissipation_power -= work.contact_forces[c].dot(velocity);
+    }
+  }
+}
+
+double airbag_inflation_root(const Model& model, const State& state, int b) {
+  const Airbag& bag = model.airbags[b];
+  const AirbagWorkspace& work = state.airbags[b];
+  if (!bag.inflating || work.full) return -1.0;
+  const double pressed = bag.accommodate_penetration_during_deployment ? work.penetration_volume : 0.0;
+  return (work.delivered_volume + pressed) / ellipsoid_volume(bag.semi_axes) - 1.0;
+}
+
+void fill_airbag(const Model& model, State& state, int b, double time) {
+  AirbagWorkspace& work = state.airbags[b];
+  const GasSupplyState gas = gas_supply_state(model.airbags[b].supply, time);
+  work.full = true;
+  work.full_time = time;
+  work.specific_volume = gas.delivered_volume / gas.delivered_mass;
+  work.vented_mass = 0.0;
+}
+
+void initialize_airbags(const Model& model, State& state) {
+  compute_airbags(model, state);
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    const Airbag& bag = model.airbags[b];
+    if (bag.inflating) continue;
+    // A pre-inflated bag is full from the start at its initial pressure: a unit of gas whose
+    // ambient volume makes it so.
+    AirbagWorkspace& work = state.airbags[b];
+    const double free_volume = ellipsoid_volume(bag.semi_axes) - work.penetration_volume;
+    work.full = true;
+    work.full_time = 0.0;
+    work.delivered_mass = 1.0;
+    work.specific_volume = free_volume * std::pow((bag.ambient_pressure + bag.initial_gauge_pressure) / bag.ambient_pressure,
+                                                  1.0 / bag.polytropic_exponent);
+  }
+  compute_airbags(model, state);
+  for (AirbagWorkspace& work : state.airbags) {
+    work.start_gas_volume = ellipsoid_volume(work.semi_axes) - work.penetration_volume;
+    work.start_center = work.center;
+  }
+}
+
+void accept_airbag_step(const Model& model, State& state, double interval) {
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    const Airbag& bag = model.airbags[b];
+    AirbagWorkspace& work = state.airbags[b];
+    if (!work.full) {
+      work.accommodated_volume = work.penetration_volume;
+      continue;
+    }
+    if (bag.inflating) work.vented_mass += interval * vent_mass_rate(bag.vent, work.gauge_pressure, ambient_density(bag));
+  }
+}
+
+} // namespace cvs
