@@ -160,6 +160,13 @@ std::vector<Results> ForwardSensitivities::finish(const Results& nominal) {
   return std::move(results_);
 }
 
+std::string sensitivities_not_covered(const Model& model) {
+  if (model.seating.enabled) return "a seated start is not covered yet (it moves the initial state)";
+  if (model.solver.analysis == Analysis::quasi_static) return "a quasi-static analysis has no time integration";
+  if (!model.harnesses.empty()) return "harness belts are not covered yet (their rebalance has memory)";
+  return "";
+}
+
 SensitivityRun simulate_with_sensitivities(const Model& nominal, const std::vector<Model>& perturbed,
                                            const std::vector<double>& steps) {
   if (nominal.solver.analysis == Analysis::quasi_static)

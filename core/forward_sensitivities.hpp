@@ -26,6 +26,7 @@
 #include <sundials/sundials_nonlinearsolver.h>
 #include <sundials/sundials_nvector.h>
 
+#include <string>
 #include <vector>
 
 namespace cvs {
@@ -38,6 +39,11 @@ struct SensitivityRun {
   Results nominal;
   std::vector<Results> perturbed;
 };
+
+// Why the forward sensitivities do not cover `model`, "" when they do: a seated start (it moves
+// the initial state), a quasi-static analysis (no time integration), harness belts (their
+// rebalance has memory). Differences of whole runs serve there instead.
+std::string sensitivities_not_covered(const Model& model);
 
 // Runs `nominal` with the forward sensitivities to the models `perturbed` (each the nominal one
 // with one parameter moved by steps[i], in whatever unit the caller differentiates in; same

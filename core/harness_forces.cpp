@@ -25,6 +25,46 @@ double webbing_force(const HarnessBelt& belt, const ForceDeflectionHistory& hist
 
 namespace {
 
+// The series compliances' extra length at `tension`, m, and its slope, m/N.
+double compliance_length(const HarnessBelt& belt, double tension, double& slope) {
+  double length = 0.0;
+  slope = 0.0;
+  for (const BeltComplianceTerm& term : belt.compliance_terms) {
+    double term_slope = 0.0;
+    length += term.extra_length(term.parameters, tension, term_slope);
+    slope += term_slope;
+  }
+  return length;
+}
+
+} // namespace
+
+double stretch_force(const HarnessBelt& belt, const ForceDeflectionHistory& history, double strain, double strain_rate,
+                     double belt_reference, double& slope, double& webbing_strain) {
+  webbing_strain = strain;
+  if (belt.compliance_terms.empty() || strain <= 0.0 || belt_reference <= 0.0)
+    return webbing_force(belt, history, strain, strain_rate, slope);
+  // g(e_w) = e_w + c(T(e_w)) / L_b - strain rises from -strain at 0 to >= 0 at strain: Newton's
+  // steps kept inside the bracket, bisection where a step leaves it.
+  double low = 0.0, high = strain, e = strain, rate_factor = 1.0;
+  double tension = 0.0, webbing_slope = 0.0, compliance_slope = 0.0;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    webbing_strain = e;
+    tension = webbing_force(belt, history, e, strain_rate * rate_factor, webbing_slope);
+    const double g = e + compliance_length(belt, tension, compliance_slope) / belt_reference - strain;
+    const double g_slope = 1.0 + compliance_slope * webbing_slope / belt_reference;
+    rate_factor = 1.0 / g_slope; // de_w/d(strain): the webbing's share of the strain rate
+    (g > 0.0 ? high : low) = e;
+    if (std::abs(g) <= 1e-14 * strain || high - low <= 1e-15 * strain) break;
+    const double next = e - g / g_slope;
+    e = next > low && next < high ? next : 0.5 * (low + high);
+  }
+  slope = webbing_slope * rate_factor;
+  return tension;
+}
+
+namespace {
+
 // The segment a belt's anchor or body point is fixed in (reference_frame: a vehicle anchor); tie
 // ends take their tie's.
 int belt_vertex_segment(const HarnessBelt& belt, int vertex) {
@@ -71,6 +111,10 @@ void place_harness_points(const Model& model, State& state, int h) {
 // Tension, length, strain and direction of every stretch in play of a belt.
 void compute_belt_stretches(const HarnessBelt& belt, BeltWorkspace& work) {
   const int count = static_cast<int>(work.play.size());
+  // The belt's reference length, over which its series compliances (effects) spread.
+  double belt_reference = 0.0;
+  if (!belt.compliance_terms.empty())
+    for (int k = 0; k + 1 < count; ++k) belt_reference += work.stretches[work.play[k]].reference_length;
   for (int k = 0; k + 1 < count; ++k) {
     const BeltVertexWorkspace& from = work.vertices[work.play[k]];
     const BeltVertexWorkspace& to = work.vertices[work.play[k + 1]];
@@ -83,7 +127,8 @@ void compute_belt_stretches(const HarnessBelt& belt, BeltWorkspace& work) {
     stretch.strain = stretch.length / reference - 1.0;
     stretch.strain_rate =
         (reference * stretch.length_rate - stretch.length * stretch.reference_rate) / (reference * reference);
-    stretch.force = webbing_force(belt, stretch.history, stretch.strain, stretch.strain_rate, stretch.force_slope);
+    stretch.force = stretch_force(belt, stretch.history, stretch.strain, stretch.strain_rate, belt_reference,
+                                  stretch.force_slope, stretch.webbing_strain);
     // A limiter that can still stroke holds the stretch at its force.
     const bool at_first = k == 0, at_last = k + 2 == count;
     for (int side = 0; side < 2; ++side) {

@@ -15,6 +15,14 @@ namespace cvs {
 double webbing_force(const HarnessBelt& belt, const ForceDeflectionHistory& history, double strain, double strain_rate,
                      double& slope);
 
+// Tension of a stretch at `strain` (L / L0 - 1) with the belt's series compliances
+// (HarnessBelt::compliance_terms) in it: the webbing's own strain e_w and the compliances' extra
+// length c(T) over the belt's reference length `belt_reference` (m) add up to it,
+// strain = e_w + c(T(e_w)) / belt_reference, solved for e_w (c(0) = 0, c rising). Without
+// compliances, webbing_force. `slope` gets dT/d(strain) of the series, `webbing_strain` e_w.
+double stretch_force(const HarnessBelt& belt, const ForceDeflectionHistory& history, double strain, double strain_rate,
+                     double belt_reference, double& slope, double& webbing_strain);
+
 // Positions and velocities of every point and tie, and each stretch in play's length, strain,
 // direction and tension (a limiter that can still stroke caps its stretch's tension), of one
 // harness or of all. Needs compute_kinematics.

@@ -335,13 +335,19 @@ void stroke_limiters(const Model& model, State& state, int h) {
       if (stroke >= end.limiter.max_stroke) continue;
       BeltStretchWorkspace& stretch = work.stretches[work.play[side == 0 ? 0 : count - 2]];
       const double level = end.limiter.force;
+      const double start = stretch.reference_length;
+      // The belt's other stretches' reference length, for a series compliance's share (effects).
+      double others = 0.0;
+      if (!belt.compliance_terms.empty())
+        for (int k = 0; k + 1 < count; ++k) others += work.stretches[work.play[k]].reference_length;
+      others -= start;
       // The reference length at which the webbing force falls to the level: bisection on a bracket
       // widened from the present length (the force falls as the reference length grows).
       auto force_at = [&](double reference) {
-        double slope = 0.0;
-        return webbing_force(belt, stretch.history, stretch.length / reference - 1.0, 0.0, slope);
+        double slope = 0.0, webbing_strain = 0.0;
+        return stretch_force(belt, stretch.history, stretch.length / reference - 1.0, 0.0, others + reference, slope,
+                             webbing_strain);
       };
-      const double start = stretch.reference_length;
       if (force_at(start) <= level) continue;
       double low = start, high = std::max(start, stretch.length);
       while (force_at(high) > level) high *= 1.01;
@@ -454,7 +460,7 @@ void accept_harness_step(const Model& model, State& state, double interval) {
             interval > 0.0 ? (stretch.reference_length - belt_work.previous_reference[belt_work.play[k]]) / interval : 0.0;
         if (!belt.rate_dependent)
           accept_step(stretch.history, belt.webbing, belt.has_energy_absorption ? &belt.energy_absorption : nullptr,
-                      belt.has_permanent_set ? &belt.permanent_set : nullptr, std::max(stretch.strain, 0.0));
+                      belt.has_permanent_set ? &belt.permanent_set : nullptr, std::max(stretch.webbing_strain, 0.0));
       }
     }
   }

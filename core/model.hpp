@@ -241,6 +241,16 @@ struct TiePoint {
   double friction = 0.0;
 };
 
+// A compliance of what a belt presses on, in series with its webbing (an effect, core/effects/:
+// the chest under a shoulder belt, report Section 2.4): the extra length it gives the whole belt
+// at tension `tension` (N), m, and its slope d(length)/d(tension), m/N. Each stretch takes the share
+// of it its reference length has of the belt's (core/harness_forces: stretch_force).
+using BeltComplianceFunction = double (*)(const EffectParameters&, double tension, double& slope);
+struct BeltComplianceTerm {
+  BeltComplianceFunction extra_length = nullptr;
+  EffectParameters parameters{};
+};
+
 // A belt from `first` over its points to `last`. Each stretch between neighbouring points in play
 // carries the webbing force of its strain e = L / L0 - 1 (L0 its reference length), with its own
 // R/G memory (ATB FRCDFL per belt segment), or the rate-dependent form
@@ -261,6 +271,7 @@ struct HarnessBelt {
   ForceFunction rate_function;        // F3: N against strain rate (1/s)
   ForceFunction rate_force;           // F4: N against strain rate (1/s)
   double slack = 0.0;                 // m
+  std::vector<BeltComplianceTerm> compliance_terms; // enabled series compliances (effects)
 };
 
 // Belts joined at tie points, balanced quasi-statically once per accepted integrator step (ATB

@@ -217,8 +217,10 @@ void add_seating_figures(const SeatedEquilibrium& seated, Results& results) {
 } // namespace
 
 Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
+  if (sensitivities)
+    if (const std::string why = sensitivities_not_covered(model); !why.empty())
+      throw std::invalid_argument("forward sensitivities: " + why);
   if (model.seating.enabled) {
-    if (sensitivities) throw std::invalid_argument("forward sensitivities: a seated start is not covered yet (it moves the initial state)");
     Model seated = model;
     const SeatedEquilibrium equilibrium = settle_seated_occupant(seated);
     seated.seating.enabled = false;
@@ -238,13 +240,10 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     return results;
   }
   if (model.solver.analysis == Analysis::quasi_static) {
-    if (sensitivities) throw std::invalid_argument("forward sensitivities: a quasi-static analysis has no time integration");
     return simulate_quasi_static(model);
   }
   const auto wall_start = std::chrono::steady_clock::now();
   const SolverSettings& settings = model.solver;
-  if (sensitivities && !model.harnesses.empty())
-    throw std::invalid_argument("forward sensitivities: harness belts are not covered yet (their rebalance has memory)");
   State state = make_state(model);
   if (!model.harnesses.empty()) {
     compute_kinematics(model, state);

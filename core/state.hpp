@@ -104,6 +104,7 @@ struct BeltStretchWorkspace {
   double length = 0.0;            // m
   double length_rate = 0.0;       // m/s
   double strain = 0.0;
+  double webbing_strain = 0.0;    // the webbing's own, less a series compliance's share (= strain without)
   double strain_rate = 0.0;       // 1/s
   double force = 0.0;             // N, tension
   double force_slope = 0.0;       // dF/d(strain) on the branch in use (0 on a limiter's plateau)

@@ -98,6 +98,7 @@ std::string index_page(const Diagnosis& d, const std::vector<ChannelPlan>& plans
   html += key_row("Case file", mono(d.case_file.string()));
   html += key_row("Measured data", mono(d.measured_source));
   html += key_row("Code version", mono(d.code_version));
+  html += key_row("Jacobians", html_escape(d.jacobian));
   html += key_row("Wall time", html_escape(std::isfinite(d.wall_seconds) ? format("%.1f s", d.wall_seconds) : dash));
   html += key_row("Machine-readable", "<a href=\"diagnosis.json\">diagnosis.json</a>");
   html += "</table>\n";

@@ -4,8 +4,9 @@
 // joint_effect_support and bag_effect_support hold what the joint and the bag effects share.
 //
 // An effect attaches to one model element (a contact, a joint, a segment, an accelerometer, an
-// air bag) and works through the Model's hooks (core/model.hpp: joint torque terms, contact force
-// terms, sensor terms, air bag volume terms), so the engine's pipeline stages know nothing of any particular effect.
+// air bag, a harness belt) and works through the Model's hooks (core/model.hpp: joint torque terms,
+// contact force terms, sensor terms, air bag volume terms, belt compliance terms) or sets a value of
+// its element (a belt's friction or limiter level), so the engine's pipeline stages know nothing of any particular effect.
 #pragma once
 
 #include "core/model.hpp"
@@ -17,11 +18,12 @@
 
 namespace cvs {
 
-enum class EffectTarget { contact, joint, segment, accelerometer, airbag };
+enum class EffectTarget { contact, joint, segment, accelerometer, airbag, belt };
 
 // Conversion constants of the descriptors' defaults and bounds (CVS units to SI).
 inline constexpr double inch_in_meters = 0.0254;            // m
 inline constexpr double pound_in_newtons = 4.4482216152605; // N
+inline constexpr double pound_per_inch = pound_in_newtons / inch_in_meters; // N/m
 inline constexpr double cubic_inch_per_psi = inch_in_meters * inch_in_meters * inch_in_meters /
                                              (pound_in_newtons / (inch_in_meters * inch_in_meters)); // m^3/Pa
 
@@ -58,8 +60,12 @@ struct EnabledEffect {
 const std::vector<EffectDescriptor>& effect_library();
 // The descriptor of `type`, or nullptr.
 const EffectDescriptor* find_effect(std::string_view type);
-// "contact", "joint", "segment", "accelerometer" or "airbag".
+// "contact", "joint", "segment", "accelerometer", "airbag" or "belt".
 std::string target_name(EffectTarget target);
+// The harness belt of index `element` (belts numbered through the harnesses in order, as
+// element_names lists them).
+HarnessBelt& harness_belt(Model& model, int element);
+const HarnessBelt& harness_belt(const Model& model, int element);
 // Names of the model's elements of a target kind, in index order (accelerometers: output names).
 std::vector<std::string> element_names(const Model& model, EffectTarget target);
 // Index of the element named `on`, or -1.

@@ -11,6 +11,7 @@ const std::vector<EffectDescriptor>& effect_library() {
       contact_wall_friction_effect(), structural_mode_effect(),  sensor_misalignment_effect(),
       asymmetric_joint_effect(),      viscoelastic_joint_effect(), joint_hysteresis_effect(),
       pivot_friction_effect(),        bag_fabric_stretch_effect(), bag_fabric_creep_effect(),
+      chest_belt_compliance_effect(), belt_slip_friction_effect(), load_limiter_level_effect(),
   };
   return library;
 }
@@ -28,8 +29,21 @@ std::string target_name(EffectTarget target) {
     case EffectTarget::segment: return "segment";
     case EffectTarget::accelerometer: return "accelerometer";
     case EffectTarget::airbag: return "airbag";
+    case EffectTarget::belt: return "belt";
   }
   return "";
+}
+
+const HarnessBelt& harness_belt(const Model& model, int element) {
+  for (const Harness& harness : model.harnesses) {
+    if (element < static_cast<int>(harness.belts.size())) return harness.belts[element];
+    element -= static_cast<int>(harness.belts.size());
+  }
+  throw std::out_of_range("no harness belt of that index");
+}
+
+HarnessBelt& harness_belt(Model& model, int element) {
+  return const_cast<HarnessBelt&>(harness_belt(static_cast<const Model&>(model), element));
 }
 
 std::vector<std::string> element_names(const Model& model, EffectTarget target) {
@@ -50,6 +64,10 @@ std::vector<std::string> element_names(const Model& model, EffectTarget target) 
       break;
     case EffectTarget::airbag:
       for (const auto& bag : model.airbags) names.push_back(bag.name);
+      break;
+    case EffectTarget::belt:
+      for (const auto& harness : model.harnesses)
+        for (const auto& belt : harness.belts) names.push_back(belt.name);
       break;
   }
   return names;

@@ -16,5 +16,8 @@ EffectDescriptor joint_hysteresis_effect();
 EffectDescriptor pivot_friction_effect();
 EffectDescriptor bag_fabric_stretch_effect();
 EffectDescriptor bag_fabric_creep_effect();
+EffectDescriptor chest_belt_compliance_effect();
+EffectDescriptor belt_slip_friction_effect();
+EffectDescriptor load_limiter_level_effect();
 
 } // namespace cvs

@@ -22,7 +22,7 @@ Dimension dimension_of(const std::string& name) {
       {"frequency", Dimension::frequency},         {"volume_compliance", Dimension::volume_compliance},
       {"mass", Dimension::mass},                   {"moment_of_inertia", Dimension::moment_of_inertia},
       {"spring_linear", Dimension::spring_linear}, {"spring_quadratic", Dimension::spring_quadratic},
-      {"spring_cubic", Dimension::spring_cubic}};
+      {"spring_cubic", Dimension::spring_cubic},   {"linear_stiffness", Dimension::linear_stiffness}};
   const auto found = dimensions.find(name);
   if (found == dimensions.end()) throw std::logic_error("effect parameter of unknown dimension " + name);
   return found->second;
@@ -46,6 +46,7 @@ std::string unit_name(const std::string& dimension, const UnitSystem& units) {
   if (dimension == "spring_linear") return units.length_name + "-" + units.force_name + "/" + units.angle_name;
   if (dimension == "spring_quadratic") return units.length_name + "-" + units.force_name + "/" + units.angle_name + "^2";
   if (dimension == "spring_cubic") return units.length_name + "-" + units.force_name + "/" + units.angle_name + "^3";
+  if (dimension == "linear_stiffness") return units.force_name + "/" + units.length_name;
   if (dimension == "volume_compliance")
     return units.length_name + "^3/" + (units.length_name == "in" && units.force_name == "lb" ? std::string("psi")
                                         : "(" + units.force_name + "/" + units.length_name + "^2)");

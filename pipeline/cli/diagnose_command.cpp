@@ -68,6 +68,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
     write_diagnosis_page(diagnosis, directory);
     std::printf("%s: rating %.3f, noise floor %.3f +- %.3f\n", diagnosis.case_name.c_str(), diagnosis.rating_before,
                 diagnosis.noise_floor, diagnosis.noise_floor_tolerance);
+    std::printf("jacobians: %s\n", diagnosis.jacobian.c_str());
     for (const auto& search : diagnosis.searches) {
       std::printf("depth %d: %s: %s\n", search.depth, search.verdict.c_str(), search.reason.c_str());
       int shown = 0;

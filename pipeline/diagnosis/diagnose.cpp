@@ -1,5 +1,6 @@
 #include "pipeline/diagnosis/diagnose.hpp"
 
+#include "core/forward_sensitivities.hpp"
 #include "core/outputs.hpp"
 
 #include "core/simulate.hpp"
@@ -46,6 +47,11 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   diagnosis.code_version = code_version();
   diagnosis.input_hash = diagnosis_input_hash(loaded, options);
   diagnosis.measured_source = options.measured ? options.measured->string() : "the case's comparisons";
+  const std::string not_covered = sensitivities_not_covered(loaded.model);
+  diagnosis.jacobian = options.jacobian == JacobianSource::run_differences ? "differences of runs"
+                       : not_covered.empty() ? "the integrator's forward sensitivities"
+                                             : "differences of runs: the forward sensitivities asked for do not cover this case (" +
+                                                   not_covered + ")";
   const Results baseline = simulate(loaded.model);
   const std::vector<DiagnosisChannel> channels = diagnosis_channels(loaded, baseline, options.measured);
 

@@ -86,7 +86,8 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
                           {"channels", channels},
                           {"candidates", searches.empty() ? nlohmann::json::array() : searches.front()["candidates"]},
                           {"searches", searches},
-                          {"fix", diagnosis.fix}};
+                          {"fix", diagnosis.fix},
+                          {"jacobian", diagnosis.jacobian}};
   document["leads"] = diagnosis.leads;
   // The ratings, objectives and wall time, each under its member's name.
   constexpr std::pair<const char*, double Diagnosis::*> numbers[] = {

@@ -142,6 +142,8 @@ struct Diagnosis {
   double rating_after = 0.0;                   // with the fix enabled (unexplained: with the leads)
   double objective_before = 0.0, objective_after = 0.0, noise_objective = 0.0;
   double wall_seconds = 0.0;
+  // Where the fits' Jacobians came from, and why differences where sensitivities were asked for.
+  std::string jacobian;
 };
 
 } // namespace cvs

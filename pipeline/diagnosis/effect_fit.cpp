@@ -1,5 +1,6 @@
 #include "pipeline/diagnosis/effect_fit.hpp"
 
+#include "core/forward_sensitivities.hpp"
 #include "core/outputs.hpp"
 #include "core/simulate.hpp"
 #include "pipeline/diagnosis/parameter_corrections.hpp"
@@ -458,8 +459,9 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
     multimodal = multimodal || parameter.dimension == "frequency" || (parameter.dimension == "time" && !parameter.logarithmic);
   }
   const bool cheap = base_run && reuses_base_run(base, effects, fixed);
+  // Where the sensitivities do not cover the model (harness belts, a seated start), differences of runs.
   problem.integrator_sensitivities = settings.jacobian == JacobianSource::integrator_sensitivities && !cheap &&
-                                     base.solver.analysis != Analysis::quasi_static;
+                                     sensitivities_not_covered(base).empty();
   if (n > 0 && (multimodal || cheap) && !settings.refine)
     for (const auto& point : coarse_points(n)) problem.objective(point);
   if (!std::isfinite(problem.best) || problem.best == std::numeric_limits<double>::max()) {

@@ -74,7 +74,8 @@ struct EffectFit {
 // pipeline/diagnosis/sensitivity_jacobian: one run with a sensitivity per parameter). Both cost
 // about one run per parameter (a sensitivity's difference-quotient right-hand side is one more
 // right-hand side); the differences reuse the point's own run, the sensitivities integrate it
-// again, so differences are the default. Runs that reuse the base run are always differenced.
+// again, so differences are the default. Runs that reuse the base run, and models the
+// sensitivities do not cover (core/forward_sensitivities: sensitivities_not_covered), are always differenced.
 enum class JacobianSource { run_differences, integrator_sensitivities };
 
 // How a fit starts and what it may use.

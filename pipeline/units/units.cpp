@@ -103,6 +103,7 @@ double UnitSystem::factor(Dimension dimension) const {
     case Dimension::area: return length * length;
     case Dimension::volume: return length * length * length;
     case Dimension::volume_compliance: return std::pow(length, 5) / force;
+    case Dimension::linear_stiffness: return force / length;
   }
   return 1.0;
 }

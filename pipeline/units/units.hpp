@@ -33,7 +33,8 @@ enum class Dimension {
   pressure,             // force / length^2
   area,                 // length^2
   volume,               // length^3
-  volume_compliance     // volume / pressure (an air bag fabric's stretch)
+  volume_compliance,    // volume / pressure (an air bag fabric's stretch)
+  linear_stiffness      // force / length (a belt's series compliance)
 };
 
 // The base units a case file declares, with the SI value of one unit of each.

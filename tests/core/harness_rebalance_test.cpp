@@ -13,7 +13,11 @@ namespace cvs {
 namespace {
 
 using test::body_points;
+using test::capstan_rig;
 using test::linear_webbing;
+using test::pulled_force;
+using test::straight_belt;
+using test::total_slip;
 
 // The belt's pull on each of its points in play, split into its part along the surface normal
 // (pressing, > 0) and the rest.
@@ -81,34 +85,6 @@ TEST(HarnessRebalance, FrictionlessBeltOverASphereEndsWithEqualStrainsAndPointFo
   for (int v = 1; v <= 6; ++v) EXPECT_NEAR(work.vertices[v].local.y(), 0.0, 1e-5);
 }
 
-// A quarter turn (theta = pi/2) over a long cylinder-like ellipsoid (semi-axes r, 10 r, r along
-// y): from a vehicle anchor level with its top, over it and down to an anchor in the puller.
-Model capstan_rig(int point_count, double friction_along, double slack) {
-  const double r = 0.05;
-  Model model = test::belt_rig(Vec3(r, 10 * r, r), Vec3(r, 0.0, 0.5));
-  const std::string harness_name = "capstan";
-  HarnessBelt belt;
-  belt.name = "rope";
-  belt.first = test::vehicle_anchor(Vec3(-0.5, 0.0, -r));
-  belt.last = test::segment_anchor(1, Vec3::Zero());
-  std::vector<Vec3> positions;
-  for (int i = 0; i < point_count; ++i) {
-    const double a = (i + 0.5) / point_count * std::numbers::pi / 2.0;
-    positions.push_back(Vec3(r * std::sin(a), 0.0, -r * std::cos(a)));
-  }
-  belt.points = body_points(positions, friction_along, 1.0);
-  belt.webbing = linear_webbing(1e5);
-  belt.slack = slack;
-  test::wear_belt(model, harness_name, belt, 1e-9, 500);
-  return model;
-}
-
-double total_slip(const BeltWorkspace& work) {
-  double slip = 0.0;
-  for (const BeltVertexWorkspace& vertex : work.vertices) slip += std::abs(vertex.net_slip);
-  return slip;
-}
-
 TEST(HarnessRebalance, BelowTheFrictionLimitNothingSlips) {
   const Model model = capstan_rig(8, 0.5, -0.002);
   State state = test::settled_state(model);
@@ -128,12 +104,7 @@ TEST(HarnessRebalance, SlippingBeltFollowsTheCapstanLawWithinFivePercentForEight
   for (int points : {8, 16}) {
     const Model model = capstan_rig(points, mu, -0.002);
     State state = test::settled_state(model);
-    // Pulled down 20 mm in 1 mm steps, balanced after each.
-    for (int step = 1; step <= 20; ++step) {
-      test::set_free_position(model, state, 1, Vec3(0.05, 0.0, 0.5 + 1e-3 * step));
-      double move = 0.0;
-      rebalance_harness(model, state, 0, 500, 1e-10, move);
-    }
+    test::pull_capstan_down(model, state);
     const BeltWorkspace& work = state.harnesses[0].belts[0];
     EXPECT_GT(total_slip(work), 1e-3) << "the webbing slipped";
     const double ratio = work.end_force[1] / work.end_force[0];
@@ -141,26 +112,6 @@ TEST(HarnessRebalance, SlippingBeltFollowsTheCapstanLawWithinFivePercentForEight
     // Every point on its friction limit: pull along the surface = mu times the pressing pull.
     for (const PointPull& pull : point_pulls(model, state, 0)) EXPECT_NEAR(pull.tangential, mu * pull.pressing, 1e-3 * pull.pressing);
   }
-}
-
-// A straight belt from a vehicle anchor to the puller, 1 m long, with no points.
-Model straight_belt(double slack, const ForceLimiter& limiter) {
-  Model model = test::belt_rig(Vec3::Constant(0.05), Vec3(0.5, 0.0, 0.0));
-  HarnessBelt belt;
-  belt.name = "strap";
-  belt.first = test::vehicle_anchor(Vec3(-0.5, 0.0, 0.0));
-  belt.first.limiter = limiter;
-  belt.last = test::segment_anchor(1, Vec3::Zero());
-  belt.webbing = linear_webbing(1e5);
-  belt.slack = slack;
-  test::wear_belt(model, "straight", belt, 0.001, 15);
-  return model;
-}
-
-double pulled_force(const Model& model, State& state, double puller_x) {
-  test::set_free_position(model, state, 1, Vec3(puller_x, 0.0, 0.0));
-  accept_harness_step(model, state, 1e-3);
-  return state.harnesses[0].belts[0].end_force[0];
 }
 
 TEST(HarnessRebalance, SlackGivesNoForceUntilTakenUpAnalytic) {

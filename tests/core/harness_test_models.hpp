@@ -10,6 +10,7 @@
 #include "tests/core/test_models.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -121,6 +122,65 @@ inline std::vector<double> stretch_tensions(const BeltWorkspace& work) {
   std::vector<double> tensions;
   for (std::size_t k = 0; k + 1 < work.play.size(); ++k) tensions.push_back(work.stretches[work.play[k]].force);
   return tensions;
+}
+
+// A quarter turn (theta = pi/2) over a long cylinder-like ellipsoid (semi-axes r, 10 r, r along
+// y): from a vehicle anchor level with its top, over it and down to an anchor in the puller.
+inline Model capstan_rig(int point_count, double friction_along, double slack) {
+  const double r = 0.05;
+  Model model = belt_rig(Vec3(r, 10 * r, r), Vec3(r, 0.0, 0.5));
+  const std::string harness_name = "capstan";
+  HarnessBelt belt;
+  belt.name = "rope";
+  belt.first = vehicle_anchor(Vec3(-0.5, 0.0, -r));
+  belt.last = segment_anchor(1, Vec3::Zero());
+  std::vector<Vec3> positions;
+  for (int i = 0; i < point_count; ++i) {
+    const double a = (i + 0.5) / point_count * std::numbers::pi / 2.0;
+    positions.push_back(Vec3(r * std::sin(a), 0.0, -r * std::cos(a)));
+  }
+  belt.points = body_points(positions, friction_along, 1.0);
+  belt.webbing = linear_webbing(1e5);
+  belt.slack = slack;
+  wear_belt(model, harness_name, belt, 1e-9, 500);
+  return model;
+}
+
+// A straight belt from a vehicle anchor to the puller, 1 m long, with no points.
+inline Model straight_belt(double slack, const ForceLimiter& limiter) {
+  Model model = belt_rig(Vec3::Constant(0.05), Vec3(0.5, 0.0, 0.0));
+  HarnessBelt belt;
+  belt.name = "strap";
+  belt.first = vehicle_anchor(Vec3(-0.5, 0.0, 0.0));
+  belt.first.limiter = limiter;
+  belt.last = segment_anchor(1, Vec3::Zero());
+  belt.webbing = linear_webbing(1e5);
+  belt.slack = slack;
+  wear_belt(model, "straight", belt, 0.001, 15);
+  return model;
+}
+
+// Moves the puller to x = puller_x, runs a belt update and returns the tension at the first end.
+inline double pulled_force(const Model& model, State& state, double puller_x) {
+  set_free_position(model, state, 1, Vec3(puller_x, 0.0, 0.0));
+  accept_harness_step(model, state, 1e-3);
+  return state.harnesses[0].belts[0].end_force[0];
+}
+
+// Pulls the capstan rig's puller down 20 mm in 1 mm steps, the harness balanced after each.
+inline void pull_capstan_down(const Model& model, State& state) {
+  for (int step = 1; step <= 20; ++step) {
+    set_free_position(model, state, 1, Vec3(0.05, 0.0, 0.5 + 1e-3 * step));
+    double move = 0.0;
+    rebalance_harness(model, state, 0, 500, 1e-10, move);
+  }
+}
+
+// Webbing slipped through the belt's points, net at each point, summed.
+inline double total_slip(const BeltWorkspace& work) {
+  double slip = 0.0;
+  for (const BeltVertexWorkspace& vertex : work.vertices) slip += std::abs(vertex.net_slip);
+  return slip;
 }
 
 } // namespace cvs::test

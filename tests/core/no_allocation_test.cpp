@@ -4,6 +4,7 @@
 // and for the forward sensitivities' right-hand side.
 #include "core/contact_forces.hpp"
 #include "core/forward_sensitivities.hpp"
+#include "core/effects/effect_library.hpp"
 #include "core/harness_rebalance.hpp"
 #include "core/kinematics.hpp"
 #include "core/simulate.hpp"
@@ -108,6 +109,10 @@ TEST(HarnessBelts, RightHandSideAndRebalanceAllocateNothing) {
     harness.belts.push_back(belt);
   }
   model.harnesses.push_back(harness);
+  // With the belt effects: the chest's series compliance, the friction along one belt, a limiter's level.
+  enable_effect(model, {"chest_belt_compliance", "belt0", test::effect_parameters({600.0 * pound_per_inch, 0.5, 2.0 * inch_in_meters})});
+  enable_effect(model, {"belt_slip_friction", "belt1", test::effect_parameters({0.3})});
+  enable_effect(model, {"load_limiter_level", "belt2", test::effect_parameters({5000.0})});
   State state = make_state(model);
   compute_kinematics(model, state);
   initialize_harnesses(model, state);

@@ -64,7 +64,7 @@ TEST(EffectLibrary, EveryDescriptorIsCompleteAndItsDefaultsLieWithinTheBounds) {
   // What the diagnosis and the loader rely on: a meaning and a source for the report, one to
   // six parameters (EffectParameters holds six) with distinct names, lower < upper, the default
   // inside, logarithmic parameters strictly positive, and both functions set.
-  ASSERT_EQ(effect_library().size(), 9u);
+  ASSERT_EQ(effect_library().size(), 12u);
   for (const EffectDescriptor& descriptor : effect_library()) {
     SCOPED_TRACE(descriptor.type);
     EXPECT_FALSE(descriptor.type.empty());
@@ -102,7 +102,8 @@ TEST(EffectLibrary, TypesAreUniqueAndEachFindsItsOwnDescriptor) {
   // One file per effect, named after the type (core/effects/<type>.cpp).
   EXPECT_EQ(types, (std::set<std::string>{"contact_wall_friction", "structural_mode", "sensor_misalignment",
                                           "asymmetric_joint", "viscoelastic_joint", "joint_hysteresis",
-                                          "pivot_friction", "bag_fabric_stretch", "bag_fabric_creep"}));
+                                          "pivot_friction", "bag_fabric_stretch", "bag_fabric_creep",
+                                          "chest_belt_compliance", "belt_slip_friction", "load_limiter_level"}));
   EXPECT_EQ(find_effect("no_such_effect"), nullptr);
   EXPECT_EQ(find_effect(""), nullptr);
   EXPECT_EQ(find_effect("Pivot_Friction"), nullptr); // case-sensitive, as JSON keys are
@@ -114,6 +115,9 @@ TEST(EffectLibrary, TargetsAndElementNames) {
   EXPECT_EQ(target_name(EffectTarget::segment), "segment");
   EXPECT_EQ(target_name(EffectTarget::accelerometer), "accelerometer");
   EXPECT_EQ(target_name(EffectTarget::airbag), "airbag");
+  EXPECT_EQ(target_name(EffectTarget::belt), "belt");
+  for (const char* type : {"chest_belt_compliance", "belt_slip_friction", "load_limiter_level"})
+    EXPECT_EQ(find_effect(type)->target, EffectTarget::belt) << type;
   EXPECT_EQ(find_effect("contact_wall_friction")->target, EffectTarget::contact);
   EXPECT_EQ(find_effect("structural_mode")->target, EffectTarget::segment);
   EXPECT_EQ(find_effect("sensor_misalignment")->target, EffectTarget::accelerometer);
