@@ -23,7 +23,7 @@ const std::vector<std::string> case_keys{"name",     "description", "notes",    
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
                                          "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
                                          "injury",   "effects",     "airbags",       "harnesses",   "seating",     "prescribed_motions",
-                                         "plots"};
+                                         "plots",    "diagnosis"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};

@@ -3,8 +3,12 @@
 #include "pipeline/case/case_fields.hpp"
 #include "pipeline/units/units.hpp"
 
+#include "pipeline/joined_names.hpp"
+
+#include <algorithm>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace cvs {
 
@@ -63,6 +67,9 @@ ScalarComparisonRequest read_scalar_comparison(const JsonValue& item, const Path
   return request;
 }
 
+// The kinds of element a diagnosis's candidates attach to: the effects' targets, and the measured record.
+const std::vector<std::string> diagnosis_target_names{"contact", "joint", "segment", "accelerometer", "airbag", "belt", "record"};
+
 std::string read_injury_channel(const JsonValue& item) {
   const JsonObject object = item.object();
   object.allow_only({"channel", "notes"});
@@ -82,6 +89,16 @@ void read_comparison_requests(const JsonObject& top, const std::filesystem::path
       loaded.scalar_comparisons.push_back(read_scalar_comparison(item, case_folder));
   if (auto injury = top.find("injury"))
     for (const auto& item : injury->elements()) loaded.injury_channels.push_back(read_injury_channel(item));
+  if (auto diagnosis = top.find("diagnosis")) {
+    const JsonObject scope = diagnosis->object();
+    scope.allow_only({"targets", "notes"});
+    for (const auto& item : scope.at("targets").elements()) {
+      const std::string target = item.text();
+      if (std::find(diagnosis_target_names.begin(), diagnosis_target_names.end(), target) == diagnosis_target_names.end())
+        item.fail("expected one of: " + joined(diagnosis_target_names));
+      loaded.diagnosis_targets.push_back(target);
+    }
+  }
 }
 
 } // namespace cvs

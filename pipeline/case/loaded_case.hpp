@@ -29,6 +29,9 @@ struct LoadedCase {
   std::vector<std::string> injury_channels; // resultant accelerations in g to evaluate
   UnitSystem units;                         // of the case file itself
   std::vector<EnabledEffect> effects;       // the case's "effects", enabled in `model`
+  // The case's "diagnosis": the kinds of element whose effects and corrections cvs diagnose
+  // considers (effect targets and "record"); empty: every kind.
+  std::vector<std::string> diagnosis_targets;
 };
 
 } // namespace cvs

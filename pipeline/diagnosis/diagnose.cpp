@@ -95,6 +95,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
         search_context(model, record_claims, channels, diagnosis.channels, loaded.units, options.max_evaluations, depth == 1);
     if (!diagnosis.searches.empty()) context.previous = &diagnosis.searches.back().candidates;
     context.jacobian = options.jacobian;
+    context.targets = loaded.diagnosis_targets;
     context.screening = options.screening;
     DiagnosisSearch found = search_candidates(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                               diagnosis.noise_floor_tolerance);

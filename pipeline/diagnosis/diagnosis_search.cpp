@@ -78,7 +78,10 @@ struct Candidate {
 // Effects the search may add: every effect x element it attaches to, not already enabled, whose
 // accelerometer (or segment's accelerometers) is among the compared channels when it is a sensor effect.
 std::vector<Candidate> candidate_effects(const Model& model, const std::vector<DiagnosisChannel>& channels,
-                                         const std::set<std::string>& enabled) {
+                                         const std::set<std::string>& enabled, const std::vector<std::string>& targets) {
+  auto in_scope = [&](const std::string& kind) {
+    return targets.empty() || std::find(targets.begin(), targets.end(), kind) != targets.end();
+  };
   std::set<std::string> compared;
   for (const auto& channel : channels) compared.insert(channel.name);
   auto request_compared = [&](const OutputRequest& request) {
@@ -90,6 +93,7 @@ std::vector<Candidate> candidate_effects(const Model& model, const std::vector<D
   };
   std::vector<Candidate> candidates;
   for (const EffectDescriptor& descriptor : effect_library()) {
+    if (!in_scope(target_name(descriptor.target))) continue;
     const std::vector<std::string> names = element_names(model, descriptor.target);
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (names[i].empty() || enabled.count(descriptor.type + " " + names[i])) continue;
@@ -108,6 +112,7 @@ std::vector<Candidate> candidate_effects(const Model& model, const std::vector<D
   // Corrections of the model's values: every element they apply to (the probe drops those
   // that do not touch the compared channels).
   for (const ParameterCorrection& correction : parameter_corrections()) {
+    if (!in_scope(correction_target_name(correction.target))) continue;
     const std::vector<std::string> names = correction_element_names(model, correction.target);
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (names[i].empty() || enabled.count(correction.type + " " + names[i])) continue;
@@ -358,7 +363,7 @@ DiagnosisSearch search_candidates(const SearchContext& context, const Model& bas
                           found.rating_before, noise_floor, context.base_objective / std::max(context.noise_objective, 1e-300));
     return found;
   }
-  const std::vector<Candidate> candidates = candidate_effects(base_model, *context.channels, enabled);
+  const std::vector<Candidate> candidates = candidate_effects(base_model, *context.channels, enabled, context.targets);
   // The costliest fits first (most parameters, runs that integrate), so that the threads finish together.
   std::vector<std::size_t> order(candidates.size());
   std::vector<double> cost(candidates.size());

@@ -51,6 +51,8 @@ struct SearchContext {
   int max_evaluations = 90;
   JacobianSource jacobian = JacobianSource::run_differences;
   bool screening = true; // candidates far behind after one iteration are not fitted further
+  // The kinds of element the candidates attach to (the case's "diagnosis" targets); empty: all.
+  std::vector<std::string> targets;
 };
 
 // The context of a search on `model` (with the record corrections `prior` acting on every run);

@@ -101,9 +101,12 @@ double nlopt_objective(unsigned count, const double* z, double* gradient, void* 
   return problem->objective(std::vector<double>(z, z + count));
 }
 
-// Step of the forward differences in the unit coordinates: the runs' relative tolerance (1e-8)
-// makes the difference quotient's error about 1e-5 of the derivative.
-constexpr double difference_step = 1e-3;
+// Step of the forward differences in the unit coordinates: 1e-3, where the runs' relative
+// tolerance (1e-7 to 1e-9) makes the difference quotient's error about 1e-5 of the derivative.
+// A run integrated loosely (the belted sled at 1e-3, its belts balanced to 1e-3 every 0.1 ms)
+// moves by about its tolerance between neighbouring parameters: a step of sqrt(tolerance) keeps
+// that error and the truncation error alike, each about sqrt(tolerance) of the derivative.
+double difference_step(const Model& model) { return std::max(1e-3, std::sqrt(model.solver.relative_tolerance)); }
 
 // The residuals' Jacobian at z: from the integrator's forward sensitivities where the runs
 // integrate, else (the runs reuse the base run: sensor effects, record offsets) by forward
@@ -124,7 +127,8 @@ Eigen::MatrixXd forward_jacobian(Problem& problem, const std::vector<double>& z,
   const auto column = [&](std::size_t i) {
     try {
       std::vector<double> moved = z;
-      const double step = z[i] + difference_step <= 1.0 ? difference_step : -difference_step;
+      const double full_step = difference_step(*problem.base);
+      const double step = z[i] + full_step <= 1.0 ? full_step : -full_step;
       moved[i] = z[i] + step;
       const std::vector<double> shifted = problem.residuals(moved);
       if (shifted.size() != residuals.size()) throw std::runtime_error("the residuals changed size");
@@ -338,6 +342,17 @@ bool sensor_terms_only(const Model& base, const Model& adjusted, const std::vect
     if (base.contacts[c].force_terms.size() != adjusted.contacts[c].force_terms.size()) return false;
   for (std::size_t b = 0; b < base.airbags.size(); ++b)
     if (base.airbags[b].volume_terms.size() != adjusted.airbags[b].volume_terms.size()) return false;
+  // Belt effects add a compliance or set a belt's friction or limiter level.
+  for (std::size_t h = 0; h < base.harnesses.size(); ++h)
+    for (std::size_t b = 0; b < base.harnesses[h].belts.size(); ++b) {
+      const HarnessBelt& before = base.harnesses[h].belts[b];
+      const HarnessBelt& after = adjusted.harnesses[h].belts[b];
+      if (before.compliance_terms.size() != after.compliance_terms.size() ||
+          before.first.limiter.force != after.first.limiter.force || before.last.limiter.force != after.last.limiter.force)
+        return false;
+      for (std::size_t p = 0; p < before.points.size(); ++p)
+        if (before.points[p].friction_along != after.points[p].friction_along) return false;
+    }
   return true;
 }
 

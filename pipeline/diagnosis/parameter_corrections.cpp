@@ -191,6 +191,16 @@ const ParameterCorrection* find_correction(std::string_view type) {
   return nullptr;
 }
 
+std::string correction_target_name(CorrectionTarget target) {
+  switch (target) {
+    case CorrectionTarget::segment: return "segment";
+    case CorrectionTarget::joint: return "joint";
+    case CorrectionTarget::contact: return "contact";
+    case CorrectionTarget::record: return "record";
+  }
+  return "";
+}
+
 std::vector<std::string> correction_element_names(const Model& model, CorrectionTarget target) {
   switch (target) {
     case CorrectionTarget::segment: return element_names(model, EffectTarget::segment);

@@ -43,6 +43,8 @@ const std::vector<ParameterCorrection>& parameter_corrections();
 const ParameterCorrection* find_correction(std::string_view type);
 // Names of the elements a correction's target holds ("record" for the record).
 std::vector<std::string> correction_element_names(const Model& model, CorrectionTarget target);
+// "segment", "joint", "contact" or "record".
+std::string correction_target_name(CorrectionTarget target);
 
 // The fitted parameters of an effect or a correction (descriptor order); throws
 // std::invalid_argument for an unknown type.
