@@ -161,10 +161,12 @@ std::vector<Results> ForwardSensitivities::finish(const Results& nominal) {
 }
 
 std::string sensitivities_not_covered(const Model& model) {
-  if (model.seating.enabled) return "a seated start is not covered yet (it moves the initial state)";
-  if (model.solver.analysis == Analysis::quasi_static) return "a quasi-static analysis has no time integration";
-  if (!model.harnesses.empty()) return "harness belts are not covered yet (their rebalance has memory)";
-  return "";
+  std::string reasons;
+  const auto add = [&reasons](const char* reason) { reasons += (reasons.empty() ? "" : "; ") + std::string(reason); };
+  if (model.seating.enabled) add("a seated start is not covered yet (it moves the initial state)");
+  if (model.solver.analysis == Analysis::quasi_static) add("a quasi-static analysis has no time integration");
+  if (!model.harnesses.empty()) add("harness belts are not covered yet (their rebalance has memory)");
+  return reasons;
 }
 
 SensitivityRun simulate_with_sensitivities(const Model& nominal, const std::vector<Model>& perturbed,

@@ -40,7 +40,7 @@ struct SensitivityRun {
   std::vector<Results> perturbed;
 };
 
-// Why the forward sensitivities do not cover `model`, "" when they do: a seated start (it moves
+// Why the forward sensitivities do not cover `model` (each reason, "; " between), "" when they do: a seated start (it moves
 // the initial state), a quasi-static analysis (no time integration), harness belts (their
 // rebalance has memory). Differences of whole runs serve there instead.
 std::string sensitivities_not_covered(const Model& model);

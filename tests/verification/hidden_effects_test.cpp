@@ -88,11 +88,29 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                                          HiddenEffectCase{"airbag_config2_057psi_creep", 1}),
                          name_of);
 
-TEST(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
-  ASSERT_TRUE(truth_of("torso_rubber_spine_noise_only")["effects"].empty());
+// The belted sled: known misses, kept visible here and not loosened (run them with
+// --gtest_also_run_disabled_tests; 220 s and 510 s on 2 cores, every candidate being whole 1.5 s
+// runs). The diagnosis names the planted effects first, in order, on the right belts, but its fits
+// stop short of the optimum on these loosely integrated runs (relative tolerance 1e-3, the belts
+// balanced every 0.1 ms), where the truth leaves a lower residual than the fit:
+// - belted_sled_chest_compliance: explained, at the noise floor; stiffness 655.5 against 650 lb/in
+//   (+0.9 %), softening ratio 0.529 against 0.6 (-12 %): the softer branch acts only between the
+//   knee (1300 lb) and the limiters' 1500 lb (residual 0.71 of the noise's, the truth's 0.46).
+// - belted_sled_limiter_and_slip: load_limiter_level on shoulder 1273 against 1250 lb (+1.8 %),
+//   then belt_slip_friction on lap_right 0.290 against 0.3 (-3.2 %), but 3.6 times the noise's
+//   residual (the truth's 0.25): unexplained, no fix.
+INSTANTIATE_TEST_SUITE_P(DISABLED_BeltedSled, HiddenEffects,
+                         testing::Values(HiddenEffectCase{"belted_sled_chest_compliance", 1},
+                                         HiddenEffectCase{"belted_sled_limiter_and_slip", 2}),
+                         name_of);
+
+class HiddenEffectsControl : public testing::TestWithParam<std::string> {};
+
+TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
+  ASSERT_TRUE(truth_of(GetParam())["effects"].empty());
   DiagnosisOptions options;
   options.depth = 2;
-  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/torso_rubber_spine_noise_only"), options);
+  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/" + GetParam()), options);
   EXPECT_EQ(diagnosis.verdict, "nothing_missing") << diagnosis.reason;
   EXPECT_TRUE(diagnosis.found.empty());
   EXPECT_TRUE(diagnosis.fix["effects"].empty());
@@ -102,6 +120,9 @@ TEST(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
   // The residual is the noise's: the model is at the floor.
   EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
 }
+
+INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl, testing::Values("torso_rubber_spine_noise_only", "belted_sled_noise_only"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // The commonest error of a real model is a wrong value, not a missing mechanism. On committed data
 // made from a model with one value off (truth key "parameters"), the verdict is "parameter": the
