@@ -160,6 +160,18 @@ std::vector<Results> ForwardSensitivities::finish(const Results& nominal) {
   return std::move(results_);
 }
 
+std::string sensitivities_not_covered(const Model& model) {
+  std::string reasons;
+  const auto add = [&reasons](const char* reason) { reasons += (reasons.empty() ? "" : "; ") + std::string(reason); };
+  if (model.seating.enabled) add("a seated start is not covered yet (it moves the initial state)");
+  if (model.solver.analysis == Analysis::quasi_static) add("a quasi-static analysis has no time integration");
+  if (!model.harnesses.empty()) add("harness belts are not covered yet (their rebalance has memory)");
+  if (!model.standard_belts.empty()) add("standard belts are not covered yet");
+  if (model.solver.analysis == Analysis::dynamic && !model.airbags.empty())
+    add("air bags in a dynamic run are not covered yet (their full inflation is an event of their own)");
+  return reasons;
+}
+
 SensitivityRun simulate_with_sensitivities(const Model& nominal, const std::vector<Model>& perturbed,
                                            const std::vector<double>& steps) {
   if (nominal.solver.analysis == Analysis::quasi_static)

@@ -23,7 +23,7 @@ const std::vector<std::string> case_keys{"name",     "description", "notes",    
                                          "functions", "contacts",   "initial_state", "vehicle", "solver",
                                          "outputs",  "scalars",     "comparisons",   "scalar_comparisons",
                                          "injury",   "effects",     "airbags",       "harnesses",
-                                         "standard_belts", "seating", "prescribed_motions", "plots"};
+                                         "standard_belts", "seating", "prescribed_motions", "plots", "diagnosis"};
 const std::vector<std::string> model_file_keys{"name",     "description", "notes",  "units",     "include",
                                                "exclude",  "segments",    "joints", "planes",    "functions",
                                                "contacts"};
