@@ -30,13 +30,56 @@ AirbagContact read_airbag_contact(const JsonValue& value, const Model& model) {
   return contact;
 }
 
-// A pre-inflated bag (report Section 4.3): pressures in the case's force per length^2, its weight
-// in the case's force unit.
+// The gas supply of an inflating bag (ATB card D.4.d/e): pressures in the case's force per
+// length^2, volumes and areas in its length units; the temperature in degrees Rankine (the CVS
+// card's unit) or kelvin; the gas air (R 287.05 J/(kg K), ATB's 640.2 in/degR) or nitrogen.
+void read_inflation(const JsonValue& value, Airbag& bag) {
+  const JsonObject object = value.object();
+  check_keys_and_notes(object, {"notes", "deployment_point", "deployment_time", "supply_gauge_pressure", "cylinder_volume",
+                                "throat_area", "temperature_rankine", "temperature_kelvin", "gas", "heat_capacity_ratio",
+                                "accommodate_penetration_during_deployment"});
+  bag.inflating = true;
+  GasSupply& supply = bag.supply;
+  bag.deployment_point = object.vector("deployment_point", Dimension::length);
+  supply.deployment_time = object.quantity_or("deployment_time", Dimension::time, 0.0);
+  supply.supply_gauge_pressure = object.quantity("supply_gauge_pressure", Dimension::pressure);
+  if (!(supply.supply_gauge_pressure > 0.0)) object.at("supply_gauge_pressure").fail("expected a positive gauge pressure");
+  supply.cylinder_volume = object.quantity("cylinder_volume", Dimension::volume);
+  if (!(supply.cylinder_volume > 0.0)) object.at("cylinder_volume").fail("expected a positive volume");
+  supply.throat_area = object.quantity("throat_area", Dimension::area);
+  if (!(supply.throat_area > 0.0)) object.at("throat_area").fail("expected a positive area (times its discharge coefficient)");
+  if (object.has("temperature_rankine") == object.has("temperature_kelvin"))
+    object.fail("give the supply's temperature as temperature_rankine or temperature_kelvin");
+  supply.temperature = object.has("temperature_kelvin") ? object.at("temperature_kelvin").number()
+                                                        : object.at("temperature_rankine").number() / 1.8;
+  if (!(supply.temperature > 0.0))
+    object.at(object.has("temperature_kelvin") ? "temperature_kelvin" : "temperature_rankine").fail("expected a positive temperature");
+  if (auto gas = object.find("gas")) supply.gas_constant = gas->choice({"air", "nitrogen"}) == "air" ? 287.05 : 296.80;
+  if (auto ratio = object.find("heat_capacity_ratio")) {
+    supply.heat_capacity_ratio = ratio->number();
+    if (!(supply.heat_capacity_ratio > 1.0 && supply.heat_capacity_ratio <= 1.67)) ratio->fail("expected a ratio above 1, at most 1.67");
+  }
+  bag.accommodate_penetration_during_deployment = object.boolean_or("accommodate_penetration_during_deployment", true);
+  supply.ambient_pressure = bag.ambient_pressure;
+}
+
+BagVent read_vent(const JsonValue& value) {
+  const JsonObject object = value.object();
+  check_keys_and_notes(object, {"notes", "opening_pressure", "area"});
+  BagVent vent;
+  vent.opening_pressure = non_negative_or(object, "opening_pressure", Dimension::pressure, 0.0);
+  vent.area = object.quantity("area", Dimension::area);
+  if (!(vent.area >= 0.0)) object.at("area").fail("expected an area >= 0 (times its discharge coefficient)");
+  return vent;
+}
+
+// A pre-inflated bag (report Section 4.3), or one inflating from its gas supply in a dynamic run
+// (Section 5.2): pressures in the case's force per length^2, its weight in the case's force unit.
 Airbag read_airbag(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
   check_keys_and_notes(object, {"name", "notes", "semi_axes", "center", "orientation_ypr", "weight",
                                 "ambient_pressure", "initial_gauge_pressure", "polytropic_exponent",
-                                "travel_direction", "lens", "friction", "contacts"});
+                                "travel_direction", "lens", "friction", "contacts", "inflation", "vent"});
   Airbag bag;
   bag.name = object.text("name");
   if (bag.name.empty()) object.at("name").fail("expected a non-empty name");
@@ -50,9 +93,19 @@ Airbag read_airbag(const JsonValue& value, const Model& model) {
   }
   bag.ambient_pressure = object.quantity("ambient_pressure", Dimension::pressure);
   if (!(bag.ambient_pressure > 0.0)) object.at("ambient_pressure").fail("expected a positive absolute pressure");
-  bag.initial_gauge_pressure = object.quantity("initial_gauge_pressure", Dimension::pressure);
-  if (!(bag.initial_gauge_pressure > 0.0))
-    object.at("initial_gauge_pressure").fail("expected a positive gauge pressure (a pre-inflated bag)");
+  if (auto inflation = object.find("inflation")) {
+    if (object.has("initial_gauge_pressure"))
+      object.at("initial_gauge_pressure").fail("an inflating bag starts empty: give inflation or initial_gauge_pressure, not both");
+    read_inflation(*inflation, bag);
+  } else {
+    bag.initial_gauge_pressure = object.quantity("initial_gauge_pressure", Dimension::pressure);
+    if (!(bag.initial_gauge_pressure > 0.0))
+      object.at("initial_gauge_pressure").fail("expected a positive gauge pressure (a pre-inflated bag)");
+  }
+  if (auto vent = object.find("vent")) {
+    if (!bag.inflating) vent->fail("a vent belongs to an inflating bag (its gas's temperature sets the orifice's density)");
+    bag.vent = read_vent(*vent);
+  }
   if (auto exponent = object.find("polytropic_exponent")) {
     bag.polytropic_exponent = exponent->number();
     if (!(bag.polytropic_exponent >= 1.0 && bag.polytropic_exponent <= 1.67))

@@ -115,8 +115,28 @@ class AirbagCaseErrors : public test::ScratchDirectoryTest {
 
 TEST_F(AirbagCaseErrors, NameThePointerAndWhatIsExpected) {
   EXPECT_EQ(error_with([](nlohmann::json& t) { t["solver"].erase("analysis"); }),
-            "/airbags: air bags are solved by the quasi-static analysis only so far: set \"solver\": {\"analysis\": "
-            "\"quasi_static\"}");
+            "/prescribed_motions: prescribed motions drive the quasi-static analysis only so far: set \"solver\": "
+            "{\"analysis\": \"quasi_static\"}");
+  // An inflating bag (Section 5.2) and what goes with it.
+  EXPECT_EQ(error_with([](nlohmann::json& t) {
+              t["airbags"][0].erase("initial_gauge_pressure");
+              t["airbags"][0]["inflation"] = {{"deployment_point", {0, 0, 0}}, {"supply_gauge_pressure", 3000},
+                                              {"cylinder_volume", 126.1}, {"throat_area", 0.94}, {"temperature_rankine", 530}};
+            }),
+            "/airbags/0/inflation: an inflating bag needs the dynamic analysis (its gas supply runs in time)");
+  EXPECT_EQ(error_with([](nlohmann::json& t) {
+              t["airbags"][0]["inflation"] = {{"deployment_point", {0, 0, 0}}};
+            }),
+            "/airbags/0/initial_gauge_pressure: an inflating bag starts empty: give inflation or initial_gauge_pressure, "
+            "not both");
+  EXPECT_EQ(error_with([](nlohmann::json& t) {
+              t["airbags"][0].erase("initial_gauge_pressure");
+              t["airbags"][0]["inflation"] = {{"deployment_point", {0, 0, 0}}, {"supply_gauge_pressure", 3000},
+                                              {"cylinder_volume", 126.1}, {"throat_area", 0.94}};
+            }),
+            "/airbags/0/inflation: give the supply's temperature as temperature_rankine or temperature_kelvin");
+  EXPECT_EQ(error_with([](nlohmann::json& t) { t["airbags"][0]["vent"] = {{"area", 2}}; }),
+            "/airbags/0/vent: a vent belongs to an inflating bag (its gas's temperature sets the orifice's density)");
   EXPECT_EQ(error_with([](nlohmann::json& t) { t["airbags"][0]["initial_gauge_pressure"] = "high"; }),
             "/airbags/0/initial_gauge_pressure: expected a number");
   EXPECT_EQ(error_with([](nlohmann::json& t) { t["airbags"][0]["initial_gauge_pressure"] = 0; }),
