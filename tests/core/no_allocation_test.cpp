@@ -2,6 +2,7 @@
 // proves it for a 15-segment chain with every joint type and a contact in its unloading memory,
 // for the same chain wearing a harness (its right-hand side and its rebalance at belt updates),
 // and for the forward sensitivities' right-hand side.
+#include "core/airbag_forces.hpp"
 #include "core/contact_forces.hpp"
 #include "core/forward_sensitivities.hpp"
 #include "core/effects/effect_library.hpp"
@@ -175,6 +176,48 @@ TEST(StandardBelts, RightHandSideAndAcceptedStepsAllocateNothing) {
   counting = false;
   EXPECT_EQ(allocations.load(), 0);
   EXPECT_TRUE(state.standard_belts[0].taken_up);
+}
+
+TEST(Airbags, RightHandSideOfADeployingAndAFullBagAllocatesNothing) {
+  // The chain's root pressing into a bag deploying from just ahead of it, before and after full.
+  Model model = chain_for_belts({0});
+  Airbag bag;
+  bag.name = "bag";
+  bag.semi_axes = Vec3(0.2, 0.3, 0.2);
+  bag.orientation.row(0) = Vec3(-1.0, 0.0, 0.0).transpose();
+  bag.orientation.row(1) = Vec3(0.0, -1.0, 0.0).transpose();
+  bag.inflating = true;
+  bag.deployment_point = Vec3(0.45, 0.0, 0.0);
+  bag.supply.supply_gauge_pressure = 2.0e7;
+  bag.supply.throat_area = 2.0e-4;
+  // A supply able to deliver 2 % more than the bag holds.
+  bag.supply.cylinder_volume = 1.02 * ellipsoid_volume(bag.semi_axes) * 1.4 * bag.supply.ambient_pressure /
+                               (bag.supply.ambient_pressure + bag.supply.supply_gauge_pressure);
+  bag.vent = {0.0, 1e-4};
+  bag.contacts.push_back({"root", AirbagContact::Target::ellipsoid, 0, 0, 0});
+  model.airbags.push_back(bag);
+  State state = make_state(model);
+  compute_kinematics(model, state);
+  initialize_airbags(model, state);
+  std::vector<double> y(flat_state_size(state)), dydt(y.size());
+  store_state(state, y.data());
+  state_derivative(model, state, 0.001, y.data(), dydt.data());
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 10; ++i) {
+    state_derivative(model, state, 0.001 * i, y.data(), dydt.data());
+    accept_airbag_step(model, state, 0.001);
+  }
+  // Full once nearly all is delivered.
+  fill_airbag(model, state, 0, 1.0);
+  for (int i = 0; i < 10; ++i) {
+    state_derivative(model, state, 1.0 + 0.001 * i, y.data(), dydt.data());
+    accept_airbag_step(model, state, 0.001);
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_GT(state.airbags[0].penetration_volume, 0.0) << "the root presses into the bag";
+  EXPECT_GT(state.airbags[0].gauge_pressure, 0.0);
 }
 
 int no_right_hand_side(sunrealtype, N_Vector, N_Vector, void*) { return 0; }
