@@ -25,8 +25,7 @@ constexpr double airbag_friction_ramp_speed = 10.0 * 0.0254;
 
 // A segment's ellipsoid in the reference frame: centre r + D^T c, axes E D.
 PlacedEllipsoid placed(const Ellipsoid& ellipsoid, const SegmentPose& pose) {
-  return {pose.position + pose.attitude.transpose() * ellipsoid.center, ellipsoid.orientation * pose.attitude,
-          ellipsoid.semi_axes};
+  return placed_ellipsoid(ellipsoid, pose.position, pose.attitude);
 }
 
 } // namespace

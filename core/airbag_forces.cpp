@@ -2,6 +2,7 @@
 
 #include "core/airbag_deployment.hpp"
 #include "core/airbag_penetration.hpp"
+#include "core/segment_point_loads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,7 @@ namespace {
 // A segment's ellipsoid where it is now.
 PlacedEllipsoid placed_body(const Model& model, const State& state, const AirbagContact& contact) {
   const SegmentWorkspace& segment = state.segments[contact.segment];
-  const Ellipsoid& ellipsoid = model.segments[contact.segment].ellipsoids[contact.ellipsoid];
-  return {segment.position + segment.attitude.transpose() * ellipsoid.center, ellipsoid.orientation * segment.attitude,
-          ellipsoid.semi_axes};
+  return placed_ellipsoid(model.segments[contact.segment].ellipsoids[contact.ellipsoid], segment.position, segment.attitude);
 }
 
 // The gas at ambient pressure and the supply's temperature, kg/m^3 (the vent's orifice density).
@@ -23,11 +22,6 @@ double ambient_density(const Airbag& bag) {
   return bag.supply.ambient_pressure / (bag.supply.gas_constant * bag.supply.temperature);
 }
 
-void push_on_segment(SegmentWorkspace& segment, const Vec3& local, const Vec3& force) {
-  const Vec3 force_in_segment = segment.attitude * force;
-  segment.external_force.head<3>() += local.cross(force_in_segment);
-  segment.external_force.tail<3>() += force_in_segment;
-}
 
 // The bag's size and place for `volume` (deploying) or full, and what the bodies press into it.
 void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorkspace& work, bool deploying, double volume) {
@@ -113,10 +107,8 @@ void apply_airbag_forces(const Model& model, State& state) {
       // On the body at its point deepest in the bag; the vehicle takes the reaction.
       SegmentWorkspace& segment = state.segments[contact.segment];
       const Vec3 local = segment.attitude * (work.contacts[c].body_point - segment.position);
-      push_on_segment(segment, local, work.contact_forces[c]);
-      const Vec3 velocity =
-          segment.attitude.transpose() * (Vec3(segment.velocity.tail<3>()) + Vec3(segment.velocity.head<3>()).cross(local));
-      state.dissipation_power -= work.contact_forces[c].dot(velocity);
+      add_point_force(segment, local, work.contact_forces[c]);
+      state.dissipation_power -= work.contact_forces[c].dot(segment_point_velocity(segment, local));
     }
   }
 }

@@ -22,6 +22,12 @@ struct PlacedEllipsoid {
   Vec3 semi_axes = Vec3::Zero();
 };
 
+// A segment's `ellipsoid` placed where the segment is (CG `position`, `attitude` rows: segment
+// axes in reference axes).
+inline PlacedEllipsoid placed_ellipsoid(const Ellipsoid& ellipsoid, const Vec3& position, const Mat3& attitude) {
+  return {position + attitude.transpose() * ellipsoid.center, ellipsoid.orientation * attitude, ellipsoid.semi_axes};
+}
+
 struct BagPenetration {
   double depth = 0.0;              // m, along `direction`; <= 0: not in contact (volume, area 0),
                                    // then minus the gap between bag and body

@@ -1,6 +1,7 @@
 #include "core/contact_forces.hpp"
 
 #include "core/ellipsoid_pair_geometry.hpp"
+#include "core/segment_point_loads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -51,14 +52,7 @@ ContactGeometry contact_geometry(const Model& model, const State& state, int c) 
 // Velocity of a segment's material point at `point` (reference axes), and the arm from its CG.
 Vec3 point_velocity(const SegmentWorkspace& segment, const Vec3& point, Vec3& arm_in_segment) {
   arm_in_segment = segment.attitude * (point - segment.position);
-  return segment.attitude.transpose() *
-         (Vec3(segment.velocity.tail<3>()) + Vec3(segment.velocity.head<3>()).cross(arm_in_segment));
-}
-
-void apply_force(SegmentWorkspace& segment, const Vec3& arm_in_segment, const Vec3& force) {
-  const Vec3 force_in_segment = segment.attitude * force;
-  segment.external_force.head<3>() += arm_in_segment.cross(force_in_segment);
-  segment.external_force.tail<3>() += force_in_segment;
+  return segment_point_velocity(segment, arm_in_segment);
 }
 
 // The geometry of contact c into its workspace, which it returns.
@@ -106,8 +100,8 @@ void apply_contact_forces(const Model& model, State& state) {
     }
     work.friction_force = friction.norm();
     work.force = work.normal_force * normal + friction;
-    apply_force(segment, arm, work.force);
-    if (pair) apply_force(state.segments[contact.other_segment], other_arm, -work.force);
+    add_point_force(segment, arm, work.force);
+    if (pair) add_point_force(state.segments[contact.other_segment], other_arm, -work.force);
     state.dissipation_power -= work.force.dot(velocity);
   }
 }

@@ -9,23 +9,16 @@ namespace cvs {
 
 namespace {
 
-// The contact's ellipsoid lies wholly behind its plane (ATB's end of the contact), and the
-// projection of its centre onto the plane, reference axes.
-bool wholly_behind(const Model& model, const State& state, const Contact& contact, Vec3& projected_centre) {
+// The contact's ellipsoid lies wholly behind its plane (ATB's end of the contact); `centre` gets
+// its centre, reference axes.
+bool wholly_behind(const Model& model, const State& state, const Contact& contact, Vec3& centre) {
   const SegmentWorkspace& segment = state.segments[contact.segment];
   const Ellipsoid& ellipsoid = model.segments[contact.segment].ellipsoids[contact.ellipsoid];
   const PlaneGeometry& plane = state.planes[contact.plane];
   const EllipsoidPlaneDeflection deflection =
       ellipsoid_plane_deflection(plane, ellipsoid, segment.attitude, segment.position, contact.contact_point_factor);
-  const Vec3 centre = segment.position + segment.attitude.transpose() * ellipsoid.center;
-  projected_centre = centre - plane.normal.dot(centre - plane.origin) * plane.normal;
+  centre = segment.position + segment.attitude.transpose() * ellipsoid.center;
   return deflection.centre_through_plane && deflection.deflection > 0.0;
-}
-
-bool on_face(const PlaneGeometry& plane, const Vec3& point) {
-  const Vec3 from_origin = point - plane.origin;
-  const double along_1 = from_origin.dot(plane.edge_normal_1), along_2 = from_origin.dot(plane.edge_normal_2);
-  return along_1 > 0.0 && along_1 <= plane.width_1 && along_2 > 0.0 && along_2 <= plane.width_2;
 }
 
 } // namespace
@@ -33,7 +26,7 @@ bool on_face(const PlaneGeometry& plane, const Vec3& point) {
 PassThroughWatch start_pass_through_watch(const Model& model, const State& state, double time) {
   PassThroughWatch watch;
   const std::size_t count = model.contacts.size();
-  watch.behind.assign(count, -1.0);
+  watch.behind.assign(count, -1);
   watch.crossings.assign(count, 0);
   watch.first_from.assign(count, 0.0);
   watch.first_to.assign(count, 0.0);
@@ -41,27 +34,27 @@ PassThroughWatch start_pass_through_watch(const Model& model, const State& state
   for (std::size_t c = 0; c < count; ++c) {
     const Contact& contact = model.contacts[c];
     if (contact.target != Contact::Target::plane) continue;
-    Vec3 projected;
-    watch.behind[c] = wholly_behind(model, state, contact, projected) ? 1.0 : 0.0;
+    Vec3 centre;
+    watch.behind[c] = wholly_behind(model, state, contact, centre) ? 1 : 0;
   }
   return watch;
 }
 
 void watch_pass_through(const Model& model, const State& state, double time, PassThroughWatch& watch) {
   for (std::size_t c = 0; c < model.contacts.size(); ++c) {
-    if (watch.behind[c] < 0.0) continue;
+    if (watch.behind[c] < 0) continue;
     const Contact& contact = model.contacts[c];
-    Vec3 projected;
-    const bool behind = wholly_behind(model, state, contact, projected);
+    Vec3 centre;
+    const bool behind = wholly_behind(model, state, contact, centre);
     // Not wholly behind before, wholly behind now, over the plane's face.
-    if (watch.behind[c] == 0.0 && behind && on_face(state.planes[contact.plane], projected)) {
+    if (watch.behind[c] == 0 && behind && face_contains(state.planes[contact.plane], centre)) {
       if (watch.crossings[c] == 0) {
         watch.first_from[c] = watch.previous_time;
         watch.first_to[c] = time;
       }
       ++watch.crossings[c];
     }
-    watch.behind[c] = behind ? 1.0 : 0.0;
+    watch.behind[c] = behind ? 1 : 0;
   }
   watch.previous_time = time;
 }

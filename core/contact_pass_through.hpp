@@ -15,7 +15,7 @@
 namespace cvs {
 
 struct PassThroughWatch {
-  std::vector<double> behind;     // per contact: 1 wholly behind its plane, 0 not, -1 not a plane contact
+  std::vector<signed char> behind; // per contact: 1 wholly behind its plane, 0 not, -1 not a plane contact
   std::vector<long> crossings;    // per contact: times it went through
   std::vector<double> first_from, first_to; // s: the first accepted step it went through in
   double previous_time = 0.0;

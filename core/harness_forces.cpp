@@ -1,6 +1,7 @@
 #include "core/harness_forces.hpp"
 
 #include "core/belt_geometry.hpp"
+#include "core/segment_point_loads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,9 +76,8 @@ int belt_vertex_segment(const HarnessBelt& belt, int vertex) {
 
 // Reference-axes position and velocity of a point fixed in a segment at `local` (CG, segment axes).
 void place_segment_point(const SegmentWorkspace& segment, const Vec3& local, Vec3& position, Vec3& velocity) {
-  position = segment.position + segment.attitude.transpose() * local;
-  velocity = segment.attitude.transpose() *
-             (Vec3(segment.velocity.tail<3>()) + Vec3(segment.velocity.head<3>()).cross(local));
+  position = segment_point_position(segment, local);
+  velocity = segment_point_velocity(segment, local);
 }
 
 void place_harness_points(const Model& model, State& state, int h) {
@@ -150,12 +150,6 @@ void compute_belt_stretches(const HarnessBelt& belt, BeltWorkspace& work) {
   }
 }
 
-void push_on_segment(SegmentWorkspace& segment, const Vec3& local, const Vec3& force) {
-  const Vec3 force_in_segment = segment.attitude * force;
-  segment.external_force.head<3>() += local.cross(force_in_segment);
-  segment.external_force.tail<3>() += force_in_segment;
-}
-
 } // namespace
 
 void compute_harness_geometry(const Model& model, State& state, int harness) {
@@ -206,7 +200,7 @@ void apply_harness_forces(const Model& model, State& state) {
         }
         const int segment = belt_vertex_segment(belt, v);
         if (segment == reference_frame) continue;
-        push_on_segment(state.segments[segment], vertex.local, vertex.force);
+        add_point_force(state.segments[segment], vertex.local, vertex.force);
         state.dissipation_power -= vertex.force.dot(vertex.velocity);
       }
     }
@@ -222,7 +216,7 @@ void apply_harness_forces(const Model& model, State& state) {
       const double limit = tie.friction * std::max(0.0, -normal_pull);
       const double magnitude = tangential.norm();
       tie_work.force = normal_pull * normal + (magnitude > limit ? Vec3(tangential * (limit / magnitude)) : tangential);
-      push_on_segment(state.segments[tie.segment], tie_work.local, tie_work.force);
+      add_point_force(state.segments[tie.segment], tie_work.local, tie_work.force);
       state.dissipation_power -= tie_work.force.dot(tie_work.velocity);
     }
   }

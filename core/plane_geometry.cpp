@@ -24,6 +24,12 @@ PlaneGeometry plane_from_points(const Vec3& p1, const Vec3& p2, const Vec3& p3) 
   return plane;
 }
 
+bool face_contains(const PlaneGeometry& plane, const Vec3& point) {
+  const Vec3 from_origin = point - plane.origin;
+  const double along_1 = from_origin.dot(plane.edge_normal_1), along_2 = from_origin.dot(plane.edge_normal_2);
+  return along_1 > 0.0 && along_1 <= plane.width_1 && along_2 > 0.0 && along_2 <= plane.width_2;
+}
+
 EllipsoidPlaneDeflection ellipsoid_plane_deflection(const PlaneGeometry& plane, const Ellipsoid& ellipsoid,
                                                     const Mat3& attitude, const Vec3& position,
                                                     double contact_point_factor) {

@@ -24,6 +24,9 @@ struct PlaneGeometry {
 // Throws std::invalid_argument for collinear points.
 PlaneGeometry plane_from_points(const Vec3& p1, const Vec3& p2, const Vec3& p3);
 
+// Whether `point` (projected onto the plane) lies on its face: 0 < (s - P1).u_i <= width_i.
+bool face_contains(const PlaneGeometry& plane, const Vec3& point);
+
 struct EllipsoidPlaneDeflection {
   // Signed penetration of the ellipsoid's support point behind the plane, m: delta = beta + h with
   // h = sqrt(n_e^T A^-1 n_e) the support distance and beta = -n.(c - P1) (ATB PLELP).

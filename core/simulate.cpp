@@ -116,8 +116,8 @@ int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) 
   for (std::size_t i = 0; i < joint_events; ++i)
     g[i] = joint_event_function(*integration->model, state, integration->events[i]);
   for (std::size_t c = 0; c < state.contacts.size(); ++c) g[joint_events + c] = state.contacts[c].contact_measure;
+  // The kinematics are in place from either branch above.
   if (!integration->model->airbags.empty()) {
-    if (joint_events == 0) compute_kinematics(*integration->model, state);
     compute_airbags(*integration->model, state);
     const std::size_t first = joint_events + state.contacts.size();
     for (std::size_t b = 0; b < state.airbags.size(); ++b)
@@ -338,8 +338,8 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   long reinitializations = 0, steps = 0, rhs_evaluations = 0;
   std::vector<double> first_contact_time(model.contacts.size(), -1.0);
   std::vector<UnloadingAtMaximum> unloading_at_maximum(model.contacts.size());
-  // Contacts whose ellipsoid goes through its plane between accepted steps.
-  compute_kinematics(model, state);
+  // Contacts whose ellipsoid goes through its plane between accepted steps (the kinematics of
+  // t = 0 are in place from its output).
   PassThroughWatch pass_through = start_pass_through_watch(model, state, 0.0);
   // A contact that holds from the start has its first contact at t = 0.
   for (std::size_t c = 0; c < model.contacts.size(); ++c)

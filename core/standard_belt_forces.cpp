@@ -1,6 +1,7 @@
 #include "core/standard_belt_forces.hpp"
 
 #include "core/force_deflection_history.hpp"
+#include "core/segment_point_loads.hpp"
 #include "core/standard_belt_geometry.hpp"
 
 #include <algorithm>
@@ -19,9 +20,8 @@ void place_point(const State& state, int segment, const Vec3& local, Vec3& posit
     velocity.setZero();
     return;
   }
-  const SegmentWorkspace& body = state.segments[segment];
-  position = body.position + body.attitude.transpose() * local;
-  velocity = body.attitude.transpose() * (Vec3(body.velocity.tail<3>()) + Vec3(body.velocity.head<3>()).cross(local));
+  position = segment_point_position(state.segments[segment], local);
+  velocity = segment_point_velocity(state.segments[segment], local);
 }
 
 // A reference-axes point in the ellipsoid's own axes, from its centre.
@@ -37,8 +37,7 @@ bool find_path(const Model& model, const State& state, const StandardBelt& belt,
   Vec3 velocity;
   place_point(state, belt.anchor_a.segment, belt.anchor_a.position, work.anchor_point[0], velocity);
   place_point(state, belt.anchor_b.segment, belt.anchor_b.position, work.anchor_point[1], velocity);
-  work.fixed_point_position =
-      body.position + body.attitude.transpose() * (ellipsoid.center + ellipsoid.orientation.transpose() * work.fixed_point);
+  work.fixed_point_position = segment_point_position(body, ellipsoid.center + ellipsoid.orientation.transpose() * work.fixed_point);
   const Vec3 a = in_ellipsoid_axes(body, ellipsoid, work.anchor_point[0]);
   const Vec3 b = in_ellipsoid_axes(body, ellipsoid, work.anchor_point[1]);
   // Only a degenerate geometry throws; the message is rebuilt where the run stops.
@@ -76,12 +75,6 @@ void compute_forces(const StandardBelt& belt, StandardBeltWorkspace& work) {
   work.force = {force, force};
 }
 
-void push_on_segment(SegmentWorkspace& body, const Vec3& local, const Vec3& force) {
-  const Vec3 force_in_segment = body.attitude * force;
-  body.external_force.head<3>() += local.cross(force_in_segment);
-  body.external_force.tail<3>() += force_in_segment;
-}
-
 } // namespace
 
 void compute_standard_belts(const Model& model, State& state) {
@@ -99,8 +92,7 @@ void compute_standard_belts(const Model& model, State& state) {
       compute_forces(belt, work);
     }
     const SegmentWorkspace& body = state.segments[belt.segment];
-    for (int side = 0; side < 2; ++side)
-      work.tangent_point[side] = body.position + body.attitude.transpose() * work.tangent_local[side];
+    for (int side = 0; side < 2; ++side) work.tangent_point[side] = segment_point_position(body, work.tangent_local[side]);
   }
 }
 
@@ -120,10 +112,10 @@ void apply_standard_belt_forces(const Model& model, State& state) {
       if (length <= 0.0) continue;
       // The side pulls the body at its tangent point towards its anchor, and the anchor back.
       const Vec3 pull = work.force[side] / length * line;
-      push_on_segment(state.segments[belt.segment], work.tangent_local[side], pull);
+      add_point_force(state.segments[belt.segment], work.tangent_local[side], pull);
       state.dissipation_power -= pull.dot(tangent_velocity);
       if (anchors[side]->segment == reference_frame) continue;
-      push_on_segment(state.segments[anchors[side]->segment], anchors[side]->position, -pull);
+      add_point_force(state.segments[anchors[side]->segment], anchors[side]->position, -pull);
       state.dissipation_power += pull.dot(anchor_velocity);
     }
   }

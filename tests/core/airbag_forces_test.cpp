@@ -22,8 +22,8 @@ const Vec3 bag_axes(0.2, 0.3, 0.2);
 
 // A bag deploying rearward (-x) from (0.5, 0, 0), fed by a supply able to deliver 2 % more than it
 // holds, opening at 2 ms; a 10 kg sphere of radius `ball_radius` at `ball_at`, no gravity; the
-// bag's outputs every 0.5 ms to 60 ms.
-Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate) {
+// bag's outputs every `output_interval` s to 60 ms.
+Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate, double output_interval = 5e-4) {
   Model model;
   model.name = "deploying_bag";
   model.gravity = Vec3::Zero();
@@ -35,8 +35,7 @@ Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate) {
   Airbag bag;
   bag.name = "bag";
   bag.semi_axes = bag_axes;
-  bag.orientation = Vec3(-1.0, 0.0, 0.0).asDiagonal() * Mat3::Identity();
-  bag.orientation.row(1) = Vec3(0.0, -1.0, 0.0).transpose(); // a right-handed frame, x rearward
+  bag.orientation = Vec3(-1.0, -1.0, 1.0).asDiagonal(); // x rearward, a right-handed frame
   bag.polytropic_exponent = 1.4;
   bag.inflating = true;
   bag.deployment_point = Vec3(0.5, 0.0, 0.0);
@@ -61,7 +60,7 @@ Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate) {
   model.solver.relative_tolerance = 1e-10;
   model.solver.absolute_tolerance = 1e-12;
   model.solver.end_time = 0.06;
-  model.solver.output_interval = 5e-4;
+  model.solver.output_interval = output_interval;
   finalize_model(model);
   return model;
 }
@@ -108,8 +107,10 @@ TEST(AirbagForces, WithoutAccommodatingTheBodyTheFullBagsPressureStepsAsTheRepor
   // A sphere in the bag's path, 10 cm inside the full bag's rear surface.
   const double radius = 0.1;
   const Vec3 ball_at(0.5 - 2.0 * bag_axes.x() + 0.1 - radius, 0.0, 0.0);
-  const Results cvs_1980 = simulate(deploying_bag(radius, ball_at, false));
-  const Results atb = simulate(deploying_bag(radius, ball_at, true));
+  // Outputs every 10 us, so that the first after full shows the pressure there (the supply still
+  // flows and pressurises the full bag within a fraction of a millisecond).
+  const Results cvs_1980 = simulate(deploying_bag(radius, ball_at, false, 1e-5));
+  const Results atb = simulate(deploying_bag(radius, ball_at, true, 1e-5));
   auto first_after_full = [](const Results& results) {
     const double full = scalar_value(results, "bag.time_full");
     const std::vector<double>& pressure = test::channel(results, "bag.pressure");
