@@ -57,6 +57,16 @@ void BeltedSledRun(benchmark::State& run) {
 }
 BENCHMARK(BeltedSledRun)->Unit(benchmark::kSecond)->Iterations(1);
 
+// The air-bag sled (report Section 5.2, cases/airbag_sled/run_preinflated_bag.json): the seated
+// start and 150 ms of the unbelted dummy against the inflating bag, its panels and the knee
+// bolster (the full inflation a root where the integrator restarts). The target: under 3 s.
+void AirbagSledRun(benchmark::State& run) {
+  static const cvs::Model model =
+      cvs::load_case(std::string(CVS_SOURCE_DIR) + "/cases/airbag_sled/run_preinflated_bag.json").model;
+  time_whole_runs(run, model);
+}
+BENCHMARK(AirbagSledRun)->Unit(benchmark::kSecond)->Iterations(1);
+
 // The rubber-spine torso pendulum (run 16: contacts with R/G memory, Coulomb friction) alone and
 // with forward sensitivities to the weights of 1 or 3 segments, against the one or three extra runs forward differences would take.
 const cvs::Model& torso_model() {

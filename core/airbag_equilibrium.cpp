@@ -20,9 +20,6 @@ namespace cvs {
 
 namespace {
 
-// ATB BGG's friction ramp: full above 10 in/s.
-constexpr double airbag_friction_ramp_speed = 10.0 * 0.0254;
-
 // A segment's ellipsoid in the reference frame: centre r + D^T c, axes E D.
 PlacedEllipsoid placed(const Ellipsoid& ellipsoid, const SegmentPose& pose) {
   return placed_ellipsoid(ellipsoid, pose.position, pose.attitude);
@@ -132,6 +129,9 @@ void AirbagEquilibriumSolver::evaluate(double travel, double gauge_pressure, Air
       const Plane& plane = model_.planes[contact.plane];
       const PlaneGeometry geometry = plane_from_points(plane.corner_1, plane.corner_2, plane.corner_3);
       penetration = plane_bag_penetration(placed_bag, geometry.origin, geometry.normal, bag.lens);
+    } else if (contact.target == AirbagContact::Target::panel) {
+      const PlacedEllipsoid panel{contact.panel_center, contact.panel_axes, contact.panel_semi_axes};
+      penetration = ellipsoid_bag_penetration(placed_bag, panel, bag.lens);
     } else {
       const Ellipsoid& ellipsoid = model_.segments[contact.segment].ellipsoids[contact.ellipsoid];
       penetration = ellipsoid_bag_penetration(placed_bag, placed(ellipsoid, poses_[contact.segment]), bag.lens);
@@ -139,20 +139,22 @@ void AirbagEquilibriumSolver::evaluate(double travel, double gauge_pressure, Air
     if (!penetration.in_contact()) continue;
     trial.penetration_volume += penetration.volume;
     // The gauge pressure on the contact area pushes the bag away from the body.
-    force -= gauge_pressure * penetration.area * penetration.direction;
-    // Friction against the slip of the bag on the body (planes do not move).
+    const double area = contact.area_factor * penetration.area;
+    force -= gauge_pressure * area * penetration.direction;
+    // Friction against the slip of the bag on the body (planes and panels do not move).
     if (bag.friction > 0.0 && interval_ > 0.0) {
       Vec3 body_velocity = Vec3::Zero();
       if (contact.target == AirbagContact::Target::ellipsoid)
         body_velocity = (poses_[contact.segment].position - previous_poses_[contact.segment].position) / interval_;
       Vec3 slip = bag_velocity - body_velocity;
       slip -= slip.dot(penetration.direction) * penetration.direction;
-      const Vec3 on_bag = bag.friction * gauge_pressure * penetration.area *
+      const Vec3 on_bag = bag.friction * gauge_pressure * area *
                           friction_direction_factor(slip, airbag_friction_ramp_speed);
       force += on_bag;
       trial.friction_forces[c] = -on_bag;
     }
   }
+  trial.compressing_volume = gas_compressing_volume(bag, trial.penetration_volume, trial.free_volume);
   const Normalisation scale = normalisation(bag);
   residual[0] = force.dot(bag.travel_direction) / (scale.pressure * scale.length * scale.length);
   if (starting_) {

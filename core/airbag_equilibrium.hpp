@@ -28,7 +28,8 @@ struct AirbagEquilibrium {
   double gauge_pressure = 0.0;     // Pa
   double free_volume = 0.0;        // m^3, of the bag ellipsoid
   double penetration_volume = 0.0; // m^3, the bodies' volume inside it
-  double gas_volume() const { return free_volume - penetration_volume; }
+  double compressing_volume = 0.0; // m^3, of penetration_volume (all of it unless a liner effect)
+  double gas_volume() const { return free_volume - compressing_volume; }
   std::vector<BagPenetration> contacts; // one per Airbag::contacts
   std::vector<Vec3> friction_forces;    // N, on each body, reference axes (the bag takes the opposite)
   std::vector<double> term_states;      // one per Airbag::volume_terms

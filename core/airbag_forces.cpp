@@ -2,6 +2,7 @@
 
 #include "core/airbag_deployment.hpp"
 #include "core/airbag_penetration.hpp"
+#include "core/contact_forces.hpp"
 #include "core/segment_point_loads.hpp"
 
 #include <algorithm>
@@ -44,6 +45,9 @@ void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorksp
     if (contact.target == AirbagContact::Target::plane) {
       const PlaneGeometry& plane = state.planes[contact.plane];
       work.contacts[c] = plane_bag_penetration(placed, plane.origin, plane.normal, bag.lens);
+    } else if (contact.target == AirbagContact::Target::panel) {
+      const PlacedEllipsoid panel{contact.panel_center, contact.panel_axes, contact.panel_semi_axes};
+      work.contacts[c] = ellipsoid_bag_penetration(placed, panel, bag.lens);
     } else {
       work.contacts[c] = ellipsoid_bag_penetration(placed, placed_body(model, state, contact), bag.lens);
     }
@@ -81,15 +85,26 @@ void compute_airbags(const Model& model, State& state) {
     work.absolute_pressure = bag.ambient_pressure;
     if (work.full) {
       const double gas = work.delivered_mass - work.vented_mass;
-      const double free_volume = std::max(ellipsoid_volume(bag.semi_axes) - work.penetration_volume, 1e-12);
+      const double full_volume = ellipsoid_volume(bag.semi_axes);
+      const double free_volume = std::max(full_volume - gas_compressing_volume(bag, work.penetration_volume, full_volume), 1e-12);
       work.absolute_pressure =
           full_bag_pressure(bag.ambient_pressure, std::max(gas, 0.0), work.specific_volume, free_volume, bag.polytropic_exponent);
     }
     work.gauge_pressure = std::max(0.0, work.absolute_pressure - bag.ambient_pressure);
     for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
       const BagPenetration& penetration = work.contacts[c];
-      work.contact_forces[c] =
-          penetration.in_contact() ? Vec3(work.gauge_pressure * penetration.area * penetration.direction) : Vec3::Zero();
+      const bool pressed = penetration.in_contact() && work.gauge_pressure > 0.0;
+      const double area = bag.contacts[c].area_factor * penetration.area;
+      work.contact_forces[c] = pressed ? Vec3(work.gauge_pressure * area * penetration.direction) : Vec3::Zero();
+      work.friction_forces[c] = Vec3::Zero();
+      if (!pressed || bag.friction <= 0.0 || bag.contacts[c].target != AirbagContact::Target::ellipsoid) continue;
+      // The fabric's friction (ATB VSCS) against the body's slip over the vehicle-fixed bag at
+      // its deepest point: mu p A, ramped to full at 10 in/s (ATB BGG).
+      const SegmentWorkspace& segment = state.segments[bag.contacts[c].segment];
+      Vec3 slip = segment_point_velocity(segment, segment.attitude * (penetration.body_point - segment.position));
+      slip -= slip.dot(penetration.direction) * penetration.direction;
+      work.friction_forces[c] =
+          bag.friction * work.gauge_pressure * area * friction_direction_factor(slip, airbag_friction_ramp_speed);
     }
   }
 }
@@ -107,8 +122,9 @@ void apply_airbag_forces(const Model& model, State& state) {
       // On the body at its point deepest in the bag; the vehicle takes the reaction.
       SegmentWorkspace& segment = state.segments[contact.segment];
       const Vec3 local = segment.attitude * (work.contacts[c].body_point - segment.position);
-      add_point_force(segment, local, work.contact_forces[c]);
-      state.dissipation_power -= work.contact_forces[c].dot(segment_point_velocity(segment, local));
+      const Vec3 force = work.contact_forces[c] + work.friction_forces[c];
+      add_point_force(segment, local, force);
+      state.dissipation_power -= force.dot(segment_point_velocity(segment, local));
     }
   }
 }
@@ -138,7 +154,8 @@ void initialize_airbags(const Model& model, State& state) {
     // A pre-inflated bag is full from the start at its initial pressure: a unit of gas whose
     // ambient volume makes it so.
     AirbagWorkspace& work = state.airbags[b];
-    const double free_volume = ellipsoid_volume(bag.semi_axes) - work.penetration_volume;
+    const double full_volume = ellipsoid_volume(bag.semi_axes);
+    const double free_volume = full_volume - gas_compressing_volume(bag, work.penetration_volume, full_volume);
     work.full = true;
     work.full_time = 0.0;
     work.delivered_mass = 1.0;
@@ -146,8 +163,10 @@ void initialize_airbags(const Model& model, State& state) {
                                                   1.0 / bag.polytropic_exponent);
   }
   compute_airbags(model, state);
-  for (AirbagWorkspace& work : state.airbags) {
-    work.start_gas_volume = ellipsoid_volume(work.semi_axes) - work.penetration_volume;
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    AirbagWorkspace& work = state.airbags[b];
+    const double volume = ellipsoid_volume(work.semi_axes);
+    work.start_gas_volume = volume - gas_compressing_volume(model.airbags[b], work.penetration_volume, volume);
     work.start_center = work.center;
   }
 }

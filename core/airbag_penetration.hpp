@@ -62,6 +62,14 @@ double exact_ellipsoid_cap_volume(const PlacedEllipsoid& ellipsoid, const Vec3& 
 // The volume of an ellipsoid, 4/3 pi a b c (m^3): the report's 10, 10, 15 in bag holds 6283 in^3.
 double ellipsoid_volume(const Vec3& semi_axes);
 
+// The part of `penetration_volume` that compresses the bag's gas: all of it, unless an effect
+// (Airbag::penetration_term, e.g. liner voids) takes some up.
+inline double gas_compressing_volume(const Airbag& bag, double penetration_volume, double full_volume) {
+  return bag.penetration_term.compressing
+             ? bag.penetration_term.compressing(bag.penetration_term.parameters, penetration_volume, full_volume)
+             : penetration_volume;
+}
+
 // One principal plane of the spherical lens: circles of the bag's radius (clamped to >= depth,
 // as ATB does) and the body's (+infinity for a plane) whose outlines overlap by `depth`.
 struct LensSection {

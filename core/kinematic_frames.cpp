@@ -46,6 +46,14 @@ Kinematics describe_kinematics(const Model& model) {
   for (const Harness& harness : model.harnesses)
     for (const HarnessBelt& belt : harness.belts) kinematics.belts.push_back(belt.name);
   for (const StandardBelt& belt : model.standard_belts) kinematics.belts.push_back(belt.name);
+  // Air bags move and grow (in the frames); their reaction panels are fixed in the vehicle.
+  for (const Airbag& bag : model.airbags) {
+    kinematics.airbags.push_back(bag.name);
+    for (const AirbagContact& contact : bag.contacts)
+      if (contact.target == AirbagContact::Target::panel)
+        kinematics.ellipsoids.push_back(
+            {-1, as_array(contact.panel_semi_axes), as_array(contact.panel_center), as_array(contact.panel_axes)});
+  }
   return kinematics;
 }
 
@@ -67,6 +75,10 @@ void record_kinematic_frame(const Model& model, const State& state, double time,
   for (const StandardBeltWorkspace& belt : state.standard_belts)
     frame.belts.push_back({as_array(belt.anchor_point[0]), as_array(belt.tangent_point[0]), as_array(belt.fixed_point_position),
                            as_array(belt.tangent_point[1]), as_array(belt.anchor_point[1])});
+  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
+    const AirbagWorkspace& bag = state.airbags[b];
+    frame.airbags.push_back({-1, as_array(bag.semi_axes), as_array(bag.center), as_array(model.airbags[b].orientation)});
+  }
   kinematics.frames.push_back(std::move(frame));
 }
 

@@ -337,15 +337,33 @@ struct AirbagVolumeTerm {
   EffectParameters parameters{};
 };
 
-// A body pressing into a bag: a plane of the model (its half-space behind the normal) or a
-// segment's ellipsoid (a hemispherical penetrator is a sphere).
+// What an effect on the space between a bag's liner and its fabric sees: the volume the bodies
+// press into the bag and the full bag's volume (m^3); what it returns: the part of that volume
+// which compresses the gas (the rest fills voids). nullptr: all of it.
+using AirbagPenetrationFunction = double (*)(const EffectParameters&, double penetration_volume, double full_volume);
+struct AirbagPenetrationTerm {
+  AirbagPenetrationFunction compressing = nullptr;
+  EffectParameters parameters{};
+};
+
+// A body pressing into a bag: a plane of the model (its half-space behind the normal), a
+// segment's ellipsoid (a hemispherical penetrator is a sphere), or a reaction panel fixed in the
+// vehicle (ATB card D.4.g/h: "these panels are approximated by ellipsoids"; the windshield and
+// dash panel of the report's Section 5.2).
 struct AirbagContact {
-  enum class Target { plane, ellipsoid };
+  enum class Target { plane, ellipsoid, panel };
   std::string name;
   Target target = Target::plane;
   int plane = 0;     // Target::plane
   int segment = 0;   // Target::ellipsoid
   int ellipsoid = 0;
+  // Target::panel: its ellipsoid in reference (vehicle) axes.
+  Vec3 panel_center = Vec3::Zero();         // m
+  Mat3 panel_axes = Mat3::Identity();       // rows: panel axes in reference axes
+  Vec3 panel_semi_axes = Vec3::Zero();      // m
+  // The share of the contact area that carries the bag's pressure (a reaction surface the bag
+  // droops past: core/effects/panel_edge_droop).
+  double area_factor = 1.0;
 };
 
 // Which lens volume each principal plane takes. `atb`: BGG as written, the exact two-sphere lens
@@ -355,6 +373,9 @@ struct AirbagContact {
 // `two_spheres`: the exact two-sphere lens in both cases (ATB's first branch throughout; within
 // 1 % of the exact sphere-ellipsoid intersection for the report's hemispheres).
 enum class LensFormula { atb, two_spheres };
+
+// ATB BGG's ramp of the fabric's friction on a body: full above a slip of 10 in/s (m/s).
+inline constexpr double airbag_friction_ramp_speed = 10.0 * 0.0254;
 
 // A closed, pre-inflated ellipsoidal bag whose gas follows a polytropic law p V^n = constant
 // (isothermal n = 1 as the report's comparisons assume; adiabatic n = 1.4), V the bag's volume
@@ -378,6 +399,7 @@ struct Airbag {
   double friction = 0.0;
   std::vector<AirbagContact> contacts;
   std::vector<AirbagVolumeTerm> volume_terms; // enabled fabric effects
+  AirbagPenetrationTerm penetration_term;     // an enabled liner effect (core/effects/bag_liner_voids)
   // Inflating from a gas supply in a dynamic run (ATB's bag; report Section 5.2), else
   // pre-inflated. The bag is fixed in the vehicle (its own rigid-body motion is still to come): it
   // grows from `deployment_point` along its x axis (orientation row 0) with zero gauge pressure

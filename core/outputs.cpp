@@ -50,8 +50,9 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> potentiometers{"phi", "theta", "theta_plus_phi", "radius"};
   static const std::vector<std::string> airbag{"pressure",          "absolute_pressure", "volume",
                                                "volume_change",     "relative_volume_change", "penetration_volume",
-                                               "travel"};
-  static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume", "friction"};
+                                               "travel",            "scale",                  "mass_in",
+                                               "mass_out",          "full"};
+  static const std::vector<std::string> airbag_contact{"force", "x", "y", "z", "area", "depth", "volume", "friction", "normal"};
   static const std::vector<std::string> prescribed_motion{"displacement"};
   static const std::vector<std::string> belt{"force", "force_first", "force_last", "strain", "slip", "slip_travel", "stroke", "points_in_play"};
   static const std::vector<std::string> tie_point{"x", "y", "z", "travel"};
@@ -105,11 +106,16 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::airbag, "volume_change", "gas volume less its value at the start"},
     {OutputRequest::Kind::airbag, "relative_volume_change", "gas volume change over the gas volume at the start"},
     {OutputRequest::Kind::airbag, "penetration_volume", "volume of the bodies inside the bag ellipsoid"},
+    {OutputRequest::Kind::airbag, "scale", "the deploying bag's semi-axes over the full bag's (1 once full)"},
+    {OutputRequest::Kind::airbag, "mass_in", "gas delivered by the supply (an inflating bag)"},
+    {OutputRequest::Kind::airbag, "mass_out", "gas let out by the vent since full inflation"},
+    {OutputRequest::Kind::airbag, "full", "the bag's state: 0 deploying, 1 full"},
     {OutputRequest::Kind::airbag_contact, "force", "pressure force on the body: gauge pressure times contact area"},
     {OutputRequest::Kind::airbag_contact, "area", "contact area of the body on the bag"},
     {OutputRequest::Kind::airbag_contact, "depth", "penetration of the body into the bag"},
     {OutputRequest::Kind::airbag_contact, "volume", "volume of the body inside the bag ellipsoid"},
     {OutputRequest::Kind::airbag_contact, "friction", "friction force of the bag on the body, magnitude"},
+    {OutputRequest::Kind::airbag_contact, "normal", "the pressure force (as force): the normal load of a panel or body (Figure 5-4)"},
     {OutputRequest::Kind::belt, "force", "webbing tension at the belt's anchor (its load cell)"},
     {OutputRequest::Kind::belt, "force_first", "webbing tension at the belt's first end"},
     {OutputRequest::Kind::belt, "force_last", "webbing tension at the belt's last end"},
@@ -343,7 +349,9 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       // Air bags in a dynamic run (core/airbag_forces); the quasi-static analysis records its own.
       case Kind::airbag: {
         const AirbagWorkspace& bag = state.airbags[request.airbag];
-        const double gas_volume = ellipsoid_volume(bag.semi_axes) - bag.penetration_volume;
+        const double bag_volume = ellipsoid_volume(bag.semi_axes);
+        const double gas_volume =
+            bag_volume - gas_compressing_volume(model.airbags[request.airbag], bag.penetration_volume, bag_volume);
         const Vec3 axis = model.airbags[request.airbag].orientation.row(0).transpose();
         const double values[] = {bag.gauge_pressure,
                                  bag.absolute_pressure,
@@ -351,23 +359,29 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
                                  gas_volume - bag.start_gas_volume,
                                  (gas_volume - bag.start_gas_volume) / bag.start_gas_volume,
                                  bag.penetration_volume,
-                                 (bag.center - bag.start_center).dot(axis)};
+                                 (bag.center - bag.start_center).dot(axis),
+                                 bag.scale,
+                                 model.airbags[request.airbag].inflating ? bag.delivered_mass : 0.0,
+                                 bag.vented_mass,
+                                 bag.full ? 1.0 : 0.0};
         value = values[c];
         break;
       }
       case Kind::airbag_contact: {
         const AirbagWorkspace& bag = state.airbags[request.airbag];
         const BagPenetration& penetration = bag.contacts[request.contact];
-        const Vec3& force = bag.contact_forces[request.contact];
+        const Vec3& pressure_force = bag.contact_forces[request.contact];
+        const Vec3 force = pressure_force + bag.friction_forces[request.contact];
         const bool touching = penetration.in_contact();
-        const double values[] = {force.norm(),
+        const double values[] = {pressure_force.norm(),
                                  force.x(),
                                  force.y(),
                                  force.z(),
                                  touching ? penetration.area : 0.0,
                                  penetration.depth,
                                  touching ? penetration.volume : 0.0,
-                                 0.0};
+                                 bag.friction_forces[request.contact].norm(),
+                                 pressure_force.norm()};
         value = values[c];
         break;
       }

@@ -63,16 +63,22 @@ double airbag_value(const Airbag& bag, const AirbagEquilibrium& now, const Airba
     case 3: return now.gas_volume() - start.gas_volume();
     case 4: return (now.gas_volume() - start.gas_volume()) / start.gas_volume();
     case 5: return now.penetration_volume;
-    default: return now.travel;
+    case 6: return now.travel;
+    // Pre-inflated and closed: full size, no gas let in or out, full.
+    case 7: return 1.0;
+    case 8:
+    case 9: return 0.0;
+    default: return 1.0;
   }
 }
 
-double contact_value(const AirbagEquilibrium& now, int contact, int component) {
+double contact_value(const Airbag& bag, const AirbagEquilibrium& now, int contact, int component) {
   const BagPenetration& penetration = now.contacts[contact];
   const bool touching = penetration.in_contact();
-  const double force = touching ? now.gauge_pressure * penetration.area : 0.0;
+  const double force = touching ? now.gauge_pressure * bag.contacts[contact].area_factor * penetration.area : 0.0;
   switch (component) {
-    case 0: return force;
+    case 0:
+    case 8: return force;
     case 1:
     case 2:
     case 3: return force * penetration.direction[component - 1] + now.friction_forces[contact][component - 1];
@@ -121,7 +127,7 @@ Results simulate_quasi_static(const Model& model) {
           return airbag_value(model.airbags[request.airbag], solvers[request.airbag]->current(), starts[request.airbag],
                               component);
         case OutputRequest::Kind::airbag_contact:
-          return contact_value(solvers[request.airbag]->current(), request.contact, component);
+          return contact_value(model.airbags[request.airbag], solvers[request.airbag]->current(), request.contact, component);
         case OutputRequest::Kind::prescribed_motion:
           return prescribed_displacement(model.prescribed_motions[request.motion], time);
         default: {

@@ -52,17 +52,19 @@ struct SensorRecord {
 // Where the model's bodies and belts are at a few times, for side views and animations (the
 // report compared the model with the films by the VIEW program's drawings, Figures 5-1 and 5-3).
 // Reference axes, m. Attitudes are rows = segment axes in reference axes (as State).
+// segment -1: placed in reference (vehicle) axes, e.g. an air bag's reaction panel or the bag.
 struct KinematicEllipsoid {
   int segment = 0;
   std::array<double, 3> semi_axes{};
-  std::array<double, 3> center{};          // in the segment, from its CG
-  std::array<double, 9> orientation{};     // rows: the ellipsoid's axes in segment axes
+  std::array<double, 3> center{};          // in the segment, from its CG (segment -1: reference axes)
+  std::array<double, 9> orientation{};     // rows: the ellipsoid's axes in segment axes (or reference axes)
 };
 struct KinematicFrame {
   double time = 0.0;
   std::vector<std::array<double, 3>> positions;  // per segment, its CG
   std::vector<std::array<double, 9>> attitudes;  // per segment, row-major
   std::vector<std::vector<std::array<double, 3>>> belts; // per belt, its vertices in play, in order
+  std::vector<KinematicEllipsoid> airbags;               // per bag, at its current size and place (segment -1)
 };
 struct Kinematics {
   std::vector<std::string> segments;
@@ -70,6 +72,7 @@ struct Kinematics {
   std::vector<std::string> planes;
   std::vector<std::array<double, 9>> plane_corners; // P1, P2, P3
   std::vector<std::string> belts;
+  std::vector<std::string> airbags;
   std::vector<KinematicFrame> frames;
 };
 

@@ -102,6 +102,7 @@ State make_state(const Model& model) {
   for (std::size_t b = 0; b < model.airbags.size(); ++b) {
     state.airbags[b].contacts.resize(model.airbags[b].contacts.size());
     state.airbags[b].contact_forces.assign(model.airbags[b].contacts.size(), Vec3::Zero());
+    state.airbags[b].friction_forces.assign(model.airbags[b].contacts.size(), Vec3::Zero());
   }
   // Standard belts: C on its ellipsoid, in the ellipsoid's axes; the reference lengths at t = 0
   // (core/standard_belt_forces).

@@ -161,7 +161,8 @@ struct AirbagWorkspace {
   double start_gas_volume = 0.0;    // m^3, at t = 0
   Vec3 start_center = Vec3::Zero(); // m, at t = 0
   std::vector<BagPenetration> contacts; // one per Airbag::contacts, sized once
-  std::vector<Vec3> contact_forces;      // N, on each body, reference axes
+  std::vector<Vec3> contact_forces;      // N, pressure force on each body, reference axes
+  std::vector<Vec3> friction_forces;     // N, fabric friction on each body, reference axes
 };
 
 // A standard belt now (core/standard_belt_forces).

@@ -3,6 +3,7 @@
 #include "core/kinematic_frames.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -27,8 +28,11 @@ struct Shadow {
 };
 
 Shadow shadow_of(const KinematicEllipsoid& e, const KinematicFrame& frame) {
-  const auto& p = frame.positions[e.segment];
-  const auto& r = frame.attitudes[e.segment]; // rows: segment axes in reference axes
+  // Placed in reference axes (segment -1): the identity pose.
+  static constexpr std::array<double, 3> origin{0.0, 0.0, 0.0};
+  static constexpr std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const auto& p = e.segment < 0 ? origin : frame.positions[e.segment];
+  const auto& r = e.segment < 0 ? identity : frame.attitudes[e.segment]; // rows: segment axes in reference axes
   const auto& o = e.orientation;              // rows: ellipsoid axes in segment axes
   // Q = R^T O^T: columns are the ellipsoid's axes in reference axes.
   double q[3][3];
@@ -77,12 +81,16 @@ std::string frame_shapes(const Kinematics& kinematics, const KinematicFrame& fra
     for (int k = 0; k < 4; ++k) svg += drawing_number(scale * x[k]) + "," + drawing_number(scale * z[k]) + " ";
     svg += "\"/>";
   }
-  for (const KinematicEllipsoid& e : kinematics.ellipsoids) {
+  auto ellipse = [&](const KinematicEllipsoid& e, const char* kind) {
     const Shadow s = shadow_of(e, frame);
-    svg += "<ellipse class=\"body\" cx=\"" + drawing_number(scale * s.x) + "\" cy=\"" + drawing_number(scale * s.z) + "\" rx=\"" +
-           drawing_number(scale * s.major) + "\" ry=\"" + drawing_number(scale * s.minor) + "\" transform=\"rotate(" + drawing_number(s.angle) +
-           " " + drawing_number(scale * s.x) + " " + drawing_number(scale * s.z) + ")\"/>";
-  }
+    if (!(s.major > 0.0)) return;
+    svg += std::string("<ellipse class=\"") + kind + "\" cx=\"" + drawing_number(scale * s.x) + "\" cy=\"" + drawing_number(scale * s.z) +
+           "\" rx=\"" + drawing_number(scale * s.major) + "\" ry=\"" + drawing_number(scale * s.minor) + "\" transform=\"rotate(" +
+           drawing_number(s.angle) + " " + drawing_number(scale * s.x) + " " + drawing_number(scale * s.z) + ")\"/>";
+  };
+  // The bags first, behind the bodies; then the panels and the bodies.
+  for (const KinematicEllipsoid& e : frame.airbags) ellipse(e, "bag");
+  for (const KinematicEllipsoid& e : kinematics.ellipsoids) ellipse(e, e.segment < 0 ? "panel" : "body");
   for (const auto& belt : frame.belts) {
     svg += "<polyline class=\"belt\" points=\"";
     for (const auto& v : belt) svg += drawing_number(scale * v[0]) + "," + drawing_number(scale * v[2]) + " ";
@@ -109,15 +117,22 @@ std::string kinematics_section(const Kinematics& kinematics) {
   if (kinematics.frames.empty() || kinematics.ellipsoids.empty()) return "";
   // The view: every body's shadow over the whole run, with a margin.
   Box box;
-  for (const KinematicFrame& frame : kinematics.frames)
+  for (const KinematicFrame& frame : kinematics.frames) {
     for (const KinematicEllipsoid& e : kinematics.ellipsoids) {
       const Shadow s = shadow_of(e, frame);
       box.add(s.x, s.z, s.major + 0.02);
     }
+    for (const KinematicEllipsoid& e : frame.airbags) {
+      const Shadow s = shadow_of(e, frame);
+      if (s.major > 0.0) box.add(s.x, s.z, s.major + 0.02);
+    }
+  }
   const std::string style =
       "<style>.side-view{width:100%;max-width:420px;background:#fff;border:1px solid #ccc}"
       ".side-view .body{fill:#9ab;fill-opacity:.45;stroke:#345;stroke-width:1.5}"
       ".side-view .plane{fill:#ccc;fill-opacity:.5;stroke:#666;stroke-width:2}"
+      ".side-view .panel{fill:#888;fill-opacity:.6;stroke:#444;stroke-width:1.5}"
+      ".side-view .bag{fill:#fd8;fill-opacity:.35;stroke:#c90;stroke-width:1.5}"
       ".side-view .belt{fill:none;stroke:#c30;stroke-width:4}"
       ".snapshots{display:flex;flex-wrap:wrap;gap:8px}.snapshots figure{margin:0;width:200px}"
       ".snapshots figcaption{text-align:center}</style>\n";

@@ -11,6 +11,9 @@ namespace cvs {
 // fabric effect fits it within; `meaning` says which volume it gives (at once, or in the long term).
 EffectParameter fabric_compliance_parameter(const std::string& meaning);
 
+// The check of the fabric effects: a bag of the quasi-static analysis ("" if so).
+std::string quasi_static_bag_only(const Model& model, int airbag);
+
 // A descriptor's `enable` that adds a fabric volume term (its volume, and how its state advances
 // over an accepted step; nullptr for a term without state) to the bag.
 template <AirbagVolumeFunction volume, AirbagStateFunction advance>

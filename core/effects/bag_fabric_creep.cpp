@@ -30,7 +30,7 @@ EffectDescriptor bag_fabric_creep_effect() {
           EffectTarget::airbag,
           {fabric_compliance_parameter("long-term free volume gained per unit gauge pressure"),
            {"time_constant", "time", "creep time constant", 60.0, 5.0, 3600.0, true, true}},
-          attaches_to_any,
+          quasi_static_bag_only,
           enable_volume_term<creep_volume, advance_creep>};
 }
 

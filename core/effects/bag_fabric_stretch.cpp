@@ -26,7 +26,7 @@ EffectDescriptor bag_fabric_stretch_effect() {
           "Report Section 4.3 (force over-predicted, bag volume change too large, fabric stretching on the bias).",
           EffectTarget::airbag,
           {fabric_compliance_parameter("free volume gained per unit gauge pressure")},
-          attaches_to_any,
+          quasi_static_bag_only,
           enable_volume_term<stretch_volume, nullptr>};
 }
 

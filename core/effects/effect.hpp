@@ -18,7 +18,8 @@
 
 namespace cvs {
 
-enum class EffectTarget { contact, joint, segment, accelerometer, airbag, belt };
+// airbag_contact: a bag's contact, named "<bag>.<contact>".
+enum class EffectTarget { contact, joint, segment, accelerometer, airbag, belt, airbag_contact };
 
 // Conversion constants of the descriptors' defaults and bounds (CVS units to SI).
 inline constexpr double inch_in_meters = 0.0254;            // m
@@ -47,6 +48,9 @@ struct EffectDescriptor {
   std::string (*check)(const Model& model, int element) = nullptr;
   // Enables it on `element` with `parameters` (SI, in the order of `parameters`).
   void (*enable)(Model& model, int element, const EffectParameters& parameters) = nullptr;
+  // It only adds sensor terms to the recorded channels (the run itself is unchanged, so the
+  // diagnosis applies it to a run it has); false for every effect on the model's physics.
+  bool sensor_only = false;
 };
 
 // An effect as a case enables it.
@@ -66,6 +70,9 @@ std::string target_name(EffectTarget target);
 // element_names lists them).
 HarnessBelt& harness_belt(Model& model, int element);
 const HarnessBelt& harness_belt(const Model& model, int element);
+// The air-bag contact of index `element` (contacts numbered through the bags in order).
+AirbagContact& airbag_contact(Model& model, int element);
+const AirbagContact& airbag_contact(const Model& model, int element);
 // Names of the model's elements of a target kind, in index order (accelerometers: output names).
 std::vector<std::string> element_names(const Model& model, EffectTarget target);
 // Index of the element named `on`, or -1.

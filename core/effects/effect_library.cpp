@@ -12,6 +12,7 @@ const std::vector<EffectDescriptor>& effect_library() {
       asymmetric_joint_effect(),      viscoelastic_joint_effect(), joint_hysteresis_effect(),
       pivot_friction_effect(),        bag_fabric_stretch_effect(), bag_fabric_creep_effect(),
       chest_belt_compliance_effect(), belt_slip_friction_effect(), load_limiter_level_effect(),
+      bag_liner_voids_effect(),       panel_edge_droop_effect(),
   };
   return library;
 }
@@ -30,8 +31,21 @@ std::string target_name(EffectTarget target) {
     case EffectTarget::accelerometer: return "accelerometer";
     case EffectTarget::airbag: return "airbag";
     case EffectTarget::belt: return "belt";
+    case EffectTarget::airbag_contact: return "airbag_contact";
   }
   return "";
+}
+
+AirbagContact& airbag_contact(Model& model, int element) {
+  for (Airbag& bag : model.airbags) {
+    if (element < static_cast<int>(bag.contacts.size())) return bag.contacts[element];
+    element -= static_cast<int>(bag.contacts.size());
+  }
+  throw std::out_of_range("no air-bag contact of that index");
+}
+
+const AirbagContact& airbag_contact(const Model& model, int element) {
+  return airbag_contact(const_cast<Model&>(model), element);
 }
 
 const HarnessBelt& harness_belt(const Model& model, int element) {
@@ -68,6 +82,10 @@ std::vector<std::string> element_names(const Model& model, EffectTarget target) 
     case EffectTarget::belt:
       for (const auto& harness : model.harnesses)
         for (const auto& belt : harness.belts) names.push_back(belt.name);
+      break;
+    case EffectTarget::airbag_contact:
+      for (const auto& bag : model.airbags)
+        for (const auto& contact : bag.contacts) names.push_back(bag.name + "." + contact.name);
       break;
   }
   return names;

@@ -19,5 +19,7 @@ EffectDescriptor bag_fabric_creep_effect();
 EffectDescriptor chest_belt_compliance_effect();
 EffectDescriptor belt_slip_friction_effect();
 EffectDescriptor load_limiter_level_effect();
+EffectDescriptor bag_liner_voids_effect();
+EffectDescriptor panel_edge_droop_effect();
 
 } // namespace cvs

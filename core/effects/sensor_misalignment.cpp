@@ -25,7 +25,8 @@ EffectDescriptor sensor_misalignment_effect() {
            {"pitch", "angle", "rotation about the sensor y axis", 0.0, -20.0 * degree, 20.0 * degree, true, false},
            {"roll", "angle", "rotation about the sensor x axis", 0.0, -20.0 * degree, 20.0 * degree, false, false}},
           attaches_to_any,
-          enable_misalignment};
+          enable_misalignment,
+          true};
 }
 
 } // namespace cvs

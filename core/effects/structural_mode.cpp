@@ -70,7 +70,8 @@ EffectDescriptor structural_mode_effect() {
            {"participation", "dimensionless", "modal participation: ringing amplitude per unit step of acceleration",
             0.5, 0.0, 3.0, true, false}},
           has_accelerometer,
-          enable_structural_mode};
+          enable_structural_mode,
+          true};
 }
 
 } // namespace cvs

@@ -12,17 +12,31 @@ namespace cvs {
 
 namespace {
 
-// A bag's contact: a plane of the case, or a segment's ellipsoid.
+// A reaction panel: an ellipsoid fixed in the vehicle (ATB card D.4.g/h), in the case's lengths.
+void read_panel(const JsonValue& value, AirbagContact& contact) {
+  const JsonObject object = value.object();
+  check_keys_and_notes(object, {"notes", "semi_axes", "center", "orientation_ypr"});
+  contact.target = AirbagContact::Target::panel;
+  contact.panel_semi_axes = positive_vector(object, "semi_axes", Dimension::length);
+  contact.panel_center = object.vector("center", Dimension::length);
+  contact.panel_axes = object.ypr_or_identity("orientation_ypr");
+}
+
+// A bag's contact: a plane of the case, a segment's ellipsoid, or a reaction panel.
 AirbagContact read_airbag_contact(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
-  check_keys_and_notes(object, {"name", "notes", "plane", "segment", "ellipsoid"});
+  check_keys_and_notes(object, {"name", "notes", "plane", "segment", "ellipsoid", "panel"});
   AirbagContact contact;
   contact.name = object.text("name");
   if (contact.name.empty()) object.at("name").fail("expected a non-empty name");
+  const int targets = int(object.has("plane")) + int(object.has("segment")) + int(object.has("panel"));
+  if (targets != 1) object.fail("give one of \"plane\", \"segment\" (with \"ellipsoid\") or \"panel\"");
+  if (object.has("ellipsoid") && !object.has("segment")) object.at("ellipsoid").fail("an ellipsoid belongs to a \"segment\"");
   if (auto plane = object.find("plane")) {
-    if (object.find("segment")) object.fail("give either \"plane\" or \"segment\" and \"ellipsoid\", not both");
     contact.target = AirbagContact::Target::plane;
     contact.plane = read_plane_name(*plane, model);
+  } else if (auto panel = object.find("panel")) {
+    read_panel(*panel, contact);
   } else {
     contact.target = AirbagContact::Target::ellipsoid;
     std::tie(contact.segment, contact.ellipsoid) = read_segment_ellipsoid(object, "segment", "ellipsoid", model);

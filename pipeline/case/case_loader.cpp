@@ -57,16 +57,13 @@ LoadedCase load_case(const std::filesystem::path& file) {
   if (auto belts = top.find("standard_belts")) read_standard_belts(*belts, model, functions);
   if (auto seating = top.find("seating")) model.seating = read_seating(*seating, model);
   if (auto motions = top.find("prescribed_motions")) read_prescribed_motions(*motions, model);
-  // Prescribed motions drive the quasi-static analysis only so far; an inflating bag needs time,
-  // and a dynamic run's bag is fixed in the vehicle without fabric friction so far.
+  // Prescribed motions drive the quasi-static analysis only so far; an inflating bag needs time.
   if (auto airbags = top.find("airbags"))
     for (std::size_t b = 0; b < model.airbags.size(); ++b) {
       const Airbag& bag = model.airbags[b];
       const JsonValue item = airbags->elements()[b];
       if (model.solver.analysis == Analysis::quasi_static && bag.inflating)
         item.object().at("inflation").fail("an inflating bag needs the dynamic analysis (its gas supply runs in time)");
-      if (model.solver.analysis == Analysis::dynamic && bag.friction > 0.0)
-        item.object().at("friction").fail("fabric friction in a dynamic run is not covered yet: leave it out or use the quasi-static analysis");
     }
   if (model.solver.analysis == Analysis::dynamic) {
     if (auto motions = top.find("prescribed_motions"); motions && !model.prescribed_motions.empty())

@@ -68,7 +68,7 @@ ScalarComparisonRequest read_scalar_comparison(const JsonValue& item, const Path
 }
 
 // The kinds of element a diagnosis's candidates attach to: the effects' targets, and the measured record.
-const std::vector<std::string> diagnosis_target_names{"contact", "joint", "segment", "accelerometer", "airbag", "belt", "record"};
+const std::vector<std::string> diagnosis_target_names{"contact", "joint", "segment", "accelerometer", "airbag", "belt", "airbag_contact", "record"};
 
 std::string read_injury_channel(const JsonValue& item) {
   const JsonObject object = item.object();

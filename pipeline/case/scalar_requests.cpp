@@ -7,7 +7,7 @@ namespace cvs {
 
 const std::vector<std::string>& scalar_statistic_names() {
   static const std::vector<std::string> names{"min", "max", "value_at", "time_of_min", "time_of_max", "frequency",
-                                              "peak_ratio"};
+                                              "peak_ratio", "hic", "hic15", "hic36", "severity_index"};
   return names;
 }
 

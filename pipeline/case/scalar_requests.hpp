@@ -26,7 +26,10 @@ struct ScalarTime {
 struct ScalarRequest {
   // frequency: upward zero crossings per second (a channel oscillating about zero), Hz;
   // peak_ratio: the mean ratio of successive extremes' magnitudes (the report's Section 3.3 decay).
-  enum class Statistic { min, max, value_at, time_of_min, time_of_max, frequency, peak_ratio };
+  // hic: the head injury criterion over the window with no limit on t2 - t1 (FMVSS 208 as of
+  // 1980, the report's HIC); hic15, hic36: at most 15 and 36 ms; severity_index: Gadd's (HSI, CSI).
+  // These four take a resultant acceleration in g or m/s^2, resampled at 10 kHz in the window.
+  enum class Statistic { min, max, value_at, time_of_min, time_of_max, frequency, peak_ratio, hic, hic15, hic36, severity_index };
   std::string name;    // the scalar's name in the Results (unique)
   std::string channel; // the channel it is taken from, e.g. "spine.flexion"
   Statistic statistic = Statistic::max;

@@ -331,28 +331,16 @@ std::vector<std::vector<double>> coarse_points(std::size_t n) {
 
 namespace {
 
-// Whether `adjusted` differs from `base` in its accelerometers' sensor terms only: no joint,
-// contact or bag term added, and no correction of a model value among `adjustments`.
-bool sensor_terms_only(const Model& base, const Model& adjusted, const std::vector<EnabledEffect>& adjustments) {
-  for (const auto& adjustment : adjustments)
-    if (const ParameterCorrection* correction = find_correction(adjustment.type); correction && correction->apply) return false;
-  for (std::size_t j = 0; j < base.joints.size(); ++j)
-    if (base.joints[j].torque_terms.size() != adjusted.joints[j].torque_terms.size()) return false;
-  for (std::size_t c = 0; c < base.contacts.size(); ++c)
-    if (base.contacts[c].force_terms.size() != adjusted.contacts[c].force_terms.size()) return false;
-  for (std::size_t b = 0; b < base.airbags.size(); ++b)
-    if (base.airbags[b].volume_terms.size() != adjusted.airbags[b].volume_terms.size()) return false;
-  // Belt effects add a compliance or set a belt's friction or limiter level.
-  for (std::size_t h = 0; h < base.harnesses.size(); ++h)
-    for (std::size_t b = 0; b < base.harnesses[h].belts.size(); ++b) {
-      const HarnessBelt& before = base.harnesses[h].belts[b];
-      const HarnessBelt& after = adjusted.harnesses[h].belts[b];
-      if (before.compliance_terms.size() != after.compliance_terms.size() ||
-          before.first.limiter.force != after.first.limiter.force || before.last.limiter.force != after.last.limiter.force)
-        return false;
-      for (std::size_t p = 0; p < before.points.size(); ++p)
-        if (before.points[p].friction_along != after.points[p].friction_along) return false;
+// Whether `adjustments` change the accelerometers' sensor terms only: every effect among them a
+// sensor effect, and no correction of a model value.
+bool sensor_terms_only(const std::vector<EnabledEffect>& adjustments) {
+  for (const auto& adjustment : adjustments) {
+    if (const ParameterCorrection* correction = find_correction(adjustment.type)) {
+      if (correction->apply) return false;
+    } else if (const EffectDescriptor* descriptor = find_effect(adjustment.type); !descriptor || !descriptor->sensor_only) {
+      return false;
     }
+  }
   return true;
 }
 
@@ -363,14 +351,14 @@ bool reuses_base_run(const Model& base, const std::vector<EnabledEffect>& effect
   std::vector<EnabledEffect> all = effects;
   all.insert(all.end(), fixed.begin(), fixed.end());
   apply_adjustments(model, all);
-  return sensor_terms_only(base, model, all);
+  return sensor_terms_only(all);
 }
 
 Results run_with_effects(const Model& base, const std::vector<EnabledEffect>& effects, const Results* base_run) {
   Model model = base;
   const double offset = apply_adjustments(model, effects);
   Results results;
-  if (base_run && sensor_terms_only(base, model, effects)) {
+  if (base_run && sensor_terms_only(effects)) {
     results = *base_run;
     apply_sensor_terms(model, results);
   } else {

@@ -1,5 +1,7 @@
 #include "pipeline/run/case_scalars.hpp"
 #include "pipeline/case/case_fields.hpp"
+#include "pipeline/metrics/injury_criteria.hpp"
+#include "pipeline/units/measured_units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +13,15 @@ namespace cvs {
 namespace {
 
 constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
+
+// The injury criteria's sampling: 10 kHz (SAE J211's usual rate for head accelerations).
+constexpr double injury_interval = 1e-4;
+
+bool is_injury_statistic(ScalarRequest::Statistic statistic) {
+  using Statistic = ScalarRequest::Statistic;
+  return statistic == Statistic::hic || statistic == Statistic::hic15 || statistic == Statistic::hic36 ||
+         statistic == Statistic::severity_index;
+}
 
 std::string quoted(const std::string& text) { return "\"" + text + "\""; }
 
@@ -32,6 +43,10 @@ std::string composed_description(const ScalarRequest& request) {
                      : request.statistic == Statistic::time_of_min ? "time of the minimum of "
                      : request.statistic == Statistic::frequency   ? "frequency of the oscillation of "
                      : request.statistic == Statistic::peak_ratio  ? "mean ratio of successive peaks of "
+                     : request.statistic == Statistic::hic         ? "HIC (no window limit) of "
+                     : request.statistic == Statistic::hic15       ? "HIC15 of "
+                     : request.statistic == Statistic::hic36       ? "HIC36 of "
+                     : request.statistic == Statistic::severity_index ? "severity index of "
                                                                    : "time of the maximum of ";
   return what + request.channel + " from " + time_text(request.from, "the start") + " to " +
          time_text(request.to, "the end");
@@ -62,7 +77,7 @@ class Evaluation {
     scalar.value = not_a_number;
     const Channel* channel = results_.find_channel(request_.channel);
     scalar.unit = is_time ? "s" : request_.statistic == Statistic::frequency ? "Hz"
-                            : request_.statistic == Statistic::peak_ratio ? "1"
+                            : request_.statistic == Statistic::peak_ratio || is_injury_statistic(request_.statistic) ? "1"
                             : channel ? channel->unit : "";
     if (!channel) return failed(scalar, "no channel " + quoted(request_.channel) + " in the results");
     const std::vector<double>& time = results_.time;
@@ -96,6 +111,7 @@ class Evaluation {
 
     if (request_.statistic == Statistic::frequency || request_.statistic == Statistic::peak_ratio)
       return oscillation(scalar, *channel, start, end);
+    if (is_injury_statistic(request_.statistic)) return injury(scalar, *channel, start, end);
 
     // The interpolated start, every sample strictly inside, the interpolated end; NaNs skipped.
     const bool want_max = request_.statistic == Statistic::max || request_.statistic == Statistic::time_of_max;
@@ -119,6 +135,30 @@ class Evaluation {
   }
 
  private:
+  // HIC or severity index of the channel in g, resampled at injury_interval from `start` to `end`.
+  Scalar injury(Scalar scalar, const Channel& channel, double start, double end) {
+    const auto unit = find_measured_unit(channel.unit);
+    if (!unit || unit->dimension != Dimension::acceleration)
+      return failed(scalar, "channel " + quoted(request_.channel) + " is in " + quoted(channel.unit) +
+                                ", not an acceleration (g or m/s^2)");
+    const double factor = unit->si_per_unit / 9.80665;
+    const std::size_t intervals = static_cast<std::size_t>(std::floor((end - start) / injury_interval + 1e-9));
+    if (intervals < 1) return failed(scalar, "the window is shorter than one 0.1 ms sample");
+    std::vector<double> g(intervals + 1);
+    for (std::size_t k = 0; k <= intervals; ++k) {
+      g[k] = factor * interpolate(results_.time, channel.values, start + k * injury_interval);
+      if (!std::isfinite(g[k])) return failed(scalar, "channel " + quoted(request_.channel) + " is not finite in the window");
+    }
+    using Statistic = ScalarRequest::Statistic;
+    switch (request_.statistic) {
+      case Statistic::hic: scalar.value = head_injury_criterion(g, injury_interval, start, intervals * injury_interval).value; break;
+      case Statistic::hic15: scalar.value = hic15(g, injury_interval, start).value; break;
+      case Statistic::hic36: scalar.value = hic36(g, injury_interval, start).value; break;
+      default: scalar.value = severity_index(g, injury_interval); break;
+    }
+    return scalar;
+  }
+
   // Frequency from upward zero crossings (interpolated), peak ratio from successive extremes.
   Scalar oscillation(Scalar scalar, const Channel& channel, double start, double end) {
     const std::vector<double>& time = results_.time;

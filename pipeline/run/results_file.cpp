@@ -204,7 +204,8 @@ void write_string_dataset(hid_t parent, const std::string& name, const std::vect
 // /kinematics: the frames of Results::kinematics as tables a viewer can read: per frame the
 // segments' CG positions (frames x 3 segments) and attitudes (frames x 9 segments, rows = segment
 // axes), per belt its vertices (frames x 3 vertices, NaN past the vertices in play); the
-// ellipsoids (segment, semi-axes, centre, orientation) and the planes' corners.
+// ellipsoids (segment, semi-axes, centre, orientation; segment -1 fixed in the vehicle, e.g. an
+// air bag's panel) and the planes' corners; per air bag its centre, axes and semi-axes per frame.
 void write_kinematics(hid_t root, const Kinematics& kinematics) {
   if (kinematics.frames.empty()) return;
   const Handle group = create_ordered_group(root, "kinematics");
@@ -241,6 +242,19 @@ void write_kinematics(hid_t root, const Kinematics& kinematics) {
         for (int k = 0; k < 3; ++k) vertices[f * 3 * most + 3 * v + k] = kinematics.frames[f].belts[b][v][k];
     check_member_name(kinematics.belts[b], "belt");
     write_table_dataset(group.get(), "belt_" + kinematics.belts[b], frames, 3 * most, vertices, "m");
+  }
+  // Per bag and frame: its centre, axes (rows) and semi-axes now.
+  write_string_dataset(group.get(), "airbags", kinematics.airbags);
+  for (std::size_t b = 0; b < kinematics.airbags.size(); ++b) {
+    std::vector<double> poses;
+    for (const KinematicFrame& frame : kinematics.frames) {
+      const KinematicEllipsoid& bag = frame.airbags[b];
+      poses.insert(poses.end(), bag.center.begin(), bag.center.end());
+      poses.insert(poses.end(), bag.orientation.begin(), bag.orientation.end());
+      poses.insert(poses.end(), bag.semi_axes.begin(), bag.semi_axes.end());
+    }
+    check_member_name(kinematics.airbags[b], "air bag");
+    write_table_dataset(group.get(), "airbag_" + kinematics.airbags[b], frames, 15, poses, "m");
   }
 }
 

@@ -164,7 +164,8 @@ Dimension output_dimension(OutputRequest::Kind kind, const std::string& componen
     case Kind::potentiometers: return component == "radius" ? Dimension::length : Dimension::angle;
     case Kind::airbag:
       if (component == "pressure" || component == "absolute_pressure") return Dimension::pressure;
-      if (component == "relative_volume_change") return Dimension::dimensionless;
+      if (component == "relative_volume_change" || component == "scale" || component == "full") return Dimension::dimensionless;
+      if (component == "mass_in" || component == "mass_out") return Dimension::mass;
       if (component == "travel") return Dimension::length;
       return Dimension::volume;
     case Kind::airbag_contact:

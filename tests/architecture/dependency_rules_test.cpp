@@ -1,6 +1,6 @@
 // The layout's rules of dependency (ARCHITECTURE.md), checked on the source tree: every
 // `#include "..."` of a project file names a folder its own folder may depend on, so the data flow
-// case → run → comparison/metrics → diagnosis → validation runs one way, and nothing outside the
+// case → metrics → run → comparison → diagnosis → validation runs one way, and nothing outside the
 // command line includes the report generator.
 #include <gtest/gtest.h>
 
@@ -40,11 +40,12 @@ const std::map<std::string, std::set<std::string>>& allowed_dependencies() {
     r["pipeline/json"] = {"core", "pipeline/units"};
     r["pipeline/measured"] = {"core", "pipeline/units", "pipeline/json", "pipeline/files", "pipeline/signal"};
     r["pipeline/case"] = below_case;
-    r["pipeline/run"] = below_case;
-    r["pipeline/run"].insert("pipeline/case");
-    r["pipeline/metrics"] = r["pipeline/run"];
-    r["pipeline/comparison"] = r["pipeline/metrics"];
-    r["pipeline/comparison"].insert("pipeline/metrics");
+    r["pipeline/metrics"] = below_case;
+    r["pipeline/metrics"].insert("pipeline/case");
+    // A case's scalars include injury criteria (HIC, severity index), computed as the run ends.
+    r["pipeline/run"] = r["pipeline/metrics"];
+    r["pipeline/run"].insert("pipeline/metrics");
+    r["pipeline/comparison"] = r["pipeline/run"];
     r["pipeline/comparison"].insert("pipeline/run");
     r["pipeline/diagnosis"] = r["pipeline/comparison"];
     r["pipeline/diagnosis"].insert("pipeline/comparison");

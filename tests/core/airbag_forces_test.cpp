@@ -7,6 +7,7 @@
 #include "core/airbag_forces.hpp"
 
 #include "core/airbag_deployment.hpp"
+#include "core/airbag_penetration.hpp"
 #include "core/simulate.hpp"
 #include "tests/core/test_models.hpp"
 #include "tests/test_support/result_channels.hpp"
@@ -125,6 +126,93 @@ TEST(AirbagForces, WithoutAccommodatingTheBodyTheFullBagsPressureStepsAsTheRepor
   EXPECT_LT(gradual, 0.05 * step);
   EXPECT_LT(scalar_value(atb, "bag.time_full"), scalar_value(cvs_1980, "bag.time_full"))
       << "counting the body's volume fills the bag sooner";
+}
+
+
+// A pre-inflated bag fixed in the vehicle at the origin (no gravity), 3 kPa gauge at the start,
+// with a flat panel ellipsoid pressing 2 cm into its front and a 10 kg ball of radius 0.1 m 2 cm
+// into its rear, moving across the bag at `ball_speed` (m/s, along y); fabric friction `friction`.
+Model panel_and_ball(double friction, double ball_speed) {
+  Model model;
+  model.name = "panel_and_ball";
+  model.gravity = Vec3::Zero();
+  model.segments.push_back(test::sphere_segment("ball", 10.0, 0.1));
+  model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
+  JointInitialState start;
+  start.position = Vec3(-bag_axes.x() - 0.1 + 0.02, 0.0, 0.0);
+  start.linear_velocity = Vec3(0.0, ball_speed, 0.0);
+  model.initial_state.push_back(start);
+  Airbag bag;
+  bag.name = "bag";
+  bag.semi_axes = bag_axes;
+  bag.initial_gauge_pressure = 3000.0;
+  bag.friction = friction;
+  AirbagContact panel;
+  panel.name = "panel";
+  panel.target = AirbagContact::Target::panel;
+  panel.panel_semi_axes = Vec3(0.01, 0.15, 0.1);
+  panel.panel_center = Vec3(bag_axes.x() + 0.01 - 0.02, 0.0, 0.0);
+  bag.contacts.push_back(panel);
+  AirbagContact ball;
+  ball.name = "ball";
+  ball.target = AirbagContact::Target::ellipsoid;
+  bag.contacts.push_back(ball);
+  model.airbags.push_back(bag);
+  for (const char* name : {"panel", "ball"}) {
+    OutputRequest request;
+    request.name = std::string("bag.") + name;
+    request.kind = OutputRequest::Kind::airbag_contact;
+    request.airbag = 0;
+    request.contact = name == std::string("panel") ? 0 : 1;
+    request.components = {"normal", "friction", "x", "y", "z", "area"};
+    model.outputs.push_back(request);
+  }
+  OutputRequest pressure;
+  pressure.name = "bag";
+  pressure.kind = OutputRequest::Kind::airbag;
+  pressure.airbag = 0;
+  pressure.components = {"pressure", "volume"};
+  model.outputs.push_back(pressure);
+  model.solver.method = IntegrationMethod::adams;
+  model.solver.end_time = 1e-3;
+  model.solver.output_interval = 1e-3;
+  finalize_model(model);
+  return model;
+}
+
+TEST(AirbagForces, PanelEllipsoidTakesTheGaugePressureTimesItsLensAreaAndTheGasLosesItsLensVolumeAnalytic) {
+  const Model model = panel_and_ball(0.0, 0.0);
+  const Results results = simulate(model);
+  const AirbagContact& panel = model.airbags[0].contacts[0];
+  const PlacedEllipsoid bag{Vec3::Zero(), Mat3::Identity(), bag_axes};
+  const BagPenetration pressed = ellipsoid_bag_penetration(bag, {panel.panel_center, panel.panel_axes, panel.panel_semi_axes});
+  ASSERT_TRUE(pressed.in_contact());
+  EXPECT_NEAR(pressed.depth, 0.02, 1e-9);
+  const PlacedEllipsoid ball{model.initial_state[0].position, Mat3::Identity(), Vec3::Constant(0.1)};
+  const BagPenetration ball_in = ellipsoid_bag_penetration(bag, ball);
+  // At t = 0: 3 kPa, the gas the bag less both lenses, the panel's load p A along +x (out of the bag).
+  EXPECT_NEAR(test::channel(results, "bag.pressure").front(), 3000.0, 1e-6);
+  EXPECT_NEAR(test::channel(results, "bag.volume").front(), ellipsoid_volume(bag_axes) - pressed.volume - ball_in.volume, 1e-15);
+  EXPECT_NEAR(test::channel(results, "bag.panel.normal").front(), 3000.0 * pressed.area, 1e-9);
+  EXPECT_NEAR(test::channel(results, "bag.panel.x").front(), 3000.0 * pressed.area, 1e-9);
+  EXPECT_NEAR(test::channel(results, "bag.panel.area").front(), pressed.area, 1e-15);
+  EXPECT_NEAR(test::channel(results, "bag.ball.x").front(), -3000.0 * ball_in.area, 1e-9);
+  // The pressure pushes the ball away, and the gas expands into the room it leaves.
+  EXPECT_LT(test::channel(results, "bag.pressure").back(), 3000.0);
+}
+
+TEST(AirbagForces, FabricFrictionOnABodySlidingFasterThanTheRampIsMuTimesThePressureForceAgainstTheSlip) {
+  // 1 m/s across the bag, beyond ATB's 10 in/s ramp: mu p A against +y; the panel does not move.
+  const Results results = simulate(panel_and_ball(0.3, 1.0));
+  const double normal = test::channel(results, "bag.ball.normal").front();
+  ASSERT_GT(normal, 0.0);
+  EXPECT_NEAR(test::channel(results, "bag.ball.friction").front(), 0.3 * normal, 1e-9 * normal);
+  EXPECT_NEAR(test::channel(results, "bag.ball.y").front(), -0.3 * normal, 1e-9 * normal);
+  EXPECT_EQ(test::channel(results, "bag.panel.friction").front(), 0.0);
+  // Slower than the ramp: the contacts' ramp, (v / V)(2 - v / V) of the full friction.
+  const Results slow = simulate(panel_and_ball(0.3, 0.1));
+  const double slow_normal = test::channel(slow, "bag.ball.normal").front(), ratio = 0.1 / 0.254;
+  EXPECT_NEAR(test::channel(slow, "bag.ball.friction").front(), 0.3 * slow_normal * ratio * (2.0 - ratio), 1e-9 * slow_normal);
 }
 
 } // namespace

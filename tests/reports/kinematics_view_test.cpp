@@ -47,5 +47,23 @@ TEST(KinematicsView, SnapshotsAtRoundTimesAndEveryFrameAnimated) {
   EXPECT_EQ(html.find("http"), html.find("http://www.w3.org/2000/svg")) << "nothing fetched: only the SVG namespace";
 }
 
+TEST(KinematicsView, AirBagIsDrawnAtItsSizeInEachFrameBehindTheBodiesAndItsPanelsFixed) {
+  Kinematics kinematics = falling_sphere();
+  // A panel fixed in the vehicle and a spherical bag growing from 0 to 200 mm over the run.
+  kinematics.ellipsoids.push_back({-1, {0.01, 0.3, 0.1}, {0.5, 0.0, 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}});
+  kinematics.airbags = {"bag"};
+  for (std::size_t f = 0; f < kinematics.frames.size(); ++f) {
+    const double radius = 0.2 * f / 140.0;
+    kinematics.frames[f].airbags = {{-1, {radius, radius, radius}, {0.3, 0.0, 0.0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}}};
+  }
+  const std::string html = kinematics_section(kinematics);
+  // Frame 0's bag has no size and is left out.
+  EXPECT_EQ(count(html, "<ellipse class=\"bag\""), 7u + 140u);
+  EXPECT_EQ(count(html, "<ellipse class=\"panel\""), 8u + 141u);
+  EXPECT_NE(html.find("<ellipse class=\"bag\" cx=\"300.0\" cy=\"0.0\" rx=\"200.0\" ry=\"200.0\""), std::string::npos) << "at 140 ms";
+  EXPECT_NE(html.find("<ellipse class=\"panel\" cx=\"500.0\" cy=\"0.0\" rx=\"100.0\" ry=\"10.0\""), std::string::npos);
+  EXPECT_LT(html.find("class=\"bag\""), html.find("class=\"body\"", html.find("class=\"bag\""))) << "bag drawn before the bodies";
+}
+
 } // namespace
 } // namespace cvs::validation_report

@@ -16,4 +16,11 @@ inline const std::vector<double>& channel(const Results& results, const std::str
   return found->values;
 }
 
+// Throws std::runtime_error when the results have no scalar of that name.
+inline double scalar(const Results& results, const std::string& name) {
+  for (const Scalar& s : results.scalars)
+    if (s.name == name) return s.value;
+  throw std::runtime_error("no scalar " + name);
+}
+
 } // namespace cvs::test

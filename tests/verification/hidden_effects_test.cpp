@@ -85,7 +85,9 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                                          HiddenEffectCase{"torso_rubber_spine_friction_and_mode", 2},
                                          HiddenEffectCase{"airbag_config1_031psi_stretch", 1},
                                          HiddenEffectCase{"airbag_config2_031psi_stretch", 1},
-                                         HiddenEffectCase{"airbag_config2_057psi_creep", 1}),
+                                         HiddenEffectCase{"airbag_config2_057psi_creep", 1},
+                                         HiddenEffectCase{"airbag_sled_liner_voids", 1},
+                                         HiddenEffectCase{"airbag_sled_voids_and_droop", 2}),
                          name_of);
 
 // The belted sled: known misses, kept visible here and not loosened (run them with
@@ -121,7 +123,8 @@ TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) 
   EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
 }
 
-INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl, testing::Values("torso_rubber_spine_noise_only", "belted_sled_noise_only"),
+INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl, testing::Values("torso_rubber_spine_noise_only", "belted_sled_noise_only",
+                                                                    "airbag_sled_noise_only"),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // The commonest error of a real model is a wrong value, not a missing mechanism. On committed data

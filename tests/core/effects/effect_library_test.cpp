@@ -64,7 +64,7 @@ TEST(EffectLibrary, EveryDescriptorIsCompleteAndItsDefaultsLieWithinTheBounds) {
   // What the diagnosis and the loader rely on: a meaning and a source for the report, one to
   // six parameters (EffectParameters holds six) with distinct names, lower < upper, the default
   // inside, logarithmic parameters strictly positive, and both functions set.
-  ASSERT_EQ(effect_library().size(), 12u);
+  ASSERT_EQ(effect_library().size(), 14u);
   for (const EffectDescriptor& descriptor : effect_library()) {
     SCOPED_TRACE(descriptor.type);
     EXPECT_FALSE(descriptor.type.empty());
@@ -103,7 +103,8 @@ TEST(EffectLibrary, TypesAreUniqueAndEachFindsItsOwnDescriptor) {
   EXPECT_EQ(types, (std::set<std::string>{"contact_wall_friction", "structural_mode", "sensor_misalignment",
                                           "asymmetric_joint", "viscoelastic_joint", "joint_hysteresis",
                                           "pivot_friction", "bag_fabric_stretch", "bag_fabric_creep",
-                                          "chest_belt_compliance", "belt_slip_friction", "load_limiter_level"}));
+                                          "chest_belt_compliance", "belt_slip_friction", "load_limiter_level",
+                                          "bag_liner_voids", "panel_edge_droop"}));
   EXPECT_EQ(find_effect("no_such_effect"), nullptr);
   EXPECT_EQ(find_effect(""), nullptr);
   EXPECT_EQ(find_effect("Pivot_Friction"), nullptr); // case-sensitive, as JSON keys are
@@ -116,6 +117,8 @@ TEST(EffectLibrary, TargetsAndElementNames) {
   EXPECT_EQ(target_name(EffectTarget::accelerometer), "accelerometer");
   EXPECT_EQ(target_name(EffectTarget::airbag), "airbag");
   EXPECT_EQ(target_name(EffectTarget::belt), "belt");
+  EXPECT_EQ(target_name(EffectTarget::airbag_contact), "airbag_contact");
+  EXPECT_EQ(find_effect("panel_edge_droop")->target, EffectTarget::airbag_contact);
   for (const char* type : {"chest_belt_compliance", "belt_slip_friction", "load_limiter_level"})
     EXPECT_EQ(find_effect(type)->target, EffectTarget::belt) << type;
   EXPECT_EQ(find_effect("contact_wall_friction")->target, EffectTarget::contact);
@@ -123,7 +126,7 @@ TEST(EffectLibrary, TargetsAndElementNames) {
   EXPECT_EQ(find_effect("sensor_misalignment")->target, EffectTarget::accelerometer);
   for (const char* type : {"asymmetric_joint", "viscoelastic_joint", "joint_hysteresis", "pivot_friction"})
     EXPECT_EQ(find_effect(type)->target, EffectTarget::joint) << type;
-  for (const char* type : {"bag_fabric_stretch", "bag_fabric_creep"})
+  for (const char* type : {"bag_fabric_stretch", "bag_fabric_creep", "bag_liner_voids"})
     EXPECT_EQ(find_effect(type)->target, EffectTarget::airbag) << type;
 
   const Model model = library_model();

@@ -13,7 +13,7 @@ TEST_F(CaseLoaderTest, DiagnosisTargetsAreReadAndCheckedAgainstTheElementKinds) 
   text["diagnosis"] = {{"targets", {"belt", "belts"}}};
   const std::string error = error_of(write("case.json", text));
   EXPECT_NE(error.find("/diagnosis/targets/1"), std::string::npos) << error;
-  EXPECT_NE(error.find("expected one of: contact, joint, segment, accelerometer, airbag, belt, record"), std::string::npos) << error;
+  EXPECT_NE(error.find("expected one of: contact, joint, segment, accelerometer, airbag, belt, airbag_contact, record"), std::string::npos) << error;
   text["diagnosis"] = {{"targets", {"belt"}}, {"depth", 2}};
   EXPECT_NE(error_of(write("case.json", text)).find("/diagnosis/depth"), std::string::npos);
 }

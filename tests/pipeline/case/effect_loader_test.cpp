@@ -59,7 +59,7 @@ const char* const effects_case = R"json({
 const std::string all_types =
     "contact_wall_friction, structural_mode, sensor_misalignment, asymmetric_joint, viscoelastic_joint, "
     "joint_hysteresis, pivot_friction, bag_fabric_stretch, bag_fabric_creep, chest_belt_compliance, "
-    "belt_slip_friction, load_limiter_level";
+    "belt_slip_friction, load_limiter_level, bag_liner_voids, panel_edge_droop";
 
 class EffectLoader : public case_test::ScratchFolderTest {
  protected:

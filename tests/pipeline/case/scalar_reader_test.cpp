@@ -64,7 +64,7 @@ TEST_F(CaseLoaderTest, ScalarErrors) {
   };
   EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "mean"}])"),
             file_prefix() + "/scalars/0/statistic: unknown value \"mean\"; expected one of: min, max, value_at, "
-                            "time_of_min, time_of_max, frequency, peak_ratio");
+                            "time_of_min, time_of_max, frequency, peak_ratio, hic, hic15, hic36, severity_index");
   EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c"}])"),
             file_prefix() + "/scalars/0: missing required field \"statistic\"");
   EXPECT_EQ(error_with_scalars(R"([{"name": "s", "channel": "c", "statistic": "max"},

@@ -60,7 +60,8 @@ const Scalar& scalar(const Results& results, const std::string& name) {
 
 TEST(ScalarRequests, StatisticNames) {
   EXPECT_EQ(scalar_statistic_names(), (std::vector<std::string>{"min", "max", "value_at", "time_of_min", "time_of_max",
-                                                               "frequency", "peak_ratio"}));
+                                                               "frequency", "peak_ratio", "hic", "hic15", "hic36",
+                                                               "severity_index"}));
   for (const auto& name : scalar_statistic_names()) EXPECT_EQ(scalar_statistic_name(scalar_statistic(name)), name);
   EXPECT_THROW(scalar_statistic("mean"), std::invalid_argument);
 }
@@ -315,3 +316,47 @@ TEST(ScalarRequestsOscillation, FrequencyAndPeakRatioOfADampedSine) {
 }
 
 } // namespace
+
+namespace cvs {
+namespace {
+
+// A square pulse of 50 g for 20 ms in m/s^2, sampled every 0.1 ms: HIC unlimited and HIC36 are the
+// closed form 0.02 * 50^2.5 (the whole pulse), HIC15 0.015 * 50^2.5, the severity index the same
+// as the unlimited HIC for a square pulse, trapezoids on the samples giving the ends' half steps.
+TEST(CaseScalars, InjuryStatisticsOfASquarePulseMatchTheirClosedFormsAnalytic) {
+  Results results;
+  std::vector<double> values;
+  for (int k = 0; k <= 1000; ++k) {
+    results.time.push_back(k * 1e-4);
+    values.push_back(k >= 300 && k <= 500 ? 50.0 * 9.80665 : 0.0);
+  }
+  results.channels.push_back({"head.accel.r", "m/s^2", "r", "", values});
+  std::vector<ScalarRequest> requests;
+  for (auto [name, statistic] : {std::pair{"hic", Statistic::hic}, std::pair{"hic15", Statistic::hic15},
+                                 std::pair{"hic36", Statistic::hic36}, std::pair{"hsi", Statistic::severity_index}}) {
+    ScalarRequest r;
+    r.name = name;
+    r.channel = "head.accel.r";
+    r.statistic = statistic;
+    requests.push_back(r);
+  }
+  compute_scalars(requests, results);
+  const double level = std::pow(50.0, 2.5);
+  EXPECT_NEAR(scalar(results, "hic").value, 0.02 * level, 1e-9 * level);
+  EXPECT_NEAR(scalar(results, "hic36").value, 0.02 * level, 1e-9 * level);
+  EXPECT_NEAR(scalar(results, "hic15").value, 0.015 * level, 1e-9 * level);
+  // Trapezoids: the 200 intervals inside plus half of each ramp interval at the ends.
+  EXPECT_NEAR(scalar(results, "hsi").value, 0.0201 * level, 1e-9 * level);
+  EXPECT_EQ(scalar(results, "hic").unit, "1");
+  // A channel that is not an acceleration gives NaN and says why.
+  results.channels.push_back({"head.x", "m", "x", "", values});
+  ScalarRequest wrong = requests[0];
+  wrong.name = "wrong";
+  wrong.channel = "head.x";
+  compute_scalars({wrong}, results);
+  EXPECT_TRUE(std::isnan(scalar(results, "wrong").value));
+  EXPECT_NE(results.messages.back().find("not an acceleration"), std::string::npos);
+}
+
+} // namespace
+} // namespace cvs

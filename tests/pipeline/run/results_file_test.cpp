@@ -280,12 +280,14 @@ TEST_F(ResultsFileTest, KinematicsGoToTablesAViewerReads) {
   written.kinematics.planes = {"floor"};
   written.kinematics.plane_corners = {{0, 0, 1, 1, 0, 1, 0, 1, 1}};
   written.kinematics.belts = {"lap"};
+  written.kinematics.airbags = {"bag"};
   for (int f = 0; f < 3; ++f) {
     KinematicFrame frame;
     frame.time = 0.001 * f;
     frame.positions = {{0, 0, 0}, {0.1 * f, 0, 0.5}};
     frame.attitudes = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {1, 0, 0, 0, 1, 0, 0, 0, 1}};
     frame.belts = {std::vector<std::array<double, 3>>(f == 1 ? 2 : 3, {0.0, 0.0, 0.0})};
+    frame.airbags = {{-1, {0.1 * f, 0.1 * f, 0.1 * f}, {0.5, 0, 0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}}};
     written.kinematics.frames.push_back(frame);
   }
   const fs::path file = directory_ / "kinematics.h5";
@@ -308,6 +310,7 @@ TEST_F(ResultsFileTest, KinematicsGoToTablesAViewerReads) {
   EXPECT_EQ(dimensions("/kinematics/ellipsoids"), (std::vector<hsize_t>{1, 16}));
   EXPECT_EQ(dimensions("/kinematics/plane_corners"), (std::vector<hsize_t>{1, 9}));
   EXPECT_EQ(dimensions("/kinematics/belt_lap"), (std::vector<hsize_t>{3, 9})) << "the most vertices in play, NaN past them";
+  EXPECT_EQ(dimensions("/kinematics/airbag_bag"), (std::vector<hsize_t>{3, 15})) << "centre, axes, semi-axes";
   std::vector<double> positions(18);
   const hid_t dataset = H5Dopen2(handle, "/kinematics/segment_positions", H5P_DEFAULT);
   ASSERT_GE(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, positions.data()), 0);
