@@ -24,6 +24,20 @@ double ambient_density(const Airbag& bag) {
 }
 
 
+// How fast a point of a contact's body moves (planes and panels are fixed in the vehicle).
+Vec3 contact_point_velocity(const Model&, const State& state, const AirbagContact& contact, const Vec3& point) {
+  if (contact.target != AirbagContact::Target::ellipsoid) return Vec3::Zero();
+  const SegmentWorkspace& segment = state.segments[contact.segment];
+  return segment_point_velocity(segment, segment.attitude * (point - segment.position));
+}
+
+// How fast a point of the bag moves: with its body, or not at all.
+Vec3 bag_point_velocity(const State& state, const Airbag& bag, const Vec3& point) {
+  if (bag.body_segment < 0) return Vec3::Zero();
+  const SegmentWorkspace& body = state.segments[bag.body_segment];
+  return segment_point_velocity(body, body.attitude * (point - body.position));
+}
+
 // The bag's size and place for `volume` (deploying) or full, and what the bodies press into it.
 void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorkspace& work, bool deploying, double volume) {
   if (deploying) {
@@ -32,13 +46,22 @@ void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorksp
     work.scale = geometry.scale;
     work.semi_axes = geometry.semi_axes;
     work.center = geometry.center;
+    work.orientation = bag.orientation;
+  } else if (bag.body_segment >= 0 && work.full) {
+    // The full bag goes where its body is.
+    const SegmentWorkspace& body = state.segments[bag.body_segment];
+    work.scale = 1.0;
+    work.semi_axes = bag.semi_axes;
+    work.center = body.position;
+    work.orientation = body.attitude;
   } else {
     work.scale = 1.0;
     work.semi_axes = bag.semi_axes;
     work.center =
         bag.inflating ? Vec3(bag.deployment_point + bag.semi_axes.x() * bag.orientation.row(0).transpose()) : bag.center;
+    work.orientation = bag.orientation;
   }
-  const PlacedEllipsoid placed{work.center, bag.orientation, work.semi_axes};
+  const PlacedEllipsoid placed{work.center, work.orientation, work.semi_axes};
   work.penetration_volume = 0.0;
   for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
     const AirbagContact& contact = bag.contacts[c];
@@ -97,11 +120,11 @@ void compute_airbags(const Model& model, State& state) {
       const double area = bag.contacts[c].area_factor * penetration.area;
       work.contact_forces[c] = pressed ? Vec3(work.gauge_pressure * area * penetration.direction) : Vec3::Zero();
       work.friction_forces[c] = Vec3::Zero();
-      if (!pressed || bag.friction <= 0.0 || bag.contacts[c].target != AirbagContact::Target::ellipsoid) continue;
-      // The fabric's friction (ATB VSCS) against the body's slip over the vehicle-fixed bag at
-      // its deepest point: mu p A, ramped to full at 10 in/s (ATB BGG).
-      const SegmentWorkspace& segment = state.segments[bag.contacts[c].segment];
-      Vec3 slip = segment_point_velocity(segment, segment.attitude * (penetration.body_point - segment.position));
+      if (!pressed || bag.friction <= 0.0) continue;
+      // The fabric's friction (ATB VSCS) against the slip of the body over the bag at its
+      // deepest point: mu p A, ramped to full at 10 in/s (ATB BGG). Planes and panels do not move.
+      Vec3 slip = contact_point_velocity(model, state, bag.contacts[c], penetration.body_point) -
+                  bag_point_velocity(state, bag, penetration.bag_point);
       slip -= slip.dot(penetration.direction) * penetration.direction;
       work.friction_forces[c] =
           bag.friction * work.gauge_pressure * area * friction_direction_factor(slip, airbag_friction_ramp_speed);
@@ -115,16 +138,41 @@ void apply_airbag_forces(const Model& model, State& state) {
   for (std::size_t b = 0; b < model.airbags.size(); ++b) {
     const Airbag& bag = model.airbags[b];
     const AirbagWorkspace& work = state.airbags[b];
+    SegmentWorkspace* body = bag.body_segment >= 0 ? &state.segments[bag.body_segment] : nullptr;
+    if (body && !work.full) {
+      // Deploying: the vehicle holds the bag's body where the full bag will be, against its
+      // weight and the vehicle's deceleration (its net force zero, at rest in the vehicle).
+      const Vec3 apparent_gravity = model.gravity - state.vehicle_acceleration;
+      body->external_force.tail<3>() -= model.segments[bag.body_segment].mass * (body->attitude * apparent_gravity);
+      continue;
+    }
+    bool touches_panel = false;
     for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
       const AirbagContact& contact = bag.contacts[c];
-      if (contact.target != AirbagContact::Target::ellipsoid || work.gauge_pressure <= 0.0) continue;
-      if (!work.contacts[c].in_contact()) continue;
-      // On the body at its point deepest in the bag; the vehicle takes the reaction.
-      SegmentWorkspace& segment = state.segments[contact.segment];
-      const Vec3 local = segment.attitude * (work.contacts[c].body_point - segment.position);
+      const BagPenetration& penetration = work.contacts[c];
+      if (contact.target == AirbagContact::Target::panel && penetration.in_contact()) touches_panel = true;
+      if (work.gauge_pressure <= 0.0 || !penetration.in_contact()) continue;
+      // On the body at its point deepest in the bag; the bag's body (or the vehicle) takes the
+      // reaction at the bag's point deepest in the body.
       const Vec3 force = work.contact_forces[c] + work.friction_forces[c];
-      add_point_force(segment, local, force);
-      state.dissipation_power -= force.dot(segment_point_velocity(segment, local));
+      Vec3 velocity = Vec3::Zero();
+      if (contact.target == AirbagContact::Target::ellipsoid) {
+        SegmentWorkspace& segment = state.segments[contact.segment];
+        const Vec3 local = segment.attitude * (penetration.body_point - segment.position);
+        add_point_force(segment, local, force);
+        velocity = segment_point_velocity(segment, local);
+      }
+      if (body) {
+        const Vec3 local = body->attitude * (penetration.bag_point - body->position);
+        add_point_force(*body, local, -force);
+        velocity -= segment_point_velocity(*body, local);
+      }
+      state.dissipation_power -= force.dot(velocity);
+    }
+    // The tie spring pulls the bag's -x end back to its anchor while no panel holds the bag.
+    if (body && bag.tie_stiffness > 0.0 && !touches_panel) {
+      const Vec3 end(-bag.semi_axes.x(), 0.0, 0.0);
+      add_point_force(*body, end, -bag.tie_stiffness * (segment_point_position(*body, end) - work.tie_anchor));
     }
   }
 }
@@ -168,6 +216,10 @@ void initialize_airbags(const Model& model, State& state) {
     const double volume = ellipsoid_volume(work.semi_axes);
     work.start_gas_volume = volume - gas_compressing_volume(model.airbags[b], work.penetration_volume, volume);
     work.start_center = work.center;
+    // The full bag's -x end where it starts: the deployment point of an inflating bag.
+    const Airbag& bag = model.airbags[b];
+    work.tie_anchor = bag.inflating ? bag.deployment_point
+                                    : Vec3(bag.center - bag.semi_axes.x() * bag.orientation.row(0).transpose());
   }
 }
 

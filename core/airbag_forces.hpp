@@ -2,7 +2,9 @@
 // bag's size and place (deploying from its gas supply, or full), what the bodies press into it
 // (core/airbag_penetration), its gauge pressure (zero while deploying; core/airbag_gas_law once
 // full), and the pressure times the contact area on each body, at its deepest point, along the
-// penetration direction. The bag is fixed in the vehicle: the reactions go to the vehicle.
+// penetration direction, with the fabric's friction. A bag fixed in the vehicle leaves the
+// reactions to the vehicle (the panels' loads are the pressure on their contact areas); a bag with
+// a body (Airbag::body_segment) takes them on that body, with its panels' and its tie spring's.
 // Allocation-free.
 #pragma once
 

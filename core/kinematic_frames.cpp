@@ -77,7 +77,7 @@ void record_kinematic_frame(const Model& model, const State& state, double time,
                            as_array(belt.tangent_point[1]), as_array(belt.anchor_point[1])});
   for (std::size_t b = 0; b < model.airbags.size(); ++b) {
     const AirbagWorkspace& bag = state.airbags[b];
-    frame.airbags.push_back({-1, as_array(bag.semi_axes), as_array(bag.center), as_array(model.airbags[b].orientation)});
+    frame.airbags.push_back({-1, as_array(bag.semi_axes), as_array(bag.center), as_array(bag.orientation)});
   }
   kinematics.frames.push_back(std::move(frame));
 }

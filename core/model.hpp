@@ -401,9 +401,8 @@ struct Airbag {
   std::vector<AirbagVolumeTerm> volume_terms; // enabled fabric effects
   AirbagPenetrationTerm penetration_term;     // an enabled liner effect (core/effects/bag_liner_voids)
   // Inflating from a gas supply in a dynamic run (ATB's bag; report Section 5.2), else
-  // pre-inflated. The bag is fixed in the vehicle (its own rigid-body motion is still to come): it
-  // grows from `deployment_point` along its x axis (orientation row 0) with zero gauge pressure
-  // until full (core/airbag_deployment), then its gas follows core/airbag_gas_law.
+  // pre-inflated. It grows from `deployment_point` along its x axis (orientation row 0) with zero
+  // gauge pressure until full (core/airbag_deployment), then its gas follows core/airbag_gas_law.
   bool inflating = false;
   GasSupply supply;
   Vec3 deployment_point = Vec3::Zero(); // m, reference (vehicle) axes
@@ -412,6 +411,14 @@ struct Airbag {
   // report's 0 to 1.3 psi in 2 ms, L2590).
   bool accommodate_penetration_during_deployment = true;
   BagVent vent;
+  // The bag as a rigid body integrated with the occupant (ATB's bag; report L102: "the main
+  // program integrator for computing vehicle and air bag motions"): the segment carrying it, free
+  // to the reference, its CG the bag's centre and its axes the bag's (-1: fixed in the vehicle).
+  // While the bag deploys the vehicle holds it where the full bag will be (ATB places it); once
+  // full the pressure on its contacts and the fabric's friction move it, with a tie spring
+  // (ATB SPRK) from its -x end to the deployment point while it touches none of its panels.
+  int body_segment = -1;
+  double tie_stiffness = 0.0; // N/m
 };
 
 // A segment moved along a straight line by a table of displacement against time (the

@@ -190,7 +190,10 @@ SeatedEquilibrium settle_seated_occupant(Model& model) {
   result.unlocked_at_start = unlock_overloaded_joints(problem.model, start);
   forward_dynamics(problem.model, start);
   for (std::size_t s = 0; s < model.segments.size(); ++s) {
-    result.weight += model.segments[s].mass * problem.gravity;
+    // An air bag's body is held by the vehicle until the bag is full: not the occupant's weight.
+    const bool bag_body = std::any_of(model.airbags.begin(), model.airbags.end(),
+                                      [&](const Airbag& bag) { return bag.body_segment == static_cast<int>(s); });
+    if (!bag_body) result.weight += model.segments[s].mass * problem.gravity;
     const double acceleration = Vec3(start.segments[s].acceleration.tail<3>()).norm();
     if (acceleration > result.largest_acceleration) {
       result.largest_acceleration = acceleration;

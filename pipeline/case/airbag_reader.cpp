@@ -1,5 +1,7 @@
 #include "pipeline/case/airbag_reader.hpp"
 
+#include "core/airbag_body.hpp"
+
 #include "pipeline/case/case_fields.hpp"
 #include "pipeline/case/contact_reader.hpp"
 #include "pipeline/units/units.hpp"
@@ -93,7 +95,7 @@ Airbag read_airbag(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
   check_keys_and_notes(object, {"name", "notes", "semi_axes", "center", "orientation_ypr", "weight",
                                 "ambient_pressure", "initial_gauge_pressure", "polytropic_exponent",
-                                "travel_direction", "lens", "friction", "contacts", "inflation", "vent"});
+                                "travel_direction", "lens", "friction", "contacts", "inflation", "vent", "rigid_body"});
   Airbag bag;
   bag.name = object.text("name");
   if (bag.name.empty()) object.at("name").fail("expected a non-empty name");
@@ -135,6 +137,13 @@ Airbag read_airbag(const JsonValue& value, const Model& model) {
     if (!names.insert(bag.contacts.back().name).second) item.object().at("name").fail("duplicate contact name");
   }
   if (bag.contacts.empty()) object.at("contacts").fail("expected at least one contact (what holds the bag?)");
+  // A rigid body on a tie spring (ATB's bag); its body is added once the bag is read.
+  if (auto body = object.find("rigid_body")) {
+    const JsonObject body_object = body->object();
+    check_keys_and_notes(body_object, {"notes", "tie_stiffness"});
+    bag.tie_stiffness = non_negative_or(body_object, "tie_stiffness", Dimension::linear_stiffness, 0.0);
+    bag.body_segment = 0;
+  }
   return bag;
 }
 
@@ -145,6 +154,11 @@ void read_airbags(const JsonValue& airbags, Model& model) {
   for (const auto& item : airbags.elements()) {
     model.airbags.push_back(read_airbag(item, model));
     if (!names.insert(model.airbags.back().name).second) item.object().at("name").fail("duplicate air bag name");
+    if (model.airbags.back().body_segment >= 0) {
+      if (model.solver.analysis == Analysis::quasi_static)
+        item.object().at("rigid_body").fail("the quasi-static analysis moves its bag along its travel line: a rigid body is for dynamic runs");
+      add_airbag_body(model, static_cast<int>(model.airbags.size()) - 1);
+    }
   }
 }
 

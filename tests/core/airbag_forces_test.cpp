@@ -136,12 +136,7 @@ Model panel_and_ball(double friction, double ball_speed) {
   Model model;
   model.name = "panel_and_ball";
   model.gravity = Vec3::Zero();
-  model.segments.push_back(test::sphere_segment("ball", 10.0, 0.1));
-  model.joints.push_back(test::make_joint("free", JointType::free, reference_frame, 0, Vec3::Zero(), Vec3::Zero()));
-  JointInitialState start;
-  start.position = Vec3(-bag_axes.x() - 0.1 + 0.02, 0.0, 0.0);
-  start.linear_velocity = Vec3(0.0, ball_speed, 0.0);
-  model.initial_state.push_back(start);
+  test::add_free_ball(model, 10.0, 0.1, Vec3(-bag_axes.x() - 0.1 + 0.02, 0.0, 0.0), Vec3(0.0, ball_speed, 0.0));
   Airbag bag;
   bag.name = "bag";
   bag.semi_axes = bag_axes;

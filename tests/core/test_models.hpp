@@ -111,6 +111,18 @@ inline Segment sphere_segment(const std::string& name, double mass, double radiu
   return sphere;
 }
 
+// Appends a solid sphere "ball" on a free joint "free" to the reference, its CG at `position`
+// moving at `velocity` (reference axes).
+inline void add_free_ball(Model& model, double mass, double radius, const Vec3& position, const Vec3& velocity = Vec3::Zero()) {
+  model.joints.push_back(make_joint("free", JointType::free, reference_frame, static_cast<int>(model.segments.size()),
+                                    Vec3::Zero(), Vec3::Zero()));
+  model.segments.push_back(sphere_segment("ball", mass, radius));
+  JointInitialState start;
+  start.position = position;
+  start.linear_velocity = velocity;
+  model.initial_state.push_back(start);
+}
+
 // Report Appendix B, function 1 "HONEYCOMB FORCE T8": D0 = 0, D1 = -5 (a table to 5.0), in inches
 // and lb, used here as plain numbers.
 inline ForceFunction honeycomb_t8() {

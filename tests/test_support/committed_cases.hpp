@@ -35,16 +35,17 @@ inline nlohmann::json committed_case_copy(const std::string& name) {
 }
 
 // A committed case's JSON to write elsewhere with its comparisons: the files it includes and the
-// measured curves it compares against named by absolute paths.
+// measured curves and scalars it compares against named by absolute paths.
 inline nlohmann::json committed_case_with_absolute_paths(const std::string& name) {
   const std::filesystem::path original = committed_case_file(name);
   const std::filesystem::path folder = original.parent_path();
   nlohmann::json text = read_json(original);
   if (text.contains("include"))
     for (auto& include : text["include"]) include = (folder / include.get<std::string>()).lexically_normal().string();
-  if (text.contains("comparisons"))
-    for (auto& comparison : text["comparisons"])
-      comparison["measured"] = (folder / comparison["measured"].get<std::string>()).lexically_normal().string();
+  for (const char* kind : {"comparisons", "scalar_comparisons"})
+    if (text.contains(kind))
+      for (auto& comparison : text[kind])
+        comparison["measured"] = (folder / comparison["measured"].get<std::string>()).lexically_normal().string();
   return text;
 }
 

@@ -59,5 +59,22 @@ TEST_F(CaseLoaderTest, InflatingBagCaseRunsAndSaysWhenTheBagWasFull) {
   for (const double value : pressure->values) EXPECT_EQ(value, 0.0);
 }
 
+TEST_F(CaseLoaderTest, RigidBodyBagGetsAFreeSegmentAtItsFullPlaceAndItsTieSpringInSI) {
+  json text = inflating_bag_case();
+  text["airbags"][0]["rigid_body"] = json::parse(R"({"tie_stiffness": 100})");
+  text["airbags"][0]["weight"] = 2.0;
+  const Model model = load_case(write("case.json", text)).model;
+  const Airbag& bag = model.airbags[0];
+  ASSERT_GE(bag.body_segment, 0);
+  EXPECT_EQ(model.segments[bag.body_segment].name, "bag_body");
+  EXPECT_NEAR(bag.tie_stiffness, 100 * pound / inch, 1e-9);
+  EXPECT_EQ(model.joints.back().type, JointType::free);
+  // Where the full bag starts: 14 in rearward (its x axis) of the deployment point.
+  expect_vector_near(model.initial_state.back().position, Vec3(16, 0, 72) * inch, 1e-12);
+  EXPECT_GT(model.segments[bag.body_segment].mass, 2.0 * pound / standard_gravity);
+  text["airbags"][0]["rigid_body"] = json::parse(R"({"tie_stiffness": -1})");
+  EXPECT_NE(error_of(write("case.json", text)).find("/airbags/0/rigid_body/tie_stiffness"), std::string::npos);
+}
+
 } // namespace
 } // namespace cvs::case_test
