@@ -63,6 +63,11 @@ void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorksp
   }
   const PlacedEllipsoid placed{work.center, work.orientation, work.semi_axes};
   work.penetration_volume = 0.0;
+  // Before any gas arrives the bag is a point: nothing presses into it (depth 0).
+  if (!(work.scale > 0.0)) {
+    for (BagPenetration& penetration : work.contacts) penetration = BagPenetration{};
+    return;
+  }
   for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
     const AirbagContact& contact = bag.contacts[c];
     if (contact.target == AirbagContact::Target::plane) {

@@ -57,6 +57,13 @@ Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate, d
   pressure.airbag = 0;
   pressure.components = {"pressure", "volume", "travel"};
   model.outputs.push_back(pressure);
+  OutputRequest ball;
+  ball.name = "bag.ball";
+  ball.kind = OutputRequest::Kind::airbag_contact;
+  ball.airbag = 0;
+  ball.contact = 0;
+  ball.components = {"depth"};
+  model.outputs.push_back(ball);
   model.solver.method = IntegrationMethod::adams;
   model.solver.relative_tolerance = 1e-10;
   model.solver.absolute_tolerance = 1e-12;
@@ -102,6 +109,8 @@ TEST(AirbagForces, BagWithNothingInItsWayDeploysAndFillsAsItsSupplysClosedFormsS
     }
   }
   EXPECT_GT(pressure.back(), 0.0) << "the supply's last 2 % pressurise the full bag";
+  // Before the supply opens (2 ms) the bag is a point: the ball's depth is 0, not a NaN.
+  EXPECT_EQ(test::channel(results, "bag.ball.depth").front(), 0.0);
 }
 
 TEST(AirbagForces, WithoutAccommodatingTheBodyTheFullBagsPressureStepsAsTheReportsDid) {
