@@ -37,7 +37,7 @@ void add_airbag_body(Model& model, int b) {
   joint.parent = reference_frame;
   joint.child = static_cast<int>(model.segments.size());
   JointInitialState start;
-  start.position = bag.inflating ? Vec3(bag.deployment_point + axes.x() * bag.orientation.row(0).transpose()) : bag.center;
+  start.position = full_bag_start_center(bag);
   start.relative_rotation = bag.orientation;
   bag.body_segment = joint.child;
   model.segments.push_back(body);

@@ -130,8 +130,7 @@ void AirbagEquilibriumSolver::evaluate(double travel, double gauge_pressure, Air
       const PlaneGeometry geometry = plane_from_points(plane.corner_1, plane.corner_2, plane.corner_3);
       penetration = plane_bag_penetration(placed_bag, geometry.origin, geometry.normal, bag.lens);
     } else if (contact.target == AirbagContact::Target::panel) {
-      const PlacedEllipsoid panel{contact.panel_center, contact.panel_axes, contact.panel_semi_axes};
-      penetration = ellipsoid_bag_penetration(placed_bag, panel, bag.lens);
+      penetration = ellipsoid_bag_penetration(placed_bag, placed_panel(contact), bag.lens);
     } else {
       const Ellipsoid& ellipsoid = model_.segments[contact.segment].ellipsoids[contact.ellipsoid];
       penetration = ellipsoid_bag_penetration(placed_bag, placed(ellipsoid, poses_[contact.segment]), bag.lens);

@@ -25,7 +25,7 @@ double ambient_density(const Airbag& bag) {
 
 
 // How fast a point of a contact's body moves (planes and panels are fixed in the vehicle).
-Vec3 contact_point_velocity(const Model&, const State& state, const AirbagContact& contact, const Vec3& point) {
+Vec3 contact_point_velocity(const State& state, const AirbagContact& contact, const Vec3& point) {
   if (contact.target != AirbagContact::Target::ellipsoid) return Vec3::Zero();
   const SegmentWorkspace& segment = state.segments[contact.segment];
   return segment_point_velocity(segment, segment.attitude * (point - segment.position));
@@ -57,8 +57,7 @@ void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorksp
   } else {
     work.scale = 1.0;
     work.semi_axes = bag.semi_axes;
-    work.center =
-        bag.inflating ? Vec3(bag.deployment_point + bag.semi_axes.x() * bag.orientation.row(0).transpose()) : bag.center;
+    work.center = full_bag_start_center(bag);
     work.orientation = bag.orientation;
   }
   const PlacedEllipsoid placed{work.center, work.orientation, work.semi_axes};
@@ -74,8 +73,7 @@ void place_bag(const Model& model, State& state, const Airbag& bag, AirbagWorksp
       const PlaneGeometry& plane = state.planes[contact.plane];
       work.contacts[c] = plane_bag_penetration(placed, plane.origin, plane.normal, bag.lens);
     } else if (contact.target == AirbagContact::Target::panel) {
-      const PlacedEllipsoid panel{contact.panel_center, contact.panel_axes, contact.panel_semi_axes};
-      work.contacts[c] = ellipsoid_bag_penetration(placed, panel, bag.lens);
+      work.contacts[c] = ellipsoid_bag_penetration(placed, placed_panel(contact), bag.lens);
     } else {
       work.contacts[c] = ellipsoid_bag_penetration(placed, placed_body(model, state, contact), bag.lens);
     }
@@ -110,13 +108,13 @@ void compute_airbags(const Model& model, State& state) {
       place_bag(model, state, bag, work, deploying, work.delivered_volume);
     }
     // The pressure: none while deploying; the full bag's gas compressed into what is left.
+    const double volume = ellipsoid_volume(work.semi_axes);
+    work.gas_volume = volume - gas_compressing_volume(bag, work.penetration_volume, volume);
     work.absolute_pressure = bag.ambient_pressure;
     if (work.full) {
       const double gas = work.delivered_mass - work.vented_mass;
-      const double full_volume = ellipsoid_volume(bag.semi_axes);
-      const double free_volume = std::max(full_volume - gas_compressing_volume(bag, work.penetration_volume, full_volume), 1e-12);
-      work.absolute_pressure =
-          full_bag_pressure(bag.ambient_pressure, std::max(gas, 0.0), work.specific_volume, free_volume, bag.polytropic_exponent);
+      work.absolute_pressure = full_bag_pressure(bag.ambient_pressure, std::max(gas, 0.0), work.specific_volume,
+                                                 std::max(work.gas_volume, 1e-12), bag.polytropic_exponent);
     }
     work.gauge_pressure = std::max(0.0, work.absolute_pressure - bag.ambient_pressure);
     for (std::size_t c = 0; c < bag.contacts.size(); ++c) {
@@ -128,7 +126,7 @@ void compute_airbags(const Model& model, State& state) {
       if (!pressed || bag.friction <= 0.0) continue;
       // The fabric's friction (ATB VSCS) against the slip of the body over the bag at its
       // deepest point: mu p A, ramped to full at 10 in/s (ATB BGG). Planes and panels do not move.
-      Vec3 slip = contact_point_velocity(model, state, bag.contacts[c], penetration.body_point) -
+      Vec3 slip = contact_point_velocity(state, bag.contacts[c], penetration.body_point) -
                   bag_point_velocity(state, bag, penetration.bag_point);
       slip -= slip.dot(penetration.direction) * penetration.direction;
       work.friction_forces[c] =
@@ -177,7 +175,7 @@ void apply_airbag_forces(const Model& model, State& state) {
     // The tie spring pulls the bag's -x end back to its anchor while no panel holds the bag.
     if (body && bag.tie_stiffness > 0.0 && !touches_panel) {
       const Vec3 end(-bag.semi_axes.x(), 0.0, 0.0);
-      add_point_force(*body, end, -bag.tie_stiffness * (segment_point_position(*body, end) - work.tie_anchor));
+      add_point_force(*body, end, -bag.tie_stiffness * (segment_point_position(*body, end) - tie_anchor(bag)));
     }
   }
 }
@@ -207,8 +205,7 @@ void initialize_airbags(const Model& model, State& state) {
     // A pre-inflated bag is full from the start at its initial pressure: a unit of gas whose
     // ambient volume makes it so.
     AirbagWorkspace& work = state.airbags[b];
-    const double full_volume = ellipsoid_volume(bag.semi_axes);
-    const double free_volume = full_volume - gas_compressing_volume(bag, work.penetration_volume, full_volume);
+    const double free_volume = work.gas_volume;
     work.full = true;
     work.full_time = 0.0;
     work.delivered_mass = 1.0;
@@ -216,15 +213,9 @@ void initialize_airbags(const Model& model, State& state) {
                                                   1.0 / bag.polytropic_exponent);
   }
   compute_airbags(model, state);
-  for (std::size_t b = 0; b < model.airbags.size(); ++b) {
-    AirbagWorkspace& work = state.airbags[b];
-    const double volume = ellipsoid_volume(work.semi_axes);
-    work.start_gas_volume = volume - gas_compressing_volume(model.airbags[b], work.penetration_volume, volume);
+  for (AirbagWorkspace& work : state.airbags) {
+    work.start_gas_volume = work.gas_volume;
     work.start_center = work.center;
-    // The full bag's -x end where it starts: the deployment point of an inflating bag.
-    const Airbag& bag = model.airbags[b];
-    work.tie_anchor = bag.inflating ? bag.deployment_point
-                                    : Vec3(bag.center - bag.semi_axes.x() * bag.orientation.row(0).transpose());
   }
 }
 

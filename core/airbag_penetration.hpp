@@ -62,6 +62,20 @@ double exact_ellipsoid_cap_volume(const PlacedEllipsoid& ellipsoid, const Vec3& 
 // The volume of an ellipsoid, 4/3 pi a b c (m^3): the report's 10, 10, 15 in bag holds 6283 in^3.
 double ellipsoid_volume(const Vec3& semi_axes);
 
+// A reaction panel's ellipsoid, fixed in the vehicle.
+inline PlacedEllipsoid placed_panel(const AirbagContact& contact) {
+  return {contact.panel_center, contact.panel_axes, contact.panel_semi_axes};
+}
+
+// Where the full bag's centre starts: out from the deployment point along its x axis (an
+// inflating bag), or its given centre; its -x end, the tie spring's anchor, lies a behind it.
+inline Vec3 full_bag_start_center(const Airbag& bag) {
+  return bag.inflating ? Vec3(bag.deployment_point + bag.semi_axes.x() * bag.orientation.row(0).transpose()) : bag.center;
+}
+inline Vec3 tie_anchor(const Airbag& bag) {
+  return full_bag_start_center(bag) - bag.semi_axes.x() * bag.orientation.row(0).transpose();
+}
+
 // The part of `penetration_volume` that compresses the bag's gas: all of it, unless an effect
 // (Airbag::penetration_term, e.g. liner voids) takes some up.
 inline double gas_compressing_volume(const Airbag& bag, double penetration_volume, double full_volume) {

@@ -349,9 +349,7 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
       // Air bags in a dynamic run (core/airbag_forces); the quasi-static analysis records its own.
       case Kind::airbag: {
         const AirbagWorkspace& bag = state.airbags[request.airbag];
-        const double bag_volume = ellipsoid_volume(bag.semi_axes);
-        const double gas_volume =
-            bag_volume - gas_compressing_volume(model.airbags[request.airbag], bag.penetration_volume, bag_volume);
+        const double gas_volume = bag.gas_volume;
         const Vec3 axis = model.airbags[request.airbag].orientation.row(0).transpose();
         const double values[] = {bag.gauge_pressure,
                                  bag.absolute_pressure,

@@ -154,10 +154,10 @@ struct AirbagWorkspace {
   Vec3 semi_axes = Vec3::Zero();    // m
   Vec3 center = Vec3::Zero();       // m, reference axes
   Mat3 orientation = Mat3::Identity(); // rows: the bag's axes in reference axes now
-  Vec3 tie_anchor = Vec3::Zero();   // m, reference axes: where the tie spring holds the bag's -x end
   double delivered_volume = 0.0;    // V_g, m^3 at ambient pressure
   double delivered_mass = 0.0;      // m_in, kg
   double penetration_volume = 0.0;  // m^3
+  double gas_volume = 0.0;          // m^3: the bag's less what of penetration_volume compresses the gas
   double gauge_pressure = 0.0;      // Pa
   double absolute_pressure = 0.0;   // Pa
   double start_gas_volume = 0.0;    // m^3, at t = 0

@@ -137,12 +137,11 @@ Airbag read_airbag(const JsonValue& value, const Model& model) {
     if (!names.insert(bag.contacts.back().name).second) item.object().at("name").fail("duplicate contact name");
   }
   if (bag.contacts.empty()) object.at("contacts").fail("expected at least one contact (what holds the bag?)");
-  // A rigid body on a tie spring (ATB's bag); its body is added once the bag is read.
+  // A rigid body on a tie spring (ATB's bag); read_airbags adds its body.
   if (auto body = object.find("rigid_body")) {
     const JsonObject body_object = body->object();
     check_keys_and_notes(body_object, {"notes", "tie_stiffness"});
     bag.tie_stiffness = non_negative_or(body_object, "tie_stiffness", Dimension::linear_stiffness, 0.0);
-    bag.body_segment = 0;
   }
   return bag;
 }
@@ -154,9 +153,9 @@ void read_airbags(const JsonValue& airbags, Model& model) {
   for (const auto& item : airbags.elements()) {
     model.airbags.push_back(read_airbag(item, model));
     if (!names.insert(model.airbags.back().name).second) item.object().at("name").fail("duplicate air bag name");
-    if (model.airbags.back().body_segment >= 0) {
+    if (auto body = item.object().find("rigid_body")) {
       if (model.solver.analysis == Analysis::quasi_static)
-        item.object().at("rigid_body").fail("the quasi-static analysis moves its bag along its travel line: a rigid body is for dynamic runs");
+        body->fail("the quasi-static analysis moves its bag along its travel line: a rigid body is for dynamic runs");
       add_airbag_body(model, static_cast<int>(model.airbags.size()) - 1);
     }
   }

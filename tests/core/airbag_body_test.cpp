@@ -6,6 +6,7 @@
 
 #include "core/airbag_penetration.hpp"
 #include "core/simulate.hpp"
+#include "tests/core/airbag_test_models.hpp"
 #include "tests/core/test_models.hpp"
 #include "tests/test_support/result_channels.hpp"
 
@@ -45,12 +46,7 @@ Model ball_into_free_bag(double friction) {
     velocity.components = {"x", "y", "z"};
     model.outputs.push_back(velocity);
   }
-  OutputRequest pressure;
-  pressure.name = "bag";
-  pressure.kind = OutputRequest::Kind::airbag;
-  pressure.airbag = 0;
-  pressure.components = {"pressure"};
-  model.outputs.push_back(pressure);
+  model.outputs.push_back(test::bag_output("bag", OutputRequest::Kind::airbag, {"pressure"}));
   model.solver.method = IntegrationMethod::adams;
   model.solver.relative_tolerance = 1e-10;
   model.solver.absolute_tolerance = 1e-12;
@@ -58,6 +54,15 @@ Model ball_into_free_bag(double friction) {
   model.solver.output_interval = 1e-3;
   finalize_model(model);
   return model;
+}
+
+// The bag's body recorded by its position ("bag_body.position") instead of its velocity.
+void record_bag_body_position(Model& model) {
+  for (OutputRequest& output : model.outputs)
+    if (output.kind == OutputRequest::Kind::segment_velocity && output.segment == 1) {
+      output.kind = OutputRequest::Kind::segment_position;
+      output.name = "bag_body.position";
+    }
 }
 
 TEST(AirbagBody, MassIsTheFabricsAndTheGasAndTheMomentsASolidGasInAShell) {
@@ -112,11 +117,7 @@ TEST(AirbagBody, DeployingBagsBodyStaysWhereTheFullBagWillBeAgainstGravityAndThe
   model.segments.pop_back();
   model.joints.pop_back();
   model.initial_state.pop_back();
-  for (OutputRequest& output : model.outputs)
-    if (output.kind == OutputRequest::Kind::segment_velocity && output.segment == 1) {
-      output.kind = OutputRequest::Kind::segment_position;
-      output.name = "bag_body.position";
-    }
+  record_bag_body_position(model);
   add_airbag_body(model, 0);
   finalize_model(model);
   // The supply holds 90 % of the bag: it never fills, and its body stays put.
@@ -137,11 +138,7 @@ TEST(AirbagBody, TieSpringMakesTheFreeBagOscillateAtTheSquareRootOfKOverMAnalyti
   model.initial_state[0].linear_velocity = Vec3::Zero();
   model.airbags[0].tie_stiffness = 2000.0;
   model.initial_state[1].linear_velocity = Vec3(0.5, 0.0, 0.0);
-  for (OutputRequest& output : model.outputs)
-    if (output.kind == OutputRequest::Kind::segment_velocity && output.segment == 1) {
-      output.kind = OutputRequest::Kind::segment_position;
-      output.name = "bag_body.position";
-    }
+  record_bag_body_position(model);
   finalize_model(model);
   const Results results = simulate(model);
   const double omega = std::sqrt(2000.0 / model.segments[1].mass);

@@ -9,6 +9,7 @@
 #include "core/airbag_deployment.hpp"
 #include "core/airbag_penetration.hpp"
 #include "core/simulate.hpp"
+#include "tests/core/airbag_test_models.hpp"
 #include "tests/core/test_models.hpp"
 #include "tests/test_support/result_channels.hpp"
 
@@ -51,19 +52,8 @@ Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate, d
   contact.target = AirbagContact::Target::ellipsoid;
   bag.contacts.push_back(contact);
   model.airbags.push_back(bag);
-  OutputRequest pressure;
-  pressure.name = "bag";
-  pressure.kind = OutputRequest::Kind::airbag;
-  pressure.airbag = 0;
-  pressure.components = {"pressure", "volume", "travel"};
-  model.outputs.push_back(pressure);
-  OutputRequest ball;
-  ball.name = "bag.ball";
-  ball.kind = OutputRequest::Kind::airbag_contact;
-  ball.airbag = 0;
-  ball.contact = 0;
-  ball.components = {"depth"};
-  model.outputs.push_back(ball);
+  model.outputs.push_back(test::bag_output("bag", OutputRequest::Kind::airbag, {"pressure", "volume", "travel"}));
+  model.outputs.push_back(test::bag_output("bag.ball", OutputRequest::Kind::airbag_contact, {"depth"}, 0));
   model.solver.method = IntegrationMethod::adams;
   model.solver.relative_tolerance = 1e-10;
   model.solver.absolute_tolerance = 1e-12;
@@ -162,21 +152,10 @@ Model panel_and_ball(double friction, double ball_speed) {
   ball.target = AirbagContact::Target::ellipsoid;
   bag.contacts.push_back(ball);
   model.airbags.push_back(bag);
-  for (const char* name : {"panel", "ball"}) {
-    OutputRequest request;
-    request.name = std::string("bag.") + name;
-    request.kind = OutputRequest::Kind::airbag_contact;
-    request.airbag = 0;
-    request.contact = name == std::string("panel") ? 0 : 1;
-    request.components = {"normal", "friction", "x", "y", "z", "area"};
-    model.outputs.push_back(request);
-  }
-  OutputRequest pressure;
-  pressure.name = "bag";
-  pressure.kind = OutputRequest::Kind::airbag;
-  pressure.airbag = 0;
-  pressure.components = {"pressure", "volume"};
-  model.outputs.push_back(pressure);
+  for (const int contact : {0, 1})
+    model.outputs.push_back(test::bag_output(contact == 0 ? "bag.panel" : "bag.ball", OutputRequest::Kind::airbag_contact,
+                                             {"normal", "friction", "x", "y", "z", "area"}, contact));
+  model.outputs.push_back(test::bag_output("bag", OutputRequest::Kind::airbag, {"pressure", "volume"}));
   model.solver.method = IntegrationMethod::adams;
   model.solver.end_time = 1e-3;
   model.solver.output_interval = 1e-3;

@@ -17,6 +17,18 @@ inline constexpr double ambient = 101325.0;         // Pa
 inline constexpr double initial_gauge = 3000.0;     // Pa
 inline constexpr double sphere_radius = 0.08;       // m, the penetrator
 
+// An output of bag 0: its own (kind airbag, contact -1) or of its contact `contact`.
+inline OutputRequest bag_output(const std::string& name, OutputRequest::Kind kind, std::vector<std::string> components,
+                                int contact = -1) {
+  OutputRequest request;
+  request.name = name;
+  request.kind = kind;
+  request.airbag = 0;
+  request.contact = contact;
+  request.components = std::move(components);
+  return request;
+}
+
 // A spherical bag on a floor z = 0.25 (normal up, -z), its centre at the origin, a sphere above
 // it on a free joint just touching, pushed down by `stroke` m over 10 s and held 10 s.
 inline Model bag_on_floor(double bag_weight, double stroke) {
@@ -54,19 +66,10 @@ inline Model bag_on_floor(double bag_weight, double stroke) {
   top.ellipsoid = 0;
   bag.contacts = {floor, top};
   model.airbags.push_back(bag);
-  auto output = [](const std::string& name, OutputRequest::Kind kind, std::vector<std::string> components, int contact) {
-    OutputRequest request;
-    request.name = name;
-    request.kind = kind;
-    request.airbag = 0;
-    request.contact = contact;
-    request.components = std::move(components);
-    return request;
-  };
   using Kind = OutputRequest::Kind;
-  model.outputs = {output("bag", Kind::airbag, {"pressure", "volume", "penetration_volume", "travel"}, -1),
-                   output("floor", Kind::airbag_contact, {"force", "area", "depth", "z"}, 0),
-                   output("top", Kind::airbag_contact, {"force", "area", "depth", "z"}, 1)};
+  model.outputs = {bag_output("bag", Kind::airbag, {"pressure", "volume", "penetration_volume", "travel"}),
+                   bag_output("floor", Kind::airbag_contact, {"force", "area", "depth", "z"}, 0),
+                   bag_output("top", Kind::airbag_contact, {"force", "area", "depth", "z"}, 1)};
   finalize_model(model);
   return model;
 }
