@@ -40,4 +40,14 @@ BeltPointFrame belt_point_frame(const Vec3& outward_normal, const Vec3& u_in, co
 Vec3 friction_limited_point_force(const BeltPointFrame& frame, const Vec3& force, double friction_along,
                                   double friction_across);
 
+// A tie's force on its segment from the belts' summed pull: the normal part whole (the tie is
+// held on its surface), the tangential part within friction. One coefficient: the circular cone
+// |F_t| <= mu N. ATB's two (`directional`): the components clipped as at a belt point, in the frame
+// of the belt pulling hardest, `strongest` (an ATB end point takes its frame from its belt line).
+Vec3 tie_friction_limited_force(const TiePoint& tie, const Vec3& outward_normal, const Vec3& pull, const Vec3& strongest);
+
+// What of that pull friction does not hold: the tangential excess that slides the tie (zero while
+// it holds), pull minus tie_friction_limited_force.
+Vec3 tie_friction_excess(const TiePoint& tie, const Vec3& outward_normal, const Vec3& pull, const Vec3& strongest);
+
 } // namespace cvs

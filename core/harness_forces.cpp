@@ -167,7 +167,10 @@ void apply_harness_forces(const Model& model, State& state) {
   for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
     const Harness& harness = model.harnesses[h];
     HarnessWorkspace& work = state.harnesses[h];
-    for (TieWorkspace& tie : work.ties) tie.pull.setZero();
+    for (TieWorkspace& tie : work.ties) {
+      tie.pull.setZero();
+      tie.strongest.setZero();
+    }
     for (std::size_t b = 0; b < harness.belts.size(); ++b) {
       const HarnessBelt& belt = harness.belts[b];
       BeltWorkspace& belt_work = work.belts[b];
@@ -193,7 +196,9 @@ void apply_harness_forces(const Model& model, State& state) {
         } else {
           const BeltEnd& end = k == 0 ? belt.first : belt.last;
           if (end.kind == BeltEnd::Kind::tie) {
-            work.ties[end.tie].pull += pull;
+            TieWorkspace& tie_work = work.ties[end.tie];
+            tie_work.pull += pull;
+            if (pull.squaredNorm() > tie_work.strongest.squaredNorm()) tie_work.strongest = pull;
             continue;
           }
           vertex.force = pull; // an anchor takes the whole pull
@@ -210,12 +215,7 @@ void apply_harness_forces(const Model& model, State& state) {
       const SegmentWorkspace& segment = state.segments[tie.segment];
       const Vec3 normal =
           segment.attitude.transpose() * ellipsoid_outward_normal(model.segments[tie.segment].ellipsoids[tie.ellipsoid], tie_work.local);
-      // A tie is held on its segment: all of the normal pull passes, the rest within friction.
-      const double normal_pull = tie_work.pull.dot(normal);
-      const Vec3 tangential = tie_work.pull - normal_pull * normal;
-      const double limit = tie.friction * std::max(0.0, -normal_pull);
-      const double magnitude = tangential.norm();
-      tie_work.force = normal_pull * normal + (magnitude > limit ? Vec3(tangential * (limit / magnitude)) : tangential);
+      tie_work.force = tie_friction_limited_force(tie, normal, tie_work.pull, tie_work.strongest);
       add_point_force(state.segments[tie.segment], tie_work.local, tie_work.force);
       state.dissipation_power -= tie_work.force.dot(tie_work.velocity);
     }

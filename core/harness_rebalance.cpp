@@ -213,7 +213,7 @@ double move_ties(const Model& model, State& state, int h) {
   for (std::size_t t = 0; t < harness.ties.size(); ++t) {
     const TiePoint& tie = harness.ties[t];
     TieWorkspace& tie_work = work.ties[t];
-    Vec3 pull = Vec3::Zero();
+    Vec3 pull = Vec3::Zero(), strongest = Vec3::Zero();
     Mat3 stiffness = Mat3::Zero();
     double shortest = std::numeric_limits<double>::infinity();
     for (std::size_t b = 0; b < harness.belts.size(); ++b) {
@@ -227,6 +227,7 @@ double move_ties(const Model& model, State& state, int h) {
         const BeltStretchWorkspace& stretch = belt_work.stretches[belt_work.play[side == 0 ? 0 : count - 2]];
         const Vec3 towards_tie = side == 0 ? Vec3(-stretch.direction) : stretch.direction;
         pull -= stretch.force * towards_tie;
+        if (stretch.force > strongest.norm()) strongest = -stretch.force * towards_tie;
         const double axial = stretch.force_slope / stretch.reference_length;
         const Mat3 line = towards_tie * towards_tie.transpose();
         stiffness += axial * line + (stretch.force / std::max(stretch.length, 1e-12)) * (Mat3::Identity() - line);
@@ -239,12 +240,8 @@ double move_ties(const Model& model, State& state, int h) {
     const Ellipsoid& ellipsoid = model.segments[tie.segment].ellipsoids[tie.ellipsoid];
     const SegmentWorkspace& segment = state.segments[tie.segment];
     const Vec3 normal = segment.attitude.transpose() * ellipsoid_outward_normal(ellipsoid, tie_work.local);
-    const double normal_pull = pull.dot(normal);
-    const Vec3 tangential = pull - normal_pull * normal;
-    const double limit = tie.friction * std::max(0.0, -normal_pull);
-    const double magnitude = tangential.norm();
-    if (magnitude <= limit || magnitude <= 0.0) continue;
-    const Vec3 excess = tangential * (1.0 - limit / magnitude);
+    const Vec3 excess = tie_friction_excess(tie, normal, pull, strongest);
+    if (!(excess.squaredNorm() > 0.0)) continue;
     const Vec3 first = normal.unitOrthogonal(), second = normal.cross(first);
     Eigen::Matrix<double, 3, 2> basis;
     basis << first, second;

@@ -233,13 +233,18 @@ struct BeltPoint {
 };
 
 // Where belts meet, on a segment's ellipsoid (ATB tie point, segment code 100 k + seg): it slides
-// on the surface when the belts' pull along it exceeds `friction` times their pull into it.
+// on the surface when the belts' pull along it exceeds `friction` times their pull into it. With
+// `directional`, ATB's two coefficients of a belt point instead: `friction_along` (D4) along the
+// belt pulling the tie hardest, `friction_across` (D2) across it (core/belt_geometry).
 struct TiePoint {
   std::string name;
   int segment = 0;
   int ellipsoid = 0;
   Vec3 position = Vec3::Zero(); // m, segment axes: projected onto the ellipsoid at the start
   double friction = 0.0;
+  bool directional = false;
+  double friction_along = 0.0;
+  double friction_across = 0.0;
 };
 
 // A compliance of what a belt presses on, in series with its webbing (an effect, core/effects/:

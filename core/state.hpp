@@ -131,6 +131,7 @@ struct TieWorkspace {
   Vec3 velocity = Vec3::Zero();
   Vec3 force = Vec3::Zero();         // N, on its segment (friction-limited), reference axes
   Vec3 pull = Vec3::Zero();          // N, the belts' pull before the friction limit
+  Vec3 strongest = Vec3::Zero();     // N, the pull of the belt pulling hardest
   double travel = 0.0;               // m, path length slid on its segment's surface
 };
 

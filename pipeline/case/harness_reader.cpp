@@ -118,13 +118,20 @@ HarnessBelt read_belt(const JsonValue& value, const Model& model, const Harness&
 
 TiePoint read_tie(const JsonValue& value, const Model& model) {
   const JsonObject object = value.object();
-  check_keys_and_notes(object, {"name", "notes", "segment", "ellipsoid", "position", "friction"});
+  check_keys_and_notes(object, {"name", "notes", "segment", "ellipsoid", "position", "friction", "friction_along",
+                                "friction_across"});
   TiePoint tie;
   tie.name = object.text("name");
   if (tie.name.empty()) object.at("name").fail("expected a non-empty name");
   std::tie(tie.segment, tie.ellipsoid) = read_segment_ellipsoid(object, "segment", "ellipsoid", model);
   tie.position = object.vector("position", Dimension::length);
   tie.friction = non_negative_or(object, "friction", Dimension::dimensionless, 0.0);
+  // ATB's two coefficients, in the frame of the belt pulling hardest, instead of one.
+  tie.directional = object.find("friction_along") || object.find("friction_across");
+  if (tie.directional && object.find("friction"))
+    object.at("friction").fail("give either \"friction\" or \"friction_along\" and \"friction_across\", not both");
+  tie.friction_along = non_negative_or(object, "friction_along", Dimension::dimensionless, 0.0);
+  tie.friction_across = non_negative_or(object, "friction_across", Dimension::dimensionless, 0.0);
   return tie;
 }
 

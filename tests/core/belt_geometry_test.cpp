@@ -67,5 +67,31 @@ TEST(BeltGeometry, FrictionLimitsClipEachTangentialComponentAndDropAnOutwardPull
   EXPECT_EQ(friction_limited_point_force(frame, Vec3(30.0, 10.0, 5.0), 0.5, 1.0), Vec3::Zero());
 }
 
+TEST(BeltGeometry, TieFrictionIsACircularConeWithOneCoefficientAndAtbsClippedComponentsWithTwo) {
+  const Vec3 normal = Vec3::UnitZ();
+  // The belts press the tie 100 N into its surface and pull it 60 N in x and 80 N in y.
+  const Vec3 pull(60.0, 80.0, -100.0);
+  TiePoint tie;
+  tie.friction = 0.5;
+  Vec3 limited = tie_friction_limited_force(tie, normal, pull, Vec3::UnitY());
+  // |F_t| = 100 N clipped to 50 N along its own direction; the normal part passes whole.
+  EXPECT_NEAR(limited.x(), 30.0, 1e-12);
+  EXPECT_NEAR(limited.y(), 40.0, 1e-12);
+  EXPECT_NEAR(limited.z(), -100.0, 1e-12);
+  EXPECT_NEAR((tie_friction_excess(tie, normal, pull, Vec3::UnitY()) - (pull - limited)).norm(), 0.0, 1e-12);
+  // Two coefficients in the frame of the strongest belt (pulling in +y): 0.1 along it, 1.0 across.
+  tie.directional = true;
+  tie.friction_along = 0.1;
+  tie.friction_across = 1.0;
+  limited = tie_friction_limited_force(tie, normal, pull, Vec3(0.0, 300.0, -40.0));
+  EXPECT_NEAR(limited.x(), 60.0, 1e-12); // below 1.0 x 100: held
+  EXPECT_NEAR(limited.y(), 10.0, 1e-12); // clipped to 0.1 x 100
+  EXPECT_NEAR(limited.z(), -100.0, 1e-12);
+  EXPECT_NEAR((tie_friction_excess(tie, normal, pull, Vec3(0.0, 300.0, -40.0)) - Vec3(0.0, 70.0, 0.0)).norm(), 0.0, 1e-12);
+  // Pulled out of its surface a tie keeps the normal pull (it is held on its segment) and no friction.
+  limited = tie_friction_limited_force(tie, normal, Vec3(5.0, 5.0, 20.0), Vec3::UnitY());
+  EXPECT_NEAR((limited - Vec3(0.0, 0.0, 20.0)).norm(), 0.0, 1e-12);
+}
+
 } // namespace
 } // namespace cvs

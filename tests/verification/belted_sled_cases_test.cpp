@@ -1,11 +1,10 @@
 // The belted sled of the report's Section 5.1 (cases/belted_sled/): the checks that can be made
 // without the lost curves (../shared note, F.4): the seated start carries the dummy's Table 3-2
 // weight, 161.64 lb, within 1 % with every segment below 0.05 g; the 140 ms run completes; the
-// belts take up load in the first 20-30 ms of the pulse; and the friction set the report rejected,
-// 0.1 along / 1.0 at the tie point, runs through (its slip and tie-point travel are not more than
-// the 0.5 / 0.5 set's of run R2050G here, against the report's L2349: its tie point's higher
-// friction holds the latch plate; the lower body-point friction alone does slip more); and the
-// standard two-point belt of run R2049K stops where its fixed point leaves the tangent points.
+// belts take up load in the first 20-30 ms of the pulse; the friction set the report rejected,
+// 0.1 along / 1.0 across the belt at every point and the tie point, slips more and moves the tie
+// point further than the 0.5 / 0.5 set of run R2050G (L2349); and the standard two-point belt of
+// run R2049K stops where its fixed point leaves the tangent points.
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "tests/test_support/committed_cases.hpp"
@@ -73,20 +72,29 @@ TEST_F(BeltedSled, RunReaches140MsAndTheBeltsTakeLoadInTheFirst20To30Ms) {
   EXPECT_LT(onset, 0.035);
 }
 
-TEST_F(BeltedSled, LowFrictionRunCompletesAndLoadsTheChestHarder) {
-  // The report rejected 0.1 along / 1.0 at the tie because "the belts slipped too much and the
-  // tie point moved erratically" (L2349). With this set-up and a converged belt balance neither
-  // shows (the README gives the figures); what does show is a harder chest load, over 20 % above
-  // the 0.5 / 0.5 set's. This guards that finding; the report's statement stays unreproduced.
-  EXPECT_NEAR(low_friction->time.back(), 0.14, 1e-9);
+TEST_F(BeltedSled, ReportsRejectedFrictionSlipsMoreAndMovesTheTiePointFurtherThanR2050G) {
+  // L2349: with 0.1 along / 1.0 across the belt, the tie point too, the runs gave "excessive
+  // slippage of the belt and erratic behavior of the tie point"; R2050G's 0.5 along everywhere and
+  // 0.5 at the tie point was "very satisfactory". Slip: webbing slid through the body points, summed
+  // over the three belts; the tie point's travel: the path its latch plate slides on the pelvis.
+  ASSERT_NEAR(low_friction->time.back(), 0.14, 1e-9);
+  double slip = 0.0, slip_low = 0.0;
+  for (const std::string belt : {"lap_left", "lap_right", "shoulder"}) {
+    slip += sled_channel(*harness, "belt." + belt + ".slip_travel").back();
+    slip_low += sled_channel(*low_friction, "belt." + belt + ".slip_travel").back();
+  }
+  EXPECT_GT(slip_low, 1.2 * slip);
+  EXPECT_GT(sled_channel(*low_friction, "latch_plate.travel").back(),
+            1.2 * sled_channel(*harness, "latch_plate.travel").back());
+  // And its poor loading: the chest is loaded harder, over 20 % above R2050G's set.
   const std::vector<double>& chest = sled_channel(*harness, "chest.accel.r");
   const std::vector<double>& chest_low = sled_channel(*low_friction, "chest.accel.r");
   EXPECT_GT(*std::max_element(chest_low.begin(), chest_low.end()), 1.2 * *std::max_element(chest.begin(), chest.end()));
 }
 
 TEST_F(BeltedSled, LowerFrictionAlongTheBeltAloneSlipsMoreAndMovesTheTiePointFurther) {
-  // The harness case with only the body points' friction along the belt lowered to the rejected
-  // set's 0.1 (the tie point keeps 0.5): the webbing slips more through the points, and the latch
+  // Which of the two changes does it: R2050G's case with only the body points' friction along the
+  // belt lowered to 0.1 (the tie point keeps 0.5) slips more through the points, and its latch
   // plate travels further.
   Model model = load_case(test::committed_case_file("belted_sled/run2049_harness")).model;
   for (HarnessBelt& belt : model.harnesses[0].belts)

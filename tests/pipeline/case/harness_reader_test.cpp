@@ -41,6 +41,8 @@ TEST_F(CaseLoaderTest, HarnessLoadsInSIWithItsDefaultsAndOverrides) {
   ASSERT_EQ(harness.ties.size(), 1u);
   EXPECT_EQ(harness.ties[0].segment, 1);
   expect_vector_near(harness.ties[0].position, Vec3(0, 4, 0) * inch, 1e-15);
+  EXPECT_DOUBLE_EQ(harness.ties[0].friction, 0.5);
+  EXPECT_FALSE(harness.ties[0].directional) << "one coefficient: a circular cone";
   ASSERT_EQ(harness.belts.size(), 2u);
   const HarnessBelt& lap = harness.belts[0];
   EXPECT_EQ(lap.first.kind, BeltEnd::Kind::anchor);
@@ -75,6 +77,21 @@ TEST_F(CaseLoaderTest, HarnessUpdateIntervalIsATimeInTheCaseUnits) {
   text["units"]["time"] = "ms";
   text["harnesses"][0]["update_interval"] = 0.25;
   EXPECT_DOUBLE_EQ(load_case(write("case.json", text)).model.harnesses[0].update_interval, 2.5e-4);
+}
+
+TEST_F(CaseLoaderTest, TiePointTakesAtbsTwoCoefficientsAlongAndAcrossInsteadOfOne) {
+  json text = harness_case();
+  text["harnesses"][0]["tie_points"][0].erase("friction");
+  text["harnesses"][0]["tie_points"][0]["friction_along"] = 0.1;
+  text["harnesses"][0]["tie_points"][0]["friction_across"] = 1.0;
+  const TiePoint tie = load_case(write("case.json", text)).model.harnesses[0].ties[0];
+  EXPECT_TRUE(tie.directional);
+  EXPECT_DOUBLE_EQ(tie.friction_along, 0.1);
+  EXPECT_DOUBLE_EQ(tie.friction_across, 1.0);
+  text["harnesses"][0]["tie_points"][0]["friction"] = 0.5;
+  EXPECT_EQ(error_of(write("case.json", text)),
+            file_prefix() + "/harnesses/0/tie_points/0/friction: give either \"friction\" or \"friction_along\" and "
+                            "\"friction_across\", not both");
 }
 
 TEST_F(CaseLoaderTest, BadHarnessesAreNamedByTheirJsonPointer) {
