@@ -34,6 +34,20 @@ set(CVS_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity batch")
 set(CMAKE_UNITY_BUILD ${CVS_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE ${CVS_UNITY_BATCH_SIZE})
 
+# Sanitizers (`make sanitize`): CVS_SANITIZE=ON builds everything with AddressSanitizer and
+# UndefinedBehaviorSanitizer, any report fatal. Fuzzing (`make fuzz`, clang only): CVS_FUZZ=ON
+# instruments everything for libFuzzer's coverage and both sanitizers and builds one fuzzer per
+# reader (tests/fuzz/).
+option(CVS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CVS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(CVS_SANITIZE OR CVS_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CVS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # ---------------------------------------------------------------------------
 # Dependencies: all from Debian packages, nothing fetched.
 # ---------------------------------------------------------------------------
@@ -201,7 +215,8 @@ cvs_precompile(cvs_reports ${cvs_pipeline_headers})
 enable_testing()
 if(test_sources)
   include(GoogleTest)
-  add_executable(cvs_tests ${test_sources})
+  # The fuzzers' entry points too: tests/fuzz/fuzz_regressions_test.cpp replays their corpus.
+  add_executable(cvs_tests ${test_sources} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_entry_points.cpp)
   target_compile_definitions(cvs_tests PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_compile_definitions(cvs_tests PRIVATE CVS_BINARY="$<TARGET_FILE:cvs>")
   add_dependencies(cvs_tests cvs)
@@ -214,6 +229,18 @@ if(test_sources)
   gtest_discover_tests(cvs_tests
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
+endif()
+
+# Fuzzers: one libFuzzer program per reader, each driving an entry point of tests/fuzz/.
+if(CVS_FUZZ)
+  foreach(entry case_loader iso_mme_reader measured_csv_reader)
+    add_executable(fuzz_${entry} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzzer_main.cpp
+                                 ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_entry_points.cpp)
+    target_compile_definitions(fuzz_${entry} PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CVS_FUZZ_ENTRY=${entry})
+    target_link_libraries(fuzz_${entry} PRIVATE cvs_pipeline)
+    target_link_options(fuzz_${entry} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(fuzz_${entry} PROPERTIES UNITY_BUILD OFF)
+  endforeach()
 endif()
 
 # Benchmarks: Google Benchmark.

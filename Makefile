@@ -7,7 +7,7 @@ JOBS := 2
 DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
                    nlohmann-json3-dev libnlopt-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium ccache
 
-.PHONY: all build build-tests configure deps test validate bench clean
+.PHONY: all build build-tests configure deps test validate bench sanitize fuzz clean
 
 all: build
 
@@ -61,5 +61,39 @@ validate: deps
 bench: build
 	$(BUILD_DIR)/cvs_bench
 
+# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (any report
+# fails its test), in its own build folder.
+SANITIZE_DIR := build-sanitize
+sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCVS_SANITIZE=ON
+	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target cvs cvs_tests
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
+
+# libFuzzer (clang) on the case loader, the ISO-MME reader and the CSV reader, FUZZ_SECONDS each,
+# from the committed seeds (tests/fuzz/corpus/) and a working corpus in $(FUZZ_DIR)/corpus/. Every
+# crash, hang or sanitizer report lands in tests/fuzz/regressions/<target>/, which make test
+# replays; the executions each target ran are printed at its end.
+FUZZ_DIR := build-fuzz
+FUZZ_SECONDS := 180
+FUZZ_TARGETS := case_loader iso_mme_reader measured_csv_reader
+fuzz:
+	@$(MAKE) --no-print-directory deps DEBIAN_PACKAGES="$(DEBIAN_PACKAGES) clang"
+	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCVS_FUZZ=ON
+	cmake --build $(FUZZ_DIR) -j$(JOBS) $(addprefix --target fuzz_,$(FUZZ_TARGETS))
+	@status=0; for target in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$target tests/fuzz/regressions/$$target; \
+	  before=$$(ls tests/fuzz/regressions/$$target | wc -l); \
+	  echo "fuzzing $$target for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_DIR)/fuzz_$$target $(FUZZ_DIR)/corpus/$$target tests/fuzz/corpus/$$target \
+	    -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+	    -artifact_prefix=tests/fuzz/regressions/$$target/ 2>&1 | \
+	    grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==|SUMMARY|artifact_prefix|Test unit written)" \
+	    || true; \
+	  if [ $$(ls tests/fuzz/regressions/$$target | wc -l) -gt $$before ]; then status=1; fi; \
+	done; \
+	if [ $$status -ne 0 ]; then echo "findings in tests/fuzz/regressions/: fix them, then commit them"; fi; \
+	exit $$status
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

@@ -99,8 +99,6 @@ std::string UniqueNames::take(std::string_view text) {
   return name;
 }
 
-namespace {
-
 std::vector<std::string> read_manifest(const fs::path& file) {
   std::vector<std::string> entries;
   std::ifstream in(file);
@@ -108,8 +106,6 @@ std::vector<std::string> read_manifest(const fs::path& file) {
     if (!line.empty() && line.front() != '#') entries.push_back(line);
   return entries;
 }
-
-} // namespace
 
 void publish(const fs::path& staging, const fs::path& directory, const std::vector<std::string>& files,
              const std::string& manifest_name, const std::string& comment,

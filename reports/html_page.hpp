@@ -90,6 +90,9 @@ Plot draw(const std::filesystem::path& staging, const std::string& file, Draw&& 
 // instead of its file; `failures` maps absolute SVG paths to messages.
 void take_failure(Plot& plot, const std::filesystem::path& staging, const std::map<std::filesystem::path, std::string>& failures);
 
+// The files a manifest lists (publish), relative to its directory; none when it is missing.
+std::vector<std::string> read_manifest(const std::filesystem::path& file);
+
 // Renames each of `files` (paths relative to both directories) from `staging` into `directory`, in
 // the given order, creating their parent directories; then writes the manifest
 // directory/manifest_name atomically (`comment`, a "# ..." line, then the files, one a line); then

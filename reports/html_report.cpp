@@ -7,6 +7,7 @@
 #include "reports/report_plan.hpp"
 #include "reports/text_file.hpp"
 
+#include <set>
 #include <system_error>
 
 namespace cvs {
@@ -33,46 +34,72 @@ bool removable_report_entry(const std::string& entry) {
   return !first;
 }
 
+// Hard links (copies where linking fails) in `staging` of every file already in `directory` that
+// the new report neither writes (`written`) nor drops: the previous report's own files (its
+// manifest) under cases/ or plots/ go, anything else stays.
+void carry_over_other_files(const fs::path& directory, const fs::path& staging, const std::vector<std::string>& written) {
+  std::error_code ec;
+  if (!fs::is_directory(directory, ec)) return;
+  std::set<std::string> skipped(written.begin(), written.end());
+  skipped.insert(report_manifest_name);
+  for (const std::string& entry : html_page::read_manifest(directory / report_manifest_name))
+    if (removable_report_entry(entry)) skipped.insert(entry);
+  for (auto it = fs::recursive_directory_iterator(directory, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const fs::path relative = it->path().lexically_relative(directory);
+    const fs::path destination = staging / relative;
+    const fs::file_status status = it->symlink_status(ec);
+    if (fs::is_directory(status)) {
+      // Folders come with the files carried; the report's own (cases/, plots/) only so.
+      const std::string top = relative.begin()->string();
+      if (top != "cases" && top != "plots") fs::create_directories(destination, ec);
+      continue;
+    }
+    if (skipped.count(relative.generic_string()) || fs::exists(fs::symlink_status(destination, ec))) continue;
+    fs::create_directories(destination.parent_path(), ec);
+    if (fs::is_symlink(status)) {
+      fs::copy_symlink(it->path(), destination, ec);
+    } else {
+      std::error_code link_error;
+      fs::create_hard_link(it->path(), destination, link_error);
+      if (link_error) fs::copy_file(it->path(), destination, ec);
+    }
+  }
+}
+
 } // namespace
 
 void write_html_report(const std::vector<CaseValidation>& cases, const fs::path& report_directory,
                        const std::map<std::string, std::vector<HistoryPoint>>& history,
                        const std::vector<DiagnosisSummary>& diagnoses) {
-  fs::create_directories(report_directory);
-  TemporaryDirectory staging(report_directory, ".cvs-report-staging-");
-  fs::create_directories(staging.path() / "cases");
-
-  const std::vector<CasePlan> plans = plan_and_plot(cases, history, staging.path());
-
-  // Files in publishing order: plots, then the pages that show them, then the index.
-  std::vector<std::string> files;
-  for (const CasePlan& plan : plans) {
-    for (const CurvePlan& curve : plan.curves)
-      if (!curve.overlay.file.empty()) files.push_back(curve.overlay.file);
-    for (const TrendPlan& trend : plan.trends)
-      if (!trend.plot.file.empty()) files.push_back(trend.plot.file);
-    for (const SimulatedCurvePlan& curve : plan.simulated_curves)
-      if (!curve.plot.file.empty()) files.push_back(curve.plot.file);
+  fs::path target = report_directory;
+  if (target.filename().empty()) target = target.parent_path();
+  if (target.has_parent_path()) {
+    fs::create_directories(target.parent_path());
+    remove_stale_temporaries(target.parent_path());
   }
-  for (const CasePlan& plan : plans) {
-    write_text_file(staging.path() / plan.page, case_page(plan), "write_html_report");
-    files.push_back(plan.page);
-  }
-  write_text_file(staging.path() / "index.html", index_page(plans, diagnoses, report_directory), "write_html_report");
-  files.push_back("index.html");
-
-  html_page::publish(staging.path(), report_directory, files, report_manifest_name,
-                     "# files of the last CVS validation report (write_html_report); do not edit", removable_report_entry);
-
-  // Plot directories left empty.
-  std::error_code ec;
-  if (fs::is_directory(report_directory / "plots", ec)) {
-    std::vector<fs::path> directories;
-    for (const auto& entry : fs::directory_iterator(report_directory / "plots", ec))
-      if (entry.is_directory(ec) && !entry.is_symlink(ec)) directories.push_back(entry.path());
-    for (const fs::path& directory : directories)
-      if (fs::is_empty(directory, ec)) fs::remove(directory, ec);
-  }
+  replace_directory_atomically(target, [&](const fs::path& staging) {
+    fs::create_directories(staging / "cases");
+    const std::vector<CasePlan> plans = plan_and_plot(cases, history, staging);
+    std::vector<std::string> files;
+    for (const CasePlan& plan : plans) {
+      for (const CurvePlan& curve : plan.curves)
+        if (!curve.overlay.file.empty()) files.push_back(curve.overlay.file);
+      for (const TrendPlan& trend : plan.trends)
+        if (!trend.plot.file.empty()) files.push_back(trend.plot.file);
+      for (const SimulatedCurvePlan& curve : plan.simulated_curves)
+        if (!curve.plot.file.empty()) files.push_back(curve.plot.file);
+    }
+    for (const CasePlan& plan : plans) {
+      write_text_file(staging / plan.page, case_page(plan), "write_html_report");
+      files.push_back(plan.page);
+    }
+    write_text_file(staging / "index.html", index_page(plans, diagnoses, target), "write_html_report");
+    files.push_back("index.html");
+    std::string manifest = "# files of the last CVS validation report (write_html_report); do not edit\n";
+    for (const std::string& file : files) manifest += file + "\n";
+    write_text_file(staging / report_manifest_name, manifest, "write_html_report");
+    carry_over_other_files(target, staging, files);
+  });
 }
 
 } // namespace cvs

@@ -24,11 +24,12 @@
 // from the data HTML-escaped (invalid UTF-8 and control characters replaced by U+FFFD). Every link
 // and image source is relative and resolves to a file of the report.
 //
-// Atomicity: everything is built in a hidden staging directory inside report_directory, then each
-// file is renamed into place (plots, then case pages, then index.html), so no page is ever seen
-// half written and a page only appears after the plots it shows. Files of the previous report that
-// this one no longer has (listed in the manifest, under cases/ or plots/) are removed afterwards;
-// nothing else in report_directory is touched.
+// Atomicity: the whole report is built in a hidden sibling folder of report_directory, which then
+// takes report_directory's place in one step (pipeline/files/atomic_file:
+// replace_directory_atomically), so a reader, or a run killed at any moment, finds the old report
+// or the new one, whole, never a mix. Files of the previous report that this one no longer has
+// (listed in the manifest, under cases/ or plots/) are left behind; everything else already in
+// report_directory is carried over (hard links) unchanged.
 #pragma once
 
 #include "pipeline/comparison/case_validation.hpp"

@@ -100,6 +100,20 @@ std::string case_page(const CasePlan& plan) {
     html += "<p class=\"failed\">Status: <span class=\"status-failed\">FAILED</span>: " + html_escape(or_dash(v.error)) +
             "</p>\n";
 
+  if (v.succeeded) {
+    html += "<h2>Physics gates</h2>\n";
+    if (v.gates.empty()) {
+      html += "<p>All passed: every channel finite, every acceleration within " + number(gate_acceleration_limit_g) +
+              " g, every rated HIC36 within " + number(gate_hic_limit) + ".</p>\n";
+    } else {
+      html += "<p class=\"failed\">Tripped: the ratings below are shown but not trusted (<code>cvs validate --check</code> "
+              "refuses this run).</p>\n<ul class=\"messages\">\n";
+      for (const PhysicsGate& gate : v.gates)
+        html += "<li><code>" + html_escape(gate.name) + "</code>: " + html_escape(gate.message) + "</li>\n";
+      html += "</ul>\n";
+    }
+  }
+
   if (!v.warnings.empty()) {
     html += "<h2>Warnings and messages</h2>\n<ul class=\"messages\">\n";
     for (const std::string& warning : v.warnings) html += "<li>" + html_escape(warning) + "</li>\n";

@@ -71,6 +71,8 @@ std::string status_html(const CaseValidation& validation) {
   if (!validation.succeeded) return "<span class=\"status-failed\">FAILED</span>";
   // A run that stopped before its end time (its channels end there) is not a pass.
   if (!validation.solver.stopped_early.empty()) return "<span class=\"status-stopped\">stopped early</span>";
+  // A run whose physics went wrong: its ratings are shown, not trusted.
+  if (!validation.gates.empty()) return "<span class=\"status-stopped\">physics gate tripped</span>";
   return "<span class=\"status-passed\">passed</span>";
 }
 

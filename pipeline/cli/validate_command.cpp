@@ -19,10 +19,12 @@ namespace {
 // it was not made, and the simulated curves that could not be plotted.
 void print_case_progress(std::size_t finished, std::size_t total, const CaseValidation& validation) {
   const bool stopped = validation.succeeded && !validation.solver.stopped_early.empty();
+  const bool gated = validation.succeeded && !validation.gates.empty();
   std::printf("[%zu/%zu] %-60s %s %.2f s\n", finished, total, validation.case_file.string().c_str(),
-              !validation.succeeded ? "FAILED" : stopped ? "STOPPED" : "ok    ", validation.wall_seconds);
+              !validation.succeeded ? "FAILED" : stopped ? "STOPPED" : gated ? "GATED " : "ok    ", validation.wall_seconds);
   if (!validation.succeeded) std::printf("        %s\n", validation.error.c_str());
   if (stopped) std::printf("        %s\n", validation.solver.stopped_early.c_str());
+  for (const auto& gate : validation.gates) std::printf("        physics gate %s: %s\n", gate.name.c_str(), gate.message.c_str());
   for (const auto& curve : validation.curves) {
     // Rated over time even when plotted against another channel.
     const std::string& name = curve.channel;
@@ -79,6 +81,12 @@ int validate_command(const std::vector<std::string>& arguments) {
                   drop.previous, drop.previous_version.c_str(), drop.now, drop.version.c_str());
       status = 3;
     }
+    // A run that tripped a physics gate: its ratings are not trusted, rising or falling.
+    for (const auto& validation : suite.cases)
+      for (const auto& gate : validation.gates) {
+        std::printf("not trusted: %s: physics gate %s: %s\n", validation.case_name.c_str(), gate.name.c_str(), gate.message.c_str());
+        status = 3;
+      }
   }
   return status;
 }
@@ -91,7 +99,8 @@ const Subcommand validate_subcommand{"validate", R"(  cvs validate [--cases DIR]
                                         <out>/report/index.html and append every rating to the history
                                         (default reports/correlation_history.tsv); exit 1 if a case
                                         failed, 3 with --check if a rating fell by more than T (0.02)
-                                        since the previous version of the code or the case
+                                        since the previous version of the code or the case, or a run
+                                        tripped a physics gate (NaN, beyond 1000 g, HIC36 over 10,000)
 )", validate_command};
 
 } // namespace cvs

@@ -7,6 +7,7 @@
 #include "core/results.hpp"
 #include "pipeline/metrics/curve_score.hpp"
 #include "pipeline/metrics/injury_summary.hpp"
+#include "pipeline/run/physics_gates.hpp"
 #include "pipeline/signal/signal.hpp"
 
 #include <filesystem>
@@ -83,6 +84,7 @@ struct CaseValidation {
   std::vector<CurveComparison> curves;
   std::vector<ScalarComparison> scalars;
   std::vector<InjuryEvaluation> injuries;
+  std::vector<PhysicsGate> gates;      // tripped physics gates (pipeline/run/physics_gates); empty: all passed
   std::vector<CurvePlot> plots;        // in the case's order
   Kinematics kinematics;               // the run's frames, for the side views
 };

@@ -5,10 +5,14 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -63,10 +67,14 @@ void replace_directory_atomically(const fs::path& directory, const std::function
   try {
     fs::create_directories(temporary);
     write(temporary);
-    // A non-empty directory cannot be renamed over: move the old one aside, then swap.
+    // A non-empty directory cannot be renamed over: exchange the two, else move the old one aside.
     const bool replacing = fs::exists(target);
     if (replacing) {
       if (!fs::is_directory(target)) throw std::runtime_error(target.string() + ": exists and is not a directory");
+      if (exchange_paths(temporary, target)) {
+        fs::remove_all(temporary, ignored);
+        return;
+      }
       fs::rename(target, previous);
     }
     try {
@@ -85,8 +93,42 @@ void replace_directory_atomically(const fs::path& directory, const std::function
   }
 }
 
+bool exchange_paths(const fs::path& a, const fs::path& b) {
+  return ::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0;
+}
+
+namespace {
+
+// The process id a temporary's name carries, or 0 for any other name.
+long temporary_owner(const std::string& name) {
+  static const std::regex sibling(R"(^\..+\.([0-9]+)-[0-9]+\.tmp$)");
+  static const std::regex directory(R"(^\.cvs-[a-z-]+-([0-9]+)-[A-Za-z0-9]{6}$)");
+  std::smatch match;
+  if (std::regex_match(name, match, sibling) || std::regex_match(name, match, directory)) {
+    try {
+      return std::stol(match[1].str());
+    } catch (const std::exception&) {
+    }
+  }
+  return 0;
+}
+
+} // namespace
+
+void remove_stale_temporaries(const fs::path& directory) {
+  std::error_code error;
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory, error)) {
+    const long owner = temporary_owner(entry.path().filename().string());
+    if (owner <= 0 || owner == static_cast<long>(::getpid())) continue;
+    // Signal 0 only asks whether the process exists.
+    if (::kill(static_cast<pid_t>(owner), 0) == -1 && errno == ESRCH) stale.push_back(entry.path());
+  }
+  for (const fs::path& path : stale) fs::remove_all(path, error);
+}
+
 TemporaryDirectory::TemporaryDirectory(const fs::path& parent, const std::string& prefix) {
-  const std::string pattern = (parent / (prefix + "XXXXXX")).string();
+  const std::string pattern = (parent / (prefix + std::to_string(::getpid()) + "-XXXXXX")).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
   if (::mkdtemp(buffer.data()) == nullptr)

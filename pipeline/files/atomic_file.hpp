@@ -27,13 +27,24 @@ void replace_file_atomically(const std::filesystem::path& file,
 void write_file_atomically(const std::filesystem::path& file, std::string_view content);
 
 // Calls `write(temporary)` to fill a fresh temporary sibling folder of `directory`, then puts it in
-// the place of `directory`: an existing folder is moved aside, the new one renamed in, the old one
-// removed (restored if the rename fails). Throws std::runtime_error naming `directory` on failure,
-// the temporary removed.
+// the place of `directory`: an existing folder is exchanged with it in one step (Linux
+// renameat2 RENAME_EXCHANGE: a reader sees the old folder or the new, never neither) and then
+// removed; where the file system cannot exchange, it is moved aside, the new one renamed in, the
+// old one removed (restored if the rename fails). Throws std::runtime_error naming `directory` on
+// failure, the temporary removed.
 void replace_directory_atomically(const std::filesystem::path& directory,
                                   const std::function<void(const std::filesystem::path& temporary)>& write);
 
-// A fresh directory (mkdtemp) named <parent>/<prefix>XXXXXX; removed with its contents on
+// Swaps two existing paths in one step (renameat2 RENAME_EXCHANGE). False where the file system
+// or the kernel cannot, nothing changed.
+bool exchange_paths(const std::filesystem::path& a, const std::filesystem::path& b);
+
+// Removes from `directory` the temporaries of processes no longer running (a run killed while it
+// wrote): temporary_sibling's .<name>.<pid>-<counter>.tmp and TemporaryDirectory's
+// <prefix><pid>-XXXXXX with a hidden prefix. Another live process's temporaries stay.
+void remove_stale_temporaries(const std::filesystem::path& directory);
+
+// A fresh directory (mkdtemp) named <parent>/<prefix><pid>-XXXXXX; removed with its contents on
 // destruction unless keep() was called. Throws std::runtime_error when it cannot be created.
 class TemporaryDirectory {
 public:

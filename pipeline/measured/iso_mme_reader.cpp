@@ -290,15 +290,16 @@ fs::path entry_in(const fs::path& directory, const std::string& name) {
 // The single <test>.mme of a test folder.
 fs::path find_mme_file(const fs::path& directory) {
   std::error_code error;
-  if (!fs::is_directory(directory, error)) throw std::runtime_error(directory.string() + ": not a directory (an ISO-MME test folder)");
+  constexpr const char* folder = "ISO-MME test folder";
+  if (!fs::is_directory(directory, error)) throw MeasuredDataError(directory, 0, folder, "not a directory");
   std::vector<fs::path> found;
   for (const auto& entry : fs::directory_iterator(directory, error))
     if (entry.is_regular_file() && lowercase(entry.path().extension().string()) == ".mme") found.push_back(entry.path());
-  if (found.empty()) throw std::runtime_error(directory.string() + ": no <test>.mme file (an ISO-MME test folder)");
+  if (found.empty()) throw MeasuredDataError(directory, 0, folder, "no <test>.mme file");
   if (found.size() > 1) {
     std::sort(found.begin(), found.end());
-    throw std::runtime_error(directory.string() + ": more than one .mme file (" + found[0].filename().string() + ", " +
-                             found[1].filename().string() + ", ...)");
+    throw MeasuredDataError(directory, 0, folder,
+                            "more than one .mme file (" + found[0].filename().string() + ", " + found[1].filename().string() + ", ...)");
   }
   return found.front();
 }

@@ -1,5 +1,7 @@
 #include "pipeline/measured/measured_text.hpp"
 
+#include "pipeline/measured/measured_data_error.hpp"
+
 
 #include <charconv>
 #include <fstream>
@@ -60,10 +62,11 @@ std::string latin1_to_utf8(std::string_view bytes) {
 }
 
 std::string read_text_as_utf8(const std::filesystem::path& file) {
+  // A file that a folder's index names but that is missing or unreadable: the data's error.
   std::ifstream stream(file, std::ios::binary);
-  if (!stream) throw std::runtime_error(file.string() + ": cannot read file");
+  if (!stream) throw MeasuredDataError(file, 0, "file", "cannot read it (missing or not readable)");
   std::string bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-  if (stream.bad()) throw std::runtime_error(file.string() + ": cannot read file");
+  if (stream.bad()) throw MeasuredDataError(file, 0, "file", "cannot read it");
   if (bytes.rfind("\xEF\xBB\xBF", 0) == 0) bytes.erase(0, 3);
   if (is_valid_utf8(bytes)) return bytes;
   return latin1_to_utf8(bytes);

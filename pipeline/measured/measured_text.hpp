@@ -18,7 +18,8 @@ bool is_valid_utf8(std::string_view bytes);
 std::string latin1_to_utf8(std::string_view bytes);
 
 // A file's text as UTF-8: kept as is when it is valid UTF-8 (a BOM is dropped), else read as
-// ISO-8859-1 and converted. Throws std::runtime_error "<file>: cannot read file".
+// ISO-8859-1 and converted. Throws MeasuredDataError "<file>: file: cannot read it (...)" for a file
+// missing or unreadable.
 std::string read_text_as_utf8(const std::filesystem::path& file);
 
 // Lines of a text without their terminators ("\n", "\r\n" or "\r"); no empty last line for a final newline.

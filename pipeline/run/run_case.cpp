@@ -3,6 +3,7 @@
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
 #include "pipeline/run/case_scalars.hpp"
+#include "pipeline/run/physics_gates.hpp"
 #include "pipeline/files/sha256.hpp"
 #include "pipeline/run/results_file.hpp"
 #include "pipeline/version.hpp"
@@ -34,6 +35,8 @@ CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::
     Results simulated = simulate(loaded.model);
     compute_scalars(loaded.scalars, simulated);
     simulated.messages.insert(simulated.messages.begin(), loaded.warnings.begin(), loaded.warnings.end());
+    run.gates = physics_gates(simulated, loaded.injury_channels);
+    for (const PhysicsGate& gate : run.gates) simulated.messages.push_back("physics gate " + gate.name + ": " + gate.message);
     run.warnings = simulated.messages;
     const Results& results = run.results.emplace(std::move(simulated));
     ResultsMetadata metadata;

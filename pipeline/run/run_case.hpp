@@ -5,6 +5,7 @@
 
 #include "core/results.hpp"
 #include "pipeline/case/case_loader.hpp"
+#include "pipeline/run/physics_gates.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -25,6 +26,7 @@ struct CaseRun {
   double wall_seconds = 0.0;
   std::optional<LoadedCase> loaded; // once the case loaded
   std::optional<Results> results;   // once the run finished (succeeded: and its file is written)
+  std::vector<PhysicsGate> gates;   // tripped by the run (pipeline/run/physics_gates)
 };
 
 // Runs one case and writes its results atomically; never throws for a bad case or a failed run.

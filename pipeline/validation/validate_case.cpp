@@ -23,6 +23,7 @@ CaseValidation validate_case(const std::filesystem::path& case_file, const std::
   validation.succeeded = run.succeeded;
   validation.error = run.error;
   validation.warnings = run.warnings;
+  validation.gates = run.gates;
   if (run.results) {
     validation.solver = run.results->solver;
     validation.kinematics = run.results->kinematics;

@@ -1,5 +1,6 @@
 #include "pipeline/validation/validate_suite.hpp"
 
+#include "pipeline/files/atomic_file.hpp"
 #include "pipeline/run/results_file.hpp"
 #include "pipeline/validation/case_files.hpp"
 #include "pipeline/validation/rating_trends.hpp"
@@ -7,6 +8,7 @@
 #include "pipeline/parallel_for.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <mutex>
 
 namespace cvs {
@@ -27,10 +29,23 @@ std::vector<CaseValidation> validate_cases(const std::vector<std::filesystem::pa
   return validations;
 }
 
+// The temporaries of a run killed while writing (results under <out>/results, the history), which
+// no process will rename any more.
+void remove_stale_temporaries_of_killed_runs(const SuiteOptions& options) {
+  std::error_code error;
+  std::vector<std::filesystem::path> folders{options.out / "results"};
+  for (auto it = std::filesystem::recursive_directory_iterator(options.out / "results", error);
+       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error))
+    if (it->is_directory(error) && !it->is_symlink(error)) folders.push_back(it->path());
+  if (options.history_file.has_parent_path()) folders.push_back(options.history_file.parent_path());
+  for (const auto& folder : folders) remove_stale_temporaries(folder);
+}
+
 } // namespace
 
 SuiteValidation validate_suite(const SuiteOptions& options) {
   SuiteValidation suite;
+  remove_stale_temporaries_of_killed_runs(options);
   suite.cases = validate_cases(find_case_files(options.cases), options);
   for (const auto& validation : suite.cases) suite.failed += validation.succeeded ? 0 : 1;
 

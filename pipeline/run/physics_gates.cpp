@@ -1,0 +1,66 @@
+#include "pipeline/run/physics_gates.hpp"
+
+#include "pipeline/units/measured_units.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace cvs {
+
+namespace {
+
+
+std::string at_time(const Results& results, std::size_t sample) {
+  char text[48];
+  std::snprintf(text, sizeof text, " at %.4f s", sample < results.time.size() ? results.time[sample] : 0.0);
+  return text;
+}
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+} // namespace
+
+std::vector<PhysicsGate> physics_gates(const Results& results, const std::vector<std::string>& injury_channels) {
+  std::vector<PhysicsGate> gates;
+  // The first sample that is not a number, of each channel.
+  for (const Channel& channel : results.channels)
+    for (std::size_t k = 0; k < channel.values.size(); ++k)
+      if (!std::isfinite(channel.values[k])) {
+        gates.push_back({"non_finite_output", channel.name + " is " + number(channel.values[k]) + at_time(results, k)});
+        break;
+      }
+  // The largest magnitude of each acceleration channel, in g.
+  for (const Channel& channel : results.channels) {
+    const auto unit = find_measured_unit(channel.unit);
+    if (!unit || unit->dimension != Dimension::acceleration) continue;
+    const double g_per_unit = unit->si_per_unit / standard_gravity;
+    std::size_t largest = 0;
+    double peak = 0.0;
+    for (std::size_t k = 0; k < channel.values.size(); ++k)
+      if (std::abs(channel.values[k]) * g_per_unit > peak) {
+        peak = std::abs(channel.values[k]) * g_per_unit;
+        largest = k;
+      }
+    if (peak > gate_acceleration_limit_g)
+      gates.push_back({"acceleration_above_1000_g", channel.name + " reaches " + number(peak) + " g" + at_time(results, largest)});
+  }
+  for (const std::string& name : injury_channels) {
+    const Channel* channel = results.find_channel(name);
+    if (!channel || results.time.size() < 2) continue;
+    Signal curve{results.time, channel->values};
+    const double g_per_unit = si_per_unit_or_one(channel->unit) / standard_gravity;
+    for (double& value : curve.values) value *= g_per_unit;
+    const HeadInjuryCriterion hic36 = injury_summary(curve).hic36;
+    if (hic36.value > gate_hic_limit)
+      gates.push_back({"hic_above_10000", name + " has HIC36 " + number(hic36.value) + " (" + number(hic36.t1) + " to " +
+                                              number(hic36.t2) + " s)"});
+  }
+  return gates;
+}
+
+} // namespace cvs

@@ -1,0 +1,34 @@
+// Physics gates: checks that a run's physics did not go wrong, made on every run before its
+// ratings are trusted (pipeline/run/run_case). A tripped gate marks the run: its message goes to
+// the results file's /messages ("physics gate <name>: ..."), the report shows it beside the
+// ratings, and `cvs validate --check` does not accept a marked run. The gates and their limits:
+//   non_finite_output     a channel holds NaN or an infinity (the integration broke down)
+//   acceleration_above_1000_g   an acceleration channel beyond 1000 g: no segment of a dummy in
+//                         these tests comes near it (the report's peaks are below 100 g; the
+//                         era's accelerometers ranged to 2000 g), so the integration went wrong
+//   hic_above_10000       a HIC36 above 10,000 on a channel the case rates for injury, the field's
+//                         known sign of a broken run (published values above 10,000 come from
+//                         numerical spikes, not from heads)
+#pragma once
+
+#include "core/results.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+constexpr double gate_acceleration_limit_g = 1000.0;
+constexpr double gate_hic_limit = 10000.0;
+
+// A gate a run tripped.
+struct PhysicsGate {
+  std::string name;    // e.g. "hic_above_10000"
+  std::string message; // what tripped it: the channel, the value and the time
+};
+
+// The gates `results` trips, in the order above; `injury_channels` are the resultant
+// accelerations the case rates for injury (LoadedCase::injury_channels; missing ones are skipped).
+std::vector<PhysicsGate> physics_gates(const Results& results, const std::vector<std::string>& injury_channels);
+
+} // namespace cvs
