@@ -501,6 +501,9 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     scalar.description = first_contact_time[c] < 0.0 ? "no contact during the run (-1)"
                                                       : "time the ellipsoid first reached the plane";
     results.scalars.push_back(scalar);
+    // How deep it went: beyond its force-deflection function's last point the force is held.
+    results.scalars.push_back({model.contacts[c].name + ".largest_deflection", state.contact_histories[c].d_max, "m",
+                               "largest deflection of any accepted step"});
   }
   results.solver.method = bdf ? "bdf" : "adams";
   results.solver.relative_tolerance = settings.relative_tolerance;

@@ -25,7 +25,7 @@ std::string number(double value) {
 
 } // namespace
 
-std::vector<PhysicsGate> physics_gates(const Results& results, const std::vector<std::string>& injury_channels) {
+std::vector<PhysicsGate> physics_gates(const Model& model, const Results& results, const std::vector<std::string>& injury_channels) {
   std::vector<PhysicsGate> gates;
   // The first sample that is not a number, of each channel.
   for (const Channel& channel : results.channels)
@@ -48,6 +48,16 @@ std::vector<PhysicsGate> physics_gates(const Results& results, const std::vector
       }
     if (peak > gate_acceleration_limit_g)
       gates.push_back({"acceleration_above_1000_g", channel.name + " reaches " + number(peak) + " g" + at_time(results, largest)});
+  }
+  // Each contact's largest deflection (core/simulate's scalar) against its function's last point.
+  for (const Contact& contact : model.contacts) {
+    const double last_point = contact.force_deflection.parts.empty() ? 0.0 : contact.force_deflection.parts.back().end;
+    if (!std::isfinite(last_point)) continue;
+    for (const Scalar& scalar : results.scalars)
+      if (scalar.name == contact.name + ".largest_deflection" && scalar.value > last_point * (1.0 + 1e-9))
+        gates.push_back({"deflection_beyond_function", "contact " + contact.name + " deflected " + number(scalar.value / 0.0254) +
+                                                           " in, beyond its force-deflection function's last point at " +
+                                                           number(last_point / 0.0254) + " in, where the force is held"});
   }
   for (const std::string& name : injury_channels) {
     const Channel* channel = results.find_channel(name);

@@ -6,11 +6,15 @@
 //   acceleration_above_1000_g   an acceleration channel beyond 1000 g: no segment of a dummy in
 //                         these tests comes near it (the report's peaks are below 100 g; the
 //                         era's accelerometers ranged to 2000 g), so the integration went wrong
+//   deflection_beyond_function  a contact deflected past its force-deflection function's last
+//                         point, where CVS holds the force (core/force_function): the run leans
+//                         on a force nobody measured
 //   hic_above_10000       a HIC36 above 10,000 on a channel the case rates for injury, the field's
 //                         known sign of a broken run (published values above 10,000 come from
 //                         numerical spikes, not from heads)
 #pragma once
 
+#include "core/model.hpp"
 #include "core/results.hpp"
 
 #include <string>
@@ -27,8 +31,8 @@ struct PhysicsGate {
   std::string message; // what tripped it: the channel, the value and the time
 };
 
-// The gates `results` trips, in the order above; `injury_channels` are the resultant
+// The gates the run of `model` trips, in the order above; `injury_channels` are the resultant
 // accelerations the case rates for injury (LoadedCase::injury_channels; missing ones are skipped).
-std::vector<PhysicsGate> physics_gates(const Results& results, const std::vector<std::string>& injury_channels);
+std::vector<PhysicsGate> physics_gates(const Model& model, const Results& results, const std::vector<std::string>& injury_channels);
 
 } // namespace cvs

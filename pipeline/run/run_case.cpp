@@ -35,7 +35,7 @@ CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::
     Results simulated = simulate(loaded.model);
     compute_scalars(loaded.scalars, simulated);
     simulated.messages.insert(simulated.messages.begin(), loaded.warnings.begin(), loaded.warnings.end());
-    run.gates = physics_gates(simulated, loaded.injury_channels);
+    run.gates = physics_gates(loaded.model, simulated, loaded.injury_channels);
     for (const PhysicsGate& gate : run.gates) simulated.messages.push_back("physics gate " + gate.name + ": " + gate.message);
     run.warnings = simulated.messages;
     const Results& results = run.results.emplace(std::move(simulated));

@@ -1,6 +1,6 @@
 // The physics gates (pipeline/run/physics_gates) on results made to trip them, against the gates'
 // definitions: a sample that is not a number, an acceleration beyond 1000 g in any of its units,
-// and a HIC36 above 10,000 (a square pulse of a g for T s has HIC = T a^2.5 when T <= 36 ms);
+// a contact deflected past its force function's last point, and a HIC36 above 10,000 (a square pulse of a g for T s has HIC = T a^2.5 when T <= 36 ms);
 // and end to end, a committed case driven to trip one: marked in its results file, its report
 // page and `cvs validate --check`.
 #include "pipeline/run/physics_gates.hpp"
@@ -34,13 +34,13 @@ Results results_with(const std::string& name, const std::string& unit, double va
 }
 
 TEST(PhysicsGates, AnOrdinaryRunTripsNone) {
-  EXPECT_TRUE(physics_gates(results_with("head.accel.r", "g", 80.0, 0.02, 0.01), {"head.accel.r"}).empty());
+  EXPECT_TRUE(physics_gates(Model{}, results_with("head.accel.r", "g", 80.0, 0.02, 0.01), {"head.accel.r"}).empty());
 }
 
 TEST(PhysicsGates, ANonFiniteSampleTripsWithItsChannelAndTime) {
   Results results = results_with("belt.force", "N", 100.0, 0.0, 0.1);
   results.channels[0].values[300] = std::numeric_limits<double>::quiet_NaN();
-  const auto gates = physics_gates(results, {});
+  const auto gates = physics_gates(Model{}, results, {});
   ASSERT_EQ(gates.size(), 1u);
   EXPECT_EQ(gates[0].name, "non_finite_output");
   EXPECT_NE(gates[0].message.find("belt.force is nan at 0.0300 s"), std::string::npos) << gates[0].message;
@@ -49,29 +49,51 @@ TEST(PhysicsGates, ANonFiniteSampleTripsWithItsChannelAndTime) {
 TEST(PhysicsGates, AccelerationBeyondThousandGTripsInAnyOfItsUnits) {
   // 1001 g and 999 g in m/s^2 and in in/s^2.
   const double g = 9.80665, inch = 0.0254;
-  EXPECT_EQ(physics_gates(results_with("a", "m/s^2", 1001.0 * g, 0.05, 1e-4), {}).size(), 1u);
-  EXPECT_TRUE(physics_gates(results_with("a", "m/s^2", 999.0 * g, 0.05, 1e-4), {}).empty());
-  const auto gates = physics_gates(results_with("a", "in/s^2", -1001.0 * g / inch, 0.05, 1e-4), {});
+  EXPECT_EQ(physics_gates(Model{}, results_with("a", "m/s^2", 1001.0 * g, 0.05, 1e-4), {}).size(), 1u);
+  EXPECT_TRUE(physics_gates(Model{}, results_with("a", "m/s^2", 999.0 * g, 0.05, 1e-4), {}).empty());
+  const auto gates = physics_gates(Model{}, results_with("a", "in/s^2", -1001.0 * g / inch, 0.05, 1e-4), {});
   ASSERT_EQ(gates.size(), 1u);
   EXPECT_EQ(gates[0].name, "acceleration_above_1000_g");
   EXPECT_NE(gates[0].message.find("reaches 1001 g at 0.0500 s"), std::string::npos) << gates[0].message;
   // Not an acceleration: a force of 5000 N trips nothing.
-  EXPECT_TRUE(physics_gates(results_with("f", "N", 5000.0, 0.05, 0.01), {}).empty());
+  EXPECT_TRUE(physics_gates(Model{}, results_with("f", "N", 5000.0, 0.05, 0.01), {}).empty());
+}
+
+TEST(PhysicsGates, AContactDeflectedPastItsFunctionsLastPointTrips) {
+  // A table to 2 in (0.0508 m); the run's largest deflection 2.5 in trips, 1.9 in does not.
+  Model model;
+  Contact contact;
+  contact.name = "knee_bolster";
+  contact.force_deflection = table_function({0.0, 0.0508}, {0.0, 4000.0});
+  model.contacts.push_back(contact);
+  Results results = results_with("f", "N", 0.0, 0.0, 0.0);
+  results.scalars.push_back({"knee_bolster.largest_deflection", 1.9 * 0.0254, "m", ""});
+  EXPECT_TRUE(physics_gates(model, results, {}).empty());
+  results.scalars.back().value = 2.5 * 0.0254;
+  const auto gates = physics_gates(model, results, {});
+  ASSERT_EQ(gates.size(), 1u);
+  EXPECT_EQ(gates[0].name, "deflection_beyond_function");
+  EXPECT_NE(gates[0].message.find("contact knee_bolster deflected 2.5 in, beyond its force-deflection function's last point at 2 in"),
+            std::string::npos)
+      << gates[0].message;
+  // A constant function covers every deflection.
+  model.contacts[0].force_deflection = constant_function(100.0);
+  EXPECT_TRUE(physics_gates(model, results, {}).empty());
 }
 
 TEST(PhysicsGates, HicAboveTenThousandTripsOnARatedChannelOnlyClosedForm) {
   // 36 ms at 150 g: HIC36 = 0.036 x 150^2.5 = 9920 (passes); at 160 g: 11651 (trips).
   ASSERT_LT(0.036 * std::pow(150.0, 2.5), gate_hic_limit);
   ASSERT_GT(0.036 * std::pow(160.0, 2.5), gate_hic_limit);
-  EXPECT_TRUE(physics_gates(results_with("head.accel.r", "g", 150.0, 0.02, 0.036), {"head.accel.r"}).empty());
-  const auto gates = physics_gates(results_with("head.accel.r", "g", 160.0, 0.02, 0.036), {"head.accel.r"});
+  EXPECT_TRUE(physics_gates(Model{}, results_with("head.accel.r", "g", 150.0, 0.02, 0.036), {"head.accel.r"}).empty());
+  const auto gates = physics_gates(Model{}, results_with("head.accel.r", "g", 160.0, 0.02, 0.036), {"head.accel.r"});
   ASSERT_EQ(gates.size(), 1u);
   EXPECT_EQ(gates[0].name, "hic_above_10000");
   // The closed form within half a percent (the pulse's edges fall between samples).
   const std::size_t at = gates[0].message.find("HIC36 ");
   ASSERT_NE(at, std::string::npos) << gates[0].message;
   EXPECT_NEAR(std::stod(gates[0].message.substr(at + 6)), 0.036 * std::pow(160.0, 2.5), 0.005 * 0.036 * std::pow(160.0, 2.5));
-  EXPECT_TRUE(physics_gates(results_with("head.accel.r", "g", 160.0, 0.02, 0.036), {}).empty()) << "not rated for injury";
+  EXPECT_TRUE(physics_gates(Model{}, results_with("head.accel.r", "g", 160.0, 0.02, 0.036), {}).empty()) << "not rated for injury";
 }
 
 class PhysicsGatesOfACase : public test::ScratchDirectoryTest {};
