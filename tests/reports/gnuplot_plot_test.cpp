@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <regex>
+#include <sstream>
 
 namespace cvs {
 namespace {
@@ -41,18 +42,32 @@ std::vector<std::pair<double, double>> drawn_points(const std::string& svg, cons
   if (group == std::string::npos) return {};
   const std::size_t next_group = svg.find("<g id=\"gnuplot_plot", group);
   const std::string body = svg.substr(group, next_group == std::string::npos ? std::string::npos : next_group - group);
-  const std::regex path("<path stroke='([^']*)'\\s+d='([^']*)'");
-  const std::regex coordinates("([ML])(-?[0-9.]+),(-?[0-9.]+)");
+  // Scanned by hand: std::regex recurses once per character of a long path's d='...' and
+  // overflows the stack under AddressSanitizer.
   std::vector<std::pair<double, double>> points;
   std::string colour;
   bool key_sample = true;
-  for (auto p = std::sregex_iterator(body.begin(), body.end(), path); p != std::sregex_iterator(); ++p) {
-    if (colour.empty()) colour = (*p)[1];
-    if ((*p)[1] != colour) continue;
-    const std::string d = (*p)[2];
-    for (auto c = std::sregex_iterator(d.begin(), d.end(), coordinates); c != std::sregex_iterator(); ++c) {
-      if (key_sample && (*c)[1] == "M" && !points.empty()) key_sample = false, points.clear(); // the key's, first
-      points.emplace_back(std::stod((*c)[2]), std::stod((*c)[3]));
+  const std::string path_start = "<path stroke='";
+  for (std::size_t at = body.find(path_start); at != std::string::npos; at = body.find(path_start, at + 1)) {
+    const std::size_t colour_start = at + path_start.size();
+    const std::size_t colour_end = body.find('\'', colour_start);
+    const std::size_t d_start = body.find("d='", colour_end);
+    if (colour_end == std::string::npos || d_start == std::string::npos) break;
+    const std::string stroke = body.substr(colour_start, colour_end - colour_start);
+    // Only blanks may stand between the stroke and d.
+    if (body.find_first_not_of(" \t\n", colour_end + 1) != d_start) continue;
+    const std::size_t d_end = body.find('\'', d_start + 3);
+    if (d_end == std::string::npos) break;
+    if (colour.empty()) colour = stroke;
+    if (stroke != colour) continue;
+    std::istringstream d(body.substr(d_start + 3, d_end - d_start - 3));
+    for (std::string word; d >> word;) {
+      const char command = word.front();
+      if (command != 'M' && command != 'L') continue;
+      const std::size_t comma = word.find(',');
+      if (comma == std::string::npos) continue;
+      if (key_sample && command == 'M' && !points.empty()) key_sample = false, points.clear(); // the key's, first
+      points.emplace_back(std::stod(word.substr(1, comma - 1)), std::stod(word.substr(comma + 1)));
     }
   }
   return points;
