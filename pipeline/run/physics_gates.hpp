@@ -4,8 +4,9 @@
 // ratings, and `cvs validate --check` does not accept a marked run. The gates and their limits:
 //   non_finite_output     a channel holds NaN or an infinity (the integration broke down)
 //   acceleration_above_1000_g   an acceleration channel beyond 1000 g: no segment of a dummy in
-//                         these tests comes near it (the report's peaks are below 100 g; the
-//                         era's accelerometers ranged to 2000 g), so the integration went wrong
+//                         these tests comes near it (the largest head is 188 g on the air bag, a
+//                         flailing arm reaches 350 g; the era's accelerometers ranged to 2000 g),
+//                         so the integration went wrong
 //   deflection_beyond_function  a contact deflected past its force-deflection function's last
 //                         point, where CVS holds the force (core/force_function): the run leans
 //                         on a force nobody measured
