@@ -71,10 +71,10 @@ Vec3 tie_friction_limited_force(const TiePoint& tie, const Vec3& outward_normal,
   const double normal_pull = pull.dot(outward_normal);
   const double pressing = std::max(0.0, -normal_pull);
   if (tie.directional) {
+    // A belt point's clipping, with the outward normal pull kept (the tie is held on its surface).
     const BeltPointFrame frame = belt_point_frame(outward_normal, strongest, Vec3::Zero());
-    const double across = std::clamp(pull.dot(frame.across), -tie.friction_across * pressing, tie.friction_across * pressing);
-    const double along = std::clamp(pull.dot(frame.along), -tie.friction_along * pressing, tie.friction_along * pressing);
-    return across * frame.across + along * frame.along + normal_pull * outward_normal;
+    return friction_limited_point_force(frame, pull, tie.friction_along, tie.friction_across) +
+           std::max(0.0, normal_pull) * outward_normal;
   }
   const Vec3 tangential = pull - normal_pull * outward_normal;
   const double limit = tie.friction * pressing;
@@ -85,13 +85,7 @@ Vec3 tie_friction_limited_force(const TiePoint& tie, const Vec3& outward_normal,
 Vec3 tie_friction_excess(const TiePoint& tie, const Vec3& outward_normal, const Vec3& pull, const Vec3& strongest) {
   const double normal_pull = pull.dot(outward_normal);
   const double pressing = std::max(0.0, -normal_pull);
-  if (tie.directional) {
-    const BeltPointFrame frame = belt_point_frame(outward_normal, strongest, Vec3::Zero());
-    const double across = pull.dot(frame.across), along = pull.dot(frame.along);
-    const double held_across = std::clamp(across, -tie.friction_across * pressing, tie.friction_across * pressing);
-    const double held_along = std::clamp(along, -tie.friction_along * pressing, tie.friction_along * pressing);
-    return (across - held_across) * frame.across + (along - held_along) * frame.along;
-  }
+  if (tie.directional) return pull - tie_friction_limited_force(tie, outward_normal, pull, strongest);
   const Vec3 tangential = pull - normal_pull * outward_normal;
   const double limit = tie.friction * pressing;
   const double magnitude = tangential.norm();
