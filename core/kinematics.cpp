@@ -4,6 +4,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
+
 namespace cvs {
 
 // CVS/ATB's z-x-z sequence (ATB EULRAD: D = D(S) D(N) D(P), D(N) a turn about x).
@@ -111,6 +114,17 @@ void compute_kinematics(const Model& model, State& state) {
     }
     work.velocity_product = work.subspace_derivative_product + cross_motion(child.velocity, work.joint_velocity);
   }
+}
+
+double quaternion_norm_drift(const Model& model, const State& state) {
+  double drift = 0.0;
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const JointType type = model.joints[j].type;
+    if (type != JointType::ball && type != JointType::free) continue;
+    const int offset = state.layout[j].position_offset + (type == JointType::free ? 3 : 0);
+    drift = std::max(drift, std::abs(state.positions.segment<4>(offset).norm() - 1.0));
+  }
+  return drift;
 }
 
 } // namespace cvs

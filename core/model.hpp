@@ -493,7 +493,7 @@ struct OutputRequest {
     joint_angle,                  // flexure/azimuth/torsion, or precession/nutation/spin
     joint_force,                  // force of the parent on the child, reference axes
     joint_torque,                 // torque on the parent (CVS print convention), reference axes
-    energy,                       // kinetic, potential, spring, dissipated, total
+    energy,                       // kinetic, potential, spring, dissipated, total, external_work
     contact,                      // force (normal), friction, x, y, z (on the segment), deflection
     relative_orientation,         // yaw, pitch, roll of the segment against a frame in another
     potentiometers,               // phi, theta, theta_plus_phi, radius (report Figure 2-23)

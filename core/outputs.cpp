@@ -23,6 +23,7 @@ Energies compute_energies(const Model& model, const State& state) {
   }
   for (const auto& joint : state.joints) energies.spring += joint.spring_energy;
   energies.dissipated = state.dissipated_energy; // joints and contacts
+  energies.external_work = state.external_work;
   return energies;
 }
 
@@ -45,7 +46,7 @@ const std::vector<std::string>& output_components(OutputRequest::Kind kind, Join
   static const std::vector<std::string> euler{"precession", "nutation", "spin", "precession_rate", "nutation_rate",
                                               "spin_rate"};
   static const std::vector<std::string> none{};
-  static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total"};
+  static const std::vector<std::string> energy{"kinetic", "potential", "spring", "dissipated", "total", "external_work"};
   static const std::vector<std::string> contact{"force", "friction", "x", "y", "z", "deflection"};
   static const std::vector<std::string> potentiometers{"phi", "theta", "theta_plus_phi", "radius"};
   static const std::vector<std::string> airbag{"pressure",          "absolute_pressure", "volume",
@@ -128,6 +129,7 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::plane_forces, "tangential", "magnitude of the contacts' summed force along the plane"},
     {OutputRequest::Kind::plane_forces, "total", "magnitude of the contacts' summed force on the segments"},
     {OutputRequest::Kind::tie_point, "travel", "path the tie point has slid on its segment's surface since the start"},
+    {OutputRequest::Kind::energy, "external_work", "work of the vehicle on the segments since the start, which the total's change equals (core/external_work)"},
     {OutputRequest::Kind::standard_belt, "force", "webbing tension at anchor A (its load cell)"},
     {OutputRequest::Kind::standard_belt, "force_a", "webbing tension of side A"},
     {OutputRequest::Kind::standard_belt, "force_b", "webbing tension of side B"},
@@ -436,7 +438,8 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
           energies = compute_energies(model, state);
           energies_ready = true;
         }
-        const double values[] = {energies.kinetic, energies.potential, energies.spring, energies.dissipated, energies.total()};
+        const double values[] = {energies.kinetic, energies.potential, energies.spring, energies.dissipated, energies.total(),
+                                 energies.external_work};
         value = values[c];
         break;
       }

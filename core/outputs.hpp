@@ -15,6 +15,7 @@ struct Energies {
   double potential = 0.0;
   double spring = 0.0;
   double dissipated = 0.0;
+  double external_work = 0.0; // the vehicle's, which total() - total at t = 0 should equal
   double total() const { return kinetic + potential + spring + dissipated; }
 };
 Energies compute_energies(const Model& model, const State& state);

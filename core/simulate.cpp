@@ -10,6 +10,7 @@
 #include "core/airbag_forces.hpp"
 #include "core/contact_forces.hpp"
 #include "core/contact_pass_through.hpp"
+#include "core/external_work.hpp"
 #include "core/harness_rebalance.hpp"
 #include "core/integrator_failure.hpp"
 #include "core/restart_jacobian.hpp"
@@ -126,12 +127,24 @@ int event_functions(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) 
   return 0;
 }
 
+// CVODES's quadrature: the vehicle's power on the segments (core/external_work).
+int external_power_function(sunrealtype t, N_Vector y, N_Vector power, void* user_data) {
+  auto* integration = static_cast<Integration*>(user_data);
+  State& state = *integration->state;
+  load_state(state, t, N_VGetArrayPointer(y));
+  compute_kinematics(*integration->model, state);
+  N_VGetArrayPointer(power)[0] = external_power(*integration->model, state);
+  return 0;
+}
+
 // RAII owner of the SUNDIALS objects of one run.
 struct Cvode {
   SUNContext context = nullptr;
   void* memory = nullptr;
   N_Vector y = nullptr;
   N_Vector interpolated = nullptr;
+  N_Vector external_work = nullptr;              // the quadrature W at the last step, or null
+  N_Vector external_work_interpolated = nullptr; // W at an output time
   SUNMatrix matrix = nullptr;
   SUNLinearSolver linear_solver = nullptr;
   SUNNonlinearSolver nonlinear_solver = nullptr;
@@ -140,6 +153,8 @@ struct Cvode {
     if (linear_solver) SUNLinSolFree(linear_solver);
     if (matrix) SUNMatDestroy(matrix);
     if (interpolated) N_VDestroy(interpolated);
+    if (external_work) N_VDestroy(external_work);
+    if (external_work_interpolated) N_VDestroy(external_work_interpolated);
     if (y) N_VDestroy(y);
     if (memory) CVodeFree(&memory);
     if (context) SUNContext_Free(&context);
@@ -231,6 +246,29 @@ void add_seating_figures(const SeatedEquilibrium& seated, Results& results) {
 
 } // namespace
 
+namespace {
+
+// The run's energy balance and the quaternions' drift, as scalars (pipeline/run/physics_gates
+// judges them).
+void add_balance_figures(const Model& model, const EnergyBalanceWatch& balance, double quaternion_drift, Results& results) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "largest |change of energy.total - work of the vehicle| over the output samples, at %.4f s",
+                balance.time_of_largest);
+  results.scalars.push_back({"energy.largest_imbalance", balance.largest_imbalance, "J", text});
+  results.scalars.push_back({"energy.balance_scale", balance.scale, "J",
+                             "largest energy at play: kinetic, the vehicle's work, dissipated, or a change of potential "
+                             "or spring energy"});
+  for (const Joint& joint : model.joints)
+    if (joint.type == JointType::ball || joint.type == JointType::free) {
+      results.scalars.push_back({"joints.largest_quaternion_drift", quaternion_drift, "",
+                                 "largest | |q| - 1 | of the ball and free joints' quaternions over the output samples"});
+      break;
+    }
+}
+
+} // namespace
+
 Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   if (sensitivities)
     if (const std::string why = sensitivities_not_covered(model); !why.empty())
@@ -311,6 +349,13 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   if (settings.initial_step > 0.0) check(CVodeSetInitStep(cvode.memory, settings.initial_step), "CVodeSetInitStep", 0.0);
   check(CVodeSetStopTime(cvode.memory, settings.end_time), "CVodeSetStopTime", 0.0);
   register_events(cvode, integration);
+  // The vehicle's work: a quadrature outside CVODES's error test, so the steps are those without it.
+  if (model.vehicle.kind != VehicleMotion::Kind::none || !model.airbags.empty()) {
+    cvode.external_work = N_VNew_Serial(1, cvode.context);
+    cvode.external_work_interpolated = N_VNew_Serial(1, cvode.context);
+    N_VConst(0.0, cvode.external_work);
+    check(CVodeQuadInit(cvode.memory, external_power_function, cvode.external_work), "CVodeQuadInit", 0.0);
+  }
   if (sensitivities)
     sensitivities->attach(model, state, cvode.memory, cvode.context, !bdf,
                           reinterpret_cast<void*>(&sensitivity_right_hand_side));
@@ -318,21 +363,26 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   // Output times k * interval up to the end time.
   const double interval = settings.output_interval;
   const long output_count = static_cast<long>(std::floor(settings.end_time / interval + 1e-9)) + 1;
-  // Outputs of positions and velocities only (a fixture's yaw) need no dynamics at each sample.
-  const bool outputs_need_dynamics = any_output_needs_dynamics(model);
   // Kinematic frames every few outputs (Results::kinematics).
   results.kinematics = describe_kinematics(model);
   const long frame_every =
       std::lround(kinematic_frame_interval(settings.end_time, interval) / interval);
   long sample = 0;
-  auto record_at = [&](double time, const double* y) {
+  // The energy balance and the quaternions' drift, watched at the outputs (the balance needs the
+  // joints' spring energies: the dynamics at every sample).
+  EnergyBalanceWatch energy_balance;
+  double quaternion_drift = 0.0;
+  auto record_at = [&](double time, const double* y, double external_work) {
     load_state(state, time, y);
-    prepare_outputs(model, state, outputs_need_dynamics);
+    state.external_work = external_work;
+    prepare_outputs(model, state, true);
+    energy_balance.watch(compute_energies(model, state), time);
+    quaternion_drift = std::max(quaternion_drift, quaternion_norm_drift(model, state));
     recorder.record(model, state, time);
     if (sample++ % frame_every == 0) record_kinematic_frame(model, state, time, results.kinematics);
     if (sensitivities) sensitivities->record(cvode.memory, time, y);
   };
-  record_at(0.0, N_VGetArrayPointer(cvode.y));
+  record_at(0.0, N_VGetArrayPointer(cvode.y), 0.0);
   long next_output = 1;
 
   long reinitializations = 0, steps = 0, rhs_evaluations = 0;
@@ -386,10 +436,20 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       results.messages.push_back(stop);
       break;
     }
+    // The quadrature at the step, to restart it from there.
+    if (cvode.external_work) {
+      double reached = time;
+      check(CVodeGetQuad(cvode.memory, &reached, cvode.external_work), "CVodeGetQuad", time);
+    }
     while (next_output < output_count && next_output * interval <= time * (1.0 + 1e-12)) {
       const double output_time = std::min(next_output * interval, time);
       check(CVodeGetDky(cvode.memory, output_time, 0, cvode.interpolated), "CVodeGetDky", output_time);
-      record_at(output_time, N_VGetArrayPointer(cvode.interpolated));
+      double external_work = 0.0;
+      if (cvode.external_work) {
+        check(CVodeGetQuadDky(cvode.memory, output_time, 0, cvode.external_work_interpolated), "CVodeGetQuadDky", output_time);
+        external_work = N_VGetArrayPointer(cvode.external_work_interpolated)[0];
+      }
+      record_at(output_time, N_VGetArrayPointer(cvode.interpolated), external_work);
       ++next_output;
     }
     // Contacts remember their loading at accepted steps; belts rebalance at their update times.
@@ -427,6 +487,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       if (time < settings.end_time) {
         add_counters();
         check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
+        if (cvode.external_work) check(CVodeQuadReInit(cvode.memory, cvode.external_work), "CVodeQuadReInit", time);
         register_events(cvode, integration);
         restart_jacobian.reuse_next = true;
         ++reinitializations;
@@ -465,6 +526,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
         add_counters();
         restart_jacobian.reuse_next = false;
         check(CVodeReInit(cvode.memory, time, cvode.y), "CVodeReInit", time);
+        if (cvode.external_work) check(CVodeQuadReInit(cvode.memory, cvode.external_work), "CVodeQuadReInit", time);
         if (sensitivities) sensitivities->reinitialize(cvode.memory);
         register_events(cvode, integration);
         ++reinitializations;
@@ -505,6 +567,7 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     results.scalars.push_back({model.contacts[c].name + ".largest_deflection", state.contact_histories[c].d_max, "m",
                                "largest deflection of any accepted step"});
   }
+  add_balance_figures(model, energy_balance, quaternion_drift, results);
   results.solver.method = bdf ? "bdf" : "adams";
   results.solver.relative_tolerance = settings.relative_tolerance;
   results.solver.absolute_tolerance = settings.absolute_tolerance;

@@ -197,6 +197,7 @@ struct State {
   Eigen::VectorXd accelerations;        // dv/dt
   double dissipated_energy = 0.0;       // J, integrated alongside q and v
   double dissipation_power = 0.0;       // W, total of the joints
+  double external_work = 0.0;           // J, the vehicle's work on the segments since t = 0 (core/external_work)
   std::vector<JointLayout> layout;
   // Locked dofs of each joint: ball and pin use [0] for the whole joint.
   std::vector<std::array<bool, 3>> locked;

@@ -17,6 +17,12 @@ std::string at_time(const Results& results, std::size_t sample) {
   return text;
 }
 
+const Scalar* find_scalar(const Results& results, const std::string& name) {
+  for (const Scalar& scalar : results.scalars)
+    if (scalar.name == name) return &scalar;
+  return nullptr;
+}
+
 std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);
@@ -70,6 +76,17 @@ std::vector<PhysicsGate> physics_gates(const Model& model, const Results& result
       gates.push_back({"hic_above_10000", name + " has HIC36 " + number(hic36.value) + " (" + number(hic36.t1) + " to " +
                                               number(hic36.t2) + " s)"});
   }
+  // The energy balance and the quaternions' drift (core/simulate's scalars).
+  const Scalar* imbalance = find_scalar(results, "energy.largest_imbalance");
+  const Scalar* scale = find_scalar(results, "energy.balance_scale");
+  if (imbalance && scale && imbalance->value > gate_energy_imbalance_limit * scale->value)
+    gates.push_back({"energy_imbalance_above_1_percent",
+                     "the energy changed by " + number(imbalance->value) + " J more or less than the vehicle's work, " +
+                         number(100.0 * imbalance->value / scale->value) + " % of the " + number(scale->value) +
+                         " J at play (" + imbalance->description + ")"});
+  if (const Scalar* drift = find_scalar(results, "joints.largest_quaternion_drift"); drift && drift->value > gate_quaternion_drift_limit)
+    gates.push_back({"quaternion_drift_above_1_percent",
+                     "a joint's quaternion left unit length by " + number(100.0 * drift->value) + " %"});
   return gates;
 }
 

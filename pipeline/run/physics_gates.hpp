@@ -13,6 +13,15 @@
 //   hic_above_10000       a HIC36 above 10,000 on a channel the case rates for injury, the field's
 //                         known sign of a broken run (published values above 10,000 come from
 //                         numerical spikes, not from heads)
+//   energy_imbalance_above_1_percent  the energy the model keeps (kinetic, potential, spring,
+//                         dissipated) changed by more than the vehicle's work on it, by over 1 % of
+//                         the largest energy at play (core/external_work's scalars): energy came
+//                         from nowhere or went nowhere. The committed cases close it to 0.1 % (the
+//                         harness sleds, whose belts rebalance between steps) and below 1e-5 % (the
+//                         rest)
+//   quaternion_drift_above_1_percent  a ball or free joint's quaternion left unit length by over
+//                         1 % (core/kinematics): the joints hold exactly, but the attitudes the
+//                         integration carries have drifted (the committed cases stay below 1e-4)
 #pragma once
 
 #include "core/model.hpp"
@@ -25,6 +34,8 @@ namespace cvs {
 
 constexpr double gate_acceleration_limit_g = 1000.0;
 constexpr double gate_hic_limit = 10000.0;
+constexpr double gate_energy_imbalance_limit = 0.01;  // of the largest energy at play
+constexpr double gate_quaternion_drift_limit = 0.01;
 
 // A gate a run tripped.
 struct PhysicsGate {

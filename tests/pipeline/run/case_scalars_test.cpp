@@ -268,16 +268,20 @@ TEST(ScalarRequests, RunCaseWritesTheCaseScalars) {
   ASSERT_TRUE(run.succeeded) << run.error;
   const Results results = read_results_file(results_file);
   fs::remove_all(directory);
-  ASSERT_EQ(results.scalars.size(), 4u);
-  EXPECT_EQ(results.scalars[0].name, "t_vertical");
-  EXPECT_NEAR(results.scalars[0].value, 0.737316, 0.001);
-  EXPECT_EQ(results.scalars[0].unit, "s");
-  EXPECT_EQ(results.scalars[1].name, "pitch_at_vertical");
-  EXPECT_NEAR(results.scalars[1].value, 0.0, 0.1); // deg, within one sample of the vertical
-  EXPECT_EQ(results.scalars[1].unit, "deg");
-  EXPECT_EQ(results.scalars[1].description, "pitch when the pendulum hangs straight");
-  EXPECT_NEAR(results.scalars[2].value, -54.0, 1e-6);
-  EXPECT_TRUE(std::isnan(results.scalars[3].value));
+  // The case's four, after the engine's own (its energy balance).
+  ASSERT_GE(results.scalars.size(), 4u);
+  const std::vector<Scalar> scalars(results.scalars.end() - 4, results.scalars.end());
+  EXPECT_EQ(scalars[0].name, "t_vertical");
+  EXPECT_NEAR(scalars[0].value, 0.737316, 0.001);
+  EXPECT_EQ(scalars[0].unit, "s");
+  EXPECT_EQ(scalars[1].name, "pitch_at_vertical");
+  EXPECT_NEAR(scalars[1].value, 0.0, 0.1); // deg, within one sample of the vertical
+  EXPECT_EQ(scalars[1].unit, "deg");
+  EXPECT_EQ(scalars[1].description, "pitch when the pendulum hangs straight");
+  EXPECT_NEAR(scalars[2].value, -54.0, 1e-6);
+  EXPECT_TRUE(std::isnan(scalars[3].value));
+  for (std::size_t k = 0; k + 4 < results.scalars.size(); ++k)
+    EXPECT_EQ(results.scalars[k].name.rfind("energy.", 0), 0u) << results.scalars[k].name;
   ASSERT_EQ(results.messages.size(), 1u);
   EXPECT_EQ(results.messages[0], "case scalar \"after_contact\": \"from\" refers to scalar \"wall.time_of_first_contact\", "
                                  "which the results do not hold; its value is NaN");

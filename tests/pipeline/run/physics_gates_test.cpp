@@ -1,8 +1,9 @@
 // The physics gates (pipeline/run/physics_gates) on results made to trip them, against the gates'
 // definitions: a sample that is not a number, an acceleration beyond 1000 g in any of its units,
-// a contact deflected past its force function's last point, and a HIC36 above 10,000 (a square pulse of a g for T s has HIC = T a^2.5 when T <= 36 ms);
-// and end to end, a committed case driven to trip one: marked in its results file, its report
-// page and `cvs validate --check`.
+// a contact deflected past its force function's last point, a HIC36 above 10,000 (a square pulse
+// of a g for T s has HIC = T a^2.5 when T <= 36 ms), an energy balance open by more than 1 % and
+// a quaternion 1 % off unit length; and end to end, committed cases driven to trip them: marked in
+// their results files, their report pages and `cvs validate --check`.
 #include "pipeline/run/physics_gates.hpp"
 
 #include "pipeline/run/results_file.hpp"
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace cvs {
 namespace {
@@ -96,7 +98,61 @@ TEST(PhysicsGates, HicAboveTenThousandTripsOnARatedChannelOnlyClosedForm) {
   EXPECT_TRUE(physics_gates(Model{}, results_with("head.accel.r", "g", 160.0, 0.02, 0.036), {}).empty()) << "not rated for injury";
 }
 
+TEST(PhysicsGates, AnEnergyBalanceOpenByMoreThanOnePercentOfTheEnergyAtPlayTrips) {
+  Results results = results_with("f", "N", 0.0, 0.0, 0.0);
+  results.scalars.push_back({"energy.largest_imbalance", 9.9, "J", "at 0.0500 s"});
+  results.scalars.push_back({"energy.balance_scale", 1000.0, "J", ""});
+  EXPECT_TRUE(physics_gates(Model{}, results, {}).empty());
+  results.scalars[0].value = 10.1;
+  const auto gates = physics_gates(Model{}, results, {});
+  ASSERT_EQ(gates.size(), 1u);
+  EXPECT_EQ(gates[0].name, "energy_imbalance_above_1_percent");
+  EXPECT_NE(gates[0].message.find("10.1 J more or less than the vehicle's work, 1.01 % of the 1000 J at play (at 0.0500 s)"),
+            std::string::npos)
+      << gates[0].message;
+}
+
+TEST(PhysicsGates, AQuaternionOnePercentOffUnitLengthTrips) {
+  Results results = results_with("f", "N", 0.0, 0.0, 0.0);
+  results.scalars.push_back({"joints.largest_quaternion_drift", 0.0099, "", ""});
+  EXPECT_TRUE(physics_gates(Model{}, results, {}).empty());
+  results.scalars[0].value = 0.0101;
+  const auto gates = physics_gates(Model{}, results, {});
+  ASSERT_EQ(gates.size(), 1u);
+  EXPECT_EQ(gates[0].name, "quaternion_drift_above_1_percent");
+  EXPECT_NE(gates[0].message.find("left unit length by 1.01 %"), std::string::npos) << gates[0].message;
+}
+
 class PhysicsGatesOfACase : public test::ScratchDirectoryTest {};
+
+TEST_F(PhysicsGatesOfACase, CommittedVerificationCasesIntegratedTooLooselyTripTheEnergyAndQuaternionGates) {
+  // The compound pendulum closes its balance to 1e-9 of its energy at its tolerance 1e-10; at 1e-2
+  // it opens by about 3 %. The free chain's quaternions stay within 1e-10 of unit length at its
+  // own tolerance; at 0.5 they drift by about 2 %.
+  const std::filesystem::path source = CVS_SOURCE_DIR;
+  std::filesystem::create_directories(directory_ / "cases" / "verification");
+  std::filesystem::create_directory_symlink(source / "measured", directory_ / "measured");
+  for (const auto& [name, tolerance] : {std::pair<std::string, double>{"compound_pendulum", 1e-2}, {"free_chain_energy", 0.5}}) {
+    nlohmann::json text;
+    std::ifstream(source / "cases" / "verification" / (name + ".json")) >> text;
+    text["solver"]["relative_tolerance"] = tolerance;
+    text["solver"]["absolute_tolerance"] = tolerance;
+    std::ofstream(directory_ / "cases" / "verification" / (name + ".json")) << text.dump(1);
+  }
+  const test::CommandOutcome outcome = test::run_cvs("validate --cases '" + (directory_ / "cases").string() + "' --out '" +
+                                                     (directory_ / "out").string() + "' --history '" +
+                                                     (directory_ / "history.tsv").string() + "' --check");
+  EXPECT_EQ(outcome.exit_code, 3) << outcome.output;
+  EXPECT_NE(outcome.output.find("not trusted: compound_pendulum: physics gate energy_imbalance_above_1_percent: "),
+            std::string::npos)
+      << outcome.output;
+  EXPECT_NE(outcome.output.find("not trusted: free_chain_energy: physics gate quaternion_drift_above_1_percent: "),
+            std::string::npos)
+      << outcome.output;
+  std::ifstream page(directory_ / "out" / "report" / "cases" / "compound_pendulum.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<code>energy_imbalance_above_1_percent</code>"), std::string::npos);
+}
 
 TEST_F(PhysicsGatesOfACase, AFreeFallDummyUnder2000GIsMarkedInItsResultsReportAndCheck) {
   // The committed free-fall case, gravity raised to 2000 g: its head accelerometer reads 2000 g.
