@@ -11,6 +11,7 @@
 #include "reports/text_escape.hpp"
 #include "reports/text_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <system_error>
@@ -99,6 +100,10 @@ std::string index_page(const Diagnosis& d, const std::vector<ChannelPlan>& plans
   html += key_row("Measured data", mono(d.measured_source));
   html += key_row("Code version", mono(d.code_version));
   html += key_row("Jacobians", html_escape(d.jacobian));
+  html += key_row("Numerical spread",
+                  html_escape(format("%.3g of the noise's residual (the model at half its tolerances against its nominal run)",
+                                     d.numerical_spread / std::max(d.noise_objective, 1e-300))) +
+                      (d.numerical_caution.empty() ? std::string() : "<br><strong>Caution:</strong> " + html_escape(d.numerical_caution)));
   html += key_row("Wall time", html_escape(std::isfinite(d.wall_seconds) ? format("%.1f s", d.wall_seconds) : dash));
   html += key_row("Machine-readable", "<a href=\"diagnosis.json\">diagnosis.json</a>");
   html += "</table>\n";

@@ -60,6 +60,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
         std::printf("%s: reused %s (case, measured data, options and program unchanged; --force reruns)\n",
                     loaded.name.c_str(), (directory / "index.html").string().c_str());
         std::printf("verdict: %s: %s\n", text("verdict").c_str(), text("reason").c_str());
+        if (!text("numerical_caution").empty()) std::printf("caution: %s\n", text("numerical_caution").c_str());
         if (verdict_offers_fix(text("verdict"))) std::printf("fix: %s\n", stored->value("fix", nlohmann::json::object()).dump().c_str());
         return 0;
       }
@@ -84,6 +85,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
       }
     }
     std::printf("verdict: %s: %s\n", diagnosis.verdict.c_str(), diagnosis.reason.c_str());
+    if (!diagnosis.numerical_caution.empty()) std::printf("caution: %s\n", diagnosis.numerical_caution.c_str());
     // A fix only when it reaches the noise floor; partial claims are printed as leads, not to paste.
     if (!diagnosis.found.empty()) std::printf("fix: %s\n", diagnosis.fix.dump().c_str());
     if (!diagnosis.leads.empty()) std::printf("leads (not a fix): %s\n", diagnosis.leads.dump().c_str());

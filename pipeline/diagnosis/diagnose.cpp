@@ -12,6 +12,7 @@
 #include "pipeline/diagnosis/effect_fit.hpp"
 #include "pipeline/diagnosis/failure_evidence.hpp"
 #include "pipeline/diagnosis/noise_floor.hpp"
+#include "pipeline/diagnosis/numerical_spread.hpp"
 #include "pipeline/diagnosis/parameter_corrections.hpp"
 #include "pipeline/joined_names.hpp"
 #include "pipeline/version.hpp"
@@ -134,12 +135,18 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
   diagnosis.objective_before = diagnosis.searches.front().objective_before;
   diagnosis.objective_after = diagnosis.objective_before;
   diagnosis.rating_after = diagnosis.rating_before;
+  std::vector<EnabledEffect> run_claims; // the claims of the run the numerical spread is measured at
+  const Results* nominal = &baseline;
+  Results with_claims;
   if (diagnosis.searches.front().verdict == "nothing_missing") {
     diagnosis.verdict = "nothing_missing";
     diagnosis.reason = diagnosis.searches.front().reason;
   } else if (!claims.empty()) {
     std::vector<Signal> curves;
-    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, run_with_effects(loaded.model, claims, &baseline), &curves));
+    with_claims = run_with_effects(loaded.model, claims, &baseline);
+    nominal = &with_claims;
+    run_claims = claims;
+    diagnosis.objective_after = sum_of_squares(channel_residuals(channels, with_claims, &curves));
     diagnosis.rating_after = weighted_rating(channels, channel_ratings(channels, curves));
     const bool at_floor = diagnosis.rating_after >= diagnosis.noise_floor - diagnosis.noise_floor_tolerance &&
                           diagnosis.objective_after <= noise_objective_factor * diagnosis.noise_objective;
@@ -170,6 +177,10 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     diagnosis.verdict = "unexplained";
     diagnosis.reason = last.reason;
   }
+  // 4. How finely the runs resolve the fits: the same model at half its tolerances.
+  const Results finer = run_with_effects(with_halved_tolerances(loaded.model), run_claims);
+  diagnosis.numerical_spread = residual_spread(channel_residuals(channels, *nominal), channel_residuals(channels, finer));
+  diagnosis.numerical_caution = numerical_spread_caution(diagnosis.numerical_spread, diagnosis.noise_objective);
   nlohmann::json effects = nlohmann::json::array(), corrections = nlohmann::json::array();
   for (std::size_t e = 0; e < diagnosis.found.size(); ++e)
     (find_correction(diagnosis.found[e].type) ? corrections : effects)

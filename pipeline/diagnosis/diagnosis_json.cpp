@@ -87,7 +87,8 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
                           {"candidates", searches.empty() ? nlohmann::json::array() : searches.front()["candidates"]},
                           {"searches", searches},
                           {"fix", diagnosis.fix},
-                          {"jacobian", diagnosis.jacobian}};
+                          {"jacobian", diagnosis.jacobian},
+                          {"numerical_caution", diagnosis.numerical_caution}};
   document["leads"] = diagnosis.leads;
   // The ratings, objectives and wall time, each under its member's name.
   constexpr std::pair<const char*, double Diagnosis::*> numbers[] = {
@@ -95,7 +96,8 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
       {"noise_floor", &Diagnosis::noise_floor},         {"noise_floor_spread", &Diagnosis::noise_floor_spread},
       {"noise_floor_tolerance", &Diagnosis::noise_floor_tolerance},
       {"objective_before", &Diagnosis::objective_before}, {"objective_after", &Diagnosis::objective_after},
-      {"noise_objective", &Diagnosis::noise_objective}, {"wall_seconds", &Diagnosis::wall_seconds}};
+      {"noise_objective", &Diagnosis::noise_objective}, {"numerical_spread", &Diagnosis::numerical_spread},
+      {"wall_seconds", &Diagnosis::wall_seconds}};
   for (const auto& [key, member] : numbers) document[key] = diagnosis.*member;
   if (const auto& energy = diagnosis.energy)
     document["energy_balance"] = {{"channels", energy->channels},

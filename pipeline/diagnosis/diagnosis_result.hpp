@@ -141,6 +141,11 @@ struct Diagnosis {
   nlohmann::json leads = nlohmann::json::array(); // "effects" entries of the claims short of the floor (case units)
   double rating_after = 0.0;                   // with the fix enabled (unexplained: with the leads)
   double objective_before = 0.0, objective_after = 0.0, noise_objective = 0.0;
+  // The model's runs at half their tolerances against the nominal ones, in the objective's units
+  // (pipeline/diagnosis/numerical_spread), with the model as fixed (or as given when nothing was
+  // claimed); the caution when that spread limits the fits (empty otherwise).
+  double numerical_spread = 0.0;
+  std::string numerical_caution;
   double wall_seconds = 0.0;
   // Where the fits' Jacobians came from, and why differences where sensitivities were asked for.
   std::string jacobian;

@@ -7,6 +7,7 @@
 #include "pipeline/validation/correlation_history.hpp"
 #include "pipeline/diagnosis/diagnose.hpp"
 #include "pipeline/diagnosis/diagnosis_json.hpp"
+#include "pipeline/diagnosis/numerical_spread.hpp"
 #include "pipeline/diagnosis/synthesize.hpp"
 #include "pipeline/validation/validate_case.hpp"
 #include "tests/test_support/committed_cases.hpp"
@@ -73,6 +74,9 @@ TEST_P(HiddenEffects, PlantedEffectsRankFirstInOrderWithinTenPercentAndReachTheN
   EXPECT_GE(diagnosis.rating_after, diagnosis.noise_floor - diagnosis.noise_floor_tolerance);
   EXPECT_GT(diagnosis.rating_after, diagnosis.rating_before);
   EXPECT_LE(diagnosis.objective_after, 2.0 * diagnosis.noise_objective);
+  // The case's runs resolve the fits: at half its tolerances the model moves by less than a tenth
+  // of the noise's residual.
+  EXPECT_TRUE(diagnosis.numerical_caution.empty()) << diagnosis.numerical_caution;
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
@@ -93,8 +97,11 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
 // The belted sled: known misses, kept visible here and not loosened (run them with
 // --gtest_also_run_disabled_tests; 220 s and 510 s on 2 cores, every candidate being whole 1.5 s
 // runs). The diagnosis names the planted effects first, in order, on the right belts, but its fits
-// stop short of the optimum on these loosely integrated runs (relative tolerance 1e-3, the belts
-// balanced every 0.1 ms), where the truth leaves a lower residual than the fit:
+// stop short of the optimum, where the truth leaves a lower residual than the fit: the sled's runs
+// do not resolve the data's noise (the numerical spread is 44 times the noise's residual, as the
+// control below checks; the latch plate snaps across the pelvis about 50 ms in, and tighter
+// tolerances move the sensitivity elsewhere rather than remove it: README, "Why the fits stop
+// short"). The two sets, measured before the spread was added:
 // - belted_sled_chest_compliance: explained, at the noise floor; stiffness 655.5 against 650 lb/in
 //   (+0.9 %), softening ratio 0.529 against 0.6 (-12 %): the softer branch acts only between the
 //   knee (1300 lb) and the limiters' 1500 lb (residual 0.71 of the noise's, the truth's 0.46).
@@ -106,13 +113,23 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_BeltedSled, HiddenEffects,
                                          HiddenEffectCase{"belted_sled_limiter_and_slip", 2}),
                          name_of);
 
-class HiddenEffectsControl : public testing::TestWithParam<std::string> {};
+// A noise-only control, and whether the case's runs resolve its noise: at half its tolerances
+// the model moves by less than a tenth of the noise's residual (the pendulum and the air-bag sled:
+// 1e-9 and 1.5e-4 of it), or, for the belted sled, by 44 times it (its latch plate snaps across
+// the pelvis about 50 ms in), and the diagnosis says so.
+struct ControlCase {
+  std::string dataset;
+  bool runs_resolve_the_noise;
+};
+
+class HiddenEffectsControl : public testing::TestWithParam<ControlCase> {};
 
 TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
-  ASSERT_TRUE(truth_of(GetParam())["effects"].empty());
+  const std::string& dataset = GetParam().dataset;
+  ASSERT_TRUE(truth_of(dataset)["effects"].empty());
   DiagnosisOptions options;
   options.depth = 2;
-  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/" + GetParam()), options);
+  const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/" + dataset), options);
   EXPECT_EQ(diagnosis.verdict, "nothing_missing") << diagnosis.reason;
   EXPECT_TRUE(diagnosis.found.empty());
   EXPECT_TRUE(diagnosis.fix["effects"].empty());
@@ -121,11 +138,20 @@ TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) 
   EXPECT_TRUE(diagnosis.searches[0].candidates.empty()) << "nothing to explain: no candidate is fitted";
   // The residual is the noise's: the model is at the floor.
   EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
+  if (GetParam().runs_resolve_the_noise) {
+    EXPECT_LT(diagnosis.numerical_spread, numerical_spread_caution_fraction * diagnosis.noise_objective);
+    EXPECT_TRUE(diagnosis.numerical_caution.empty()) << diagnosis.numerical_caution;
+  } else {
+    EXPECT_GT(diagnosis.numerical_spread, 10.0 * diagnosis.noise_objective);
+    EXPECT_NE(diagnosis.numerical_caution.find("the model at half its tolerances moves its curves by"), std::string::npos)
+        << diagnosis.numerical_caution;
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl, testing::Values("torso_rubber_spine_noise_only", "belted_sled_noise_only",
-                                                                    "airbag_sled_noise_only"),
-                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl,
+                         testing::Values(ControlCase{"torso_rubber_spine_noise_only", true}, ControlCase{"belted_sled_noise_only", false},
+                                         ControlCase{"airbag_sled_noise_only", true}),
+                         [](const testing::TestParamInfo<ControlCase>& info) { return info.param.dataset; });
 
 // The commonest error of a real model is a wrong value, not a missing mechanism. On committed data
 // made from a model with one value off (truth key "parameters"), the verdict is "parameter": the
