@@ -114,13 +114,17 @@ void add_own_functions(std::vector<NamedEntry>& entries, const std::optional<Jso
 JsonValue root_of(const std::shared_ptr<JsonFile>& file) { return JsonValue({{&file->document, file, "", false}}); }
 
 std::shared_ptr<JsonFile> CaseFiles::read(const Path& path, const JsonValue* included_from) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    if (included_from) included_from->fail("cannot read included file " + path.string());
-    throw CaseError(path, "", "cannot read file");
-  }
   std::ostringstream bytes;
-  bytes << stream.rdbuf();
+  if (has_given_ && path == given_path_) {
+    bytes << given_text_;
+  } else {
+    std::ifstream stream(path, std::ios::binary);
+    if (!stream) {
+      if (included_from) included_from->fail("cannot read included file " + path.string());
+      throw CaseError(path, "", "cannot read file");
+    }
+    bytes << stream.rdbuf();
+  }
   auto file = std::make_shared<JsonFile>();
   file->path = path;
   const std::string text = bytes.str();

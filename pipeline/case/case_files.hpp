@@ -47,6 +47,9 @@ JsonValue root_of(const std::shared_ptr<JsonFile>& file);
 class CaseFiles {
  public:
   explicit CaseFiles(LoadedCase& loaded) : loaded_(loaded) {}
+  // `path`'s text is `text`, not the file's on disk (a variant of a case: pipeline/study).
+  CaseFiles(LoadedCase& loaded, std::filesystem::path path, std::string text)
+      : loaded_(loaded), given_path_(std::move(path)), given_text_(std::move(text)), has_given_(true) {}
 
   // Reads and parses one file, recording its bytes for the input hash.
   std::shared_ptr<JsonFile> read(const std::filesystem::path& path, const JsonValue* included_from);
@@ -63,6 +66,9 @@ class CaseFiles {
   LoadedCase& loaded_;
   std::vector<std::filesystem::path> include_stack_;
   std::vector<std::shared_ptr<JsonFile>> files_; // keeps every document alive while layers point into it
+  std::filesystem::path given_path_;
+  std::string given_text_;
+  bool has_given_ = false;
 };
 
 } // namespace cvs

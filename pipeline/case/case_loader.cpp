@@ -25,11 +25,32 @@
 
 namespace cvs {
 
-// The sections in the order they depend on each other: each one's names resolve against those before it.
+namespace {
+
+void read_case(LoadedCase& loaded, CaseFiles& files, const std::filesystem::path& file);
+
+} // namespace
+
 LoadedCase load_case(const std::filesystem::path& file) {
   LoadedCase loaded;
   loaded.file = file;
   CaseFiles files(loaded);
+  read_case(loaded, files, file);
+  return loaded;
+}
+
+LoadedCase load_case(const std::filesystem::path& file, const std::string& text) {
+  LoadedCase loaded;
+  loaded.file = file;
+  CaseFiles files(loaded, file, text);
+  read_case(loaded, files, file);
+  return loaded;
+}
+
+namespace {
+
+// The sections in the order they depend on each other: each one's names resolve against those before it.
+void read_case(LoadedCase& loaded, CaseFiles& files, const std::filesystem::path& file) {
   const auto case_file = files.read(file, nullptr);
   const FileEntries entries = files.entries(case_file, true);
   const JsonObject top = root_of(case_file).object();
@@ -79,7 +100,8 @@ LoadedCase load_case(const std::filesystem::path& file) {
   }
   loaded.units = root_of(case_file).units();
   if (auto effects = top.find("effects")) enable_effects(loaded, effects->raw(), effects->file(), effects->units(), effects->pointer());
-  return loaded;
 }
+
+} // namespace
 
 } // namespace cvs

@@ -12,4 +12,8 @@ namespace cvs {
 
 LoadedCase load_case(const std::filesystem::path& file);
 
+// The case whose file `file` holds `text` instead of what is on disk (its includes still read
+// from disk, relative to `file`): a variant of a case, as a study makes (pipeline/study).
+LoadedCase load_case(const std::filesystem::path& file, const std::string& text);
+
 } // namespace cvs

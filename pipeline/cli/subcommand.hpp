@@ -24,6 +24,7 @@ extern const Subcommand injury_subcommand;
 extern const Subcommand reference_subcommand;
 extern const Subcommand synthesize_subcommand;
 extern const Subcommand diagnose_subcommand;
+extern const Subcommand sweep_subcommand;
 extern const Subcommand version_subcommand;
 
 // Every subcommand, in the order of the usage text.

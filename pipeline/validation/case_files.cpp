@@ -8,7 +8,7 @@ std::vector<std::filesystem::path> find_case_files(const std::filesystem::path& 
   std::vector<std::filesystem::path> files;
   for (auto it = std::filesystem::recursive_directory_iterator(cases_directory);
        it != std::filesystem::recursive_directory_iterator(); ++it) {
-    if (it->is_directory() && it->path().filename() == "models") {
+    if (it->is_directory() && (it->path().filename() == "models" || it->path().filename() == "studies")) {
       it.disable_recursion_pending();
       continue;
     }

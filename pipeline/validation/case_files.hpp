@@ -7,7 +7,7 @@
 namespace cvs {
 
 // Every case file under `cases_directory` (recursively, *.json), leaving out shared models
-// (any folder named "models"), in a stable order.
+// (any folder named "models") and parameter studies (any folder named "studies"), in a stable order.
 std::vector<std::filesystem::path> find_case_files(const std::filesystem::path& cases_directory);
 
 // Where a case's results go: <out>/results/<path of the case under the cases folder>.h5.

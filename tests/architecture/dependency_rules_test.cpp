@@ -1,6 +1,6 @@
 // The layout's rules of dependency (ARCHITECTURE.md), checked on the source tree: every
 // `#include "..."` of a project file names a folder its own folder may depend on, so the data flow
-// case → metrics → run → comparison → diagnosis → validation runs one way, and nothing outside the
+// case → metrics → run → comparison → diagnosis → validation → study runs one way, and nothing outside the
 // command line includes the report generator.
 #include <gtest/gtest.h>
 
@@ -51,8 +51,10 @@ const std::map<std::string, std::set<std::string>>& allowed_dependencies() {
     r["pipeline/diagnosis"].insert("pipeline/comparison");
     r["pipeline/validation"] = r["pipeline/diagnosis"];
     r["pipeline/validation"].insert("pipeline/diagnosis");
-    r["reports"] = r["pipeline/validation"];
-    r["reports"].insert("pipeline/validation");
+    r["pipeline/study"] = r["pipeline/validation"];
+    r["pipeline/study"].insert("pipeline/validation");
+    r["reports"] = r["pipeline/study"];
+    r["reports"].insert("pipeline/study");
     r["pipeline/cli"] = r["reports"];
     r["pipeline/cli"].insert("reports");
     return r;

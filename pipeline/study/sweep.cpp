@@ -1,0 +1,127 @@
+#include "pipeline/study/sweep.hpp"
+
+#include "core/simulate.hpp"
+#include "pipeline/case/case_loader.hpp"
+#include "pipeline/comparison/compare_case.hpp"
+#include "pipeline/json/case_error.hpp"
+#include "pipeline/parallel_for.hpp"
+#include "pipeline/run/case_scalars.hpp"
+#include "pipeline/run/run_case.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace cvs {
+
+namespace {
+
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) throw CaseError(file, "", "cannot read file");
+  std::ostringstream bytes;
+  bytes << stream.rdbuf();
+  return bytes.str();
+}
+
+// One run: the variant loaded, simulated, its outputs read.
+void run_one(const Study& study, const std::string& case_text, StudyRun& run) {
+  run.outputs.assign(study.outputs.size(), std::numeric_limits<double>::quiet_NaN());
+  try {
+    const LoadedCase loaded = load_case(study.case_file, case_variant(study, case_text, run.inputs));
+    Results results = simulate(loaded.model);
+    compute_scalars(loaded.scalars, results);
+    if (!results.solver.stopped_early.empty()) run.error = results.solver.stopped_early;
+    CaseValidation validation;
+    bool compared = false;
+    for (std::size_t o = 0; o < study.outputs.size(); ++o) {
+      const StudyOutput& output = study.outputs[o];
+      bool found = false;
+      if (output.kind == StudyOutput::Kind::scalar) {
+        for (const Scalar& scalar : results.scalars)
+          if (scalar.name == output.name) {
+            run.outputs[o] = scalar.value;
+            found = true;
+          }
+      } else {
+        if (!compared) compare_with_measurements(loaded, results, validation);
+        compared = true;
+        for (const CurveComparison& curve : validation.curves)
+          if (curve.channel == output.name && curve.error.empty()) {
+            run.outputs[o] = curve.score.iso18571.overall;
+            found = true;
+          }
+      }
+      if (!found) run.error += (run.error.empty() ? "" : "; ") + output.label() + " is not in the results";
+    }
+  } catch (...) {
+    run.error = case_error_message(study.case_file);
+  }
+}
+
+} // namespace
+
+std::string case_variant(const Study& study, const std::string& case_text, const std::vector<double>& values) {
+  nlohmann::ordered_json document = nlohmann::ordered_json::parse(case_text);
+  for (std::size_t i = 0; i < study.inputs.size(); ++i) {
+    const StudyInput& input = study.inputs[i];
+    const nlohmann::ordered_json::json_pointer pointer(input.pointer);
+    const std::string where = "/inputs/" + std::to_string(i) + "/pointer";
+    try {
+      if (document.contains(pointer) && !document.at(pointer).is_number())
+        throw CaseError(study.file, where, input.pointer + " addresses " + document.at(pointer).type_name() + " in " +
+                                               study.case_file.string() + ", not a number");
+      document[pointer] = values[i];
+    } catch (const nlohmann::ordered_json::exception& error) {
+      throw CaseError(study.file, where, input.pointer + " cannot be written in " + study.case_file.string() + ": " + error.what());
+    }
+  }
+  // The scalars the study defines, under their outputs' names.
+  for (const StudyOutput& output : study.outputs) {
+    if (output.definition.is_null()) continue;
+    nlohmann::ordered_json scalar = {{"name", output.name}};
+    for (const auto& [key, value] : output.definition.items()) scalar[key] = value;
+    document["scalars"].push_back(scalar);
+  }
+  return document.dump(1);
+}
+
+StudyResults run_study(const Study& study, int threads) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  StudyResults results;
+  results.study = study.name;
+  results.case_file = study.case_file.string();
+  for (const StudyInput& input : study.inputs) results.input_names.push_back(input.name);
+  for (const StudyOutput& output : study.outputs) results.output_labels.push_back(output.label());
+  const std::string case_text = file_text(study.case_file);
+  // A pointer that cannot be written fails the study before any run.
+  (void)case_variant(study, case_text, std::vector<double>(study.inputs.size(), 0.0));
+  for (auto& values : design_runs(study.inputs, study.design)) results.runs.push_back({std::move(values), {}, {}});
+  parallel_for(results.runs.size(), threads, [&](std::size_t k) { run_one(study, case_text, results.runs[k]); });
+  for (const StudyRun& run : results.runs) {
+    bool failed = false;
+    for (double value : run.outputs) failed = failed || !std::isfinite(value);
+    results.failed_runs += failed;
+  }
+  if (study.design.kind == StudyDesign::Kind::saltelli)
+    for (std::size_t o = 0; o < study.outputs.size(); ++o) {
+      std::vector<double> values;
+      for (const StudyRun& run : results.runs) values.push_back(run.outputs[o]);
+      try {
+        results.indices.push_back(sobol_indices(values, study.design.samples, static_cast<int>(study.inputs.size()),
+                                                study.bootstrap, study.design.seed));
+        results.index_errors.emplace_back();
+      } catch (const std::invalid_argument& error) {
+        results.indices.emplace_back();
+        results.index_errors.emplace_back(error.what());
+      }
+    }
+  results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return results;
+}
+
+} // namespace cvs

@@ -1,0 +1,40 @@
+// Running a parameter study: every run of its design is the case with the inputs' values written
+// at their pointers (pipeline/study/study_file), loaded, simulated and its outputs collected. A
+// run that fails (a bad value, a failed integration) keeps its error and NaN outputs, and the
+// others go on. Runs spread over threads; the results do not depend on how many.
+#pragma once
+
+#include "pipeline/study/sobol_indices.hpp"
+#include "pipeline/study/study_file.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cvs {
+
+struct StudyRun {
+  std::vector<double> inputs;  // per input, in the case's units
+  std::vector<double> outputs; // per output; NaN where the run failed or lacks the output
+  std::string error;           // why the run failed, or why an output is missing ("" for none)
+};
+
+struct StudyResults {
+  std::string study, case_file;
+  std::vector<std::string> input_names, output_labels;
+  std::vector<StudyRun> runs; // in the design's order
+  // A Saltelli design's Sobol indices per output (empty for other designs); index_errors says why
+  // an output has none.
+  std::vector<std::optional<SobolIndices>> indices;
+  std::vector<std::string> index_errors;
+  int failed_runs = 0;
+  double wall_seconds = 0.0;
+};
+
+// The case's text with each input's value written at its pointer. Throws CaseError (naming the
+// study and the input's pointer) where a pointer addresses something other than a number.
+std::string case_variant(const Study& study, const std::string& case_text, const std::vector<double>& values);
+
+StudyResults run_study(const Study& study, int threads);
+
+} // namespace cvs
