@@ -60,6 +60,8 @@ find_package(NLopt 2.7 REQUIRED)
 # HDF5: the serial C library (Debian also ships the OpenMPI flavour side by side).
 set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+# Open MPI (Debian's default MPI) for parameter studies over ranks (pipeline/study/study_ranks).
+find_package(MPI REQUIRED COMPONENTS CXX)
 if(HDF5_IS_PARALLEL)
   message(FATAL_ERROR "Found a parallel HDF5 (${HDF5_C_INCLUDE_DIRS}); the serial one is required")
 endif()
@@ -174,7 +176,7 @@ target_link_libraries(cvs_core ${core_scope} Eigen3::Eigen cvs_sundials)
 add_library(cvs_pipeline STATIC ${pipeline_sources} ${code_version_source})
 add_dependencies(cvs_pipeline cvs_code_version)
 target_include_directories(cvs_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cvs_pipeline PUBLIC cvs_core hdf5::hdf5 hdf5::hdf5_hl nlohmann_json::nlohmann_json NLopt::nlopt)
+target_link_libraries(cvs_pipeline PUBLIC cvs_core hdf5::hdf5 hdf5::hdf5_hl MPI::MPI_CXX nlohmann_json::nlohmann_json NLopt::nlopt)
 
 # Report generator: HTML pages with gnuplot plots, over the pipeline's comparisons.
 if(report_sources)

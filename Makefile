@@ -5,7 +5,7 @@ BUILD_DIR := build
 BUILD_TYPE := Release
 JOBS := 2
 DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
-                   nlohmann-json3-dev libnlopt-dev gnuplot-nox libgtest-dev libbenchmark-dev chromium ccache
+                   nlohmann-json3-dev libnlopt-dev libopenmpi-dev openmpi-bin gnuplot-nox libgtest-dev libbenchmark-dev chromium ccache
 
 .PHONY: all build build-tests configure deps test validate bench sanitize fuzz clean
 
@@ -68,6 +68,7 @@ sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCVS_SANITIZE=ON
 	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target cvs cvs_tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp \
 	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
 # libFuzzer (clang) on the case loader, the ISO-MME reader and the CSV reader, FUZZ_SECONDS each,

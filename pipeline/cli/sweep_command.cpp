@@ -1,12 +1,14 @@
 // `cvs sweep`: a parameter study (pipeline/study): every run of its design, the HDF5 table of
 // inputs and outputs, and a Saltelli design's Sobol indices.
 #include "pipeline/cli/subcommand.hpp"
+#include "pipeline/study/study_ranks.hpp"
 #include "pipeline/study/study_results_file.hpp"
 #include "pipeline/study/sweep.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -29,9 +31,16 @@ int sweep_command(const std::vector<std::string>& arguments) {
     const Study study = load_study(study_file);
     if (out.empty()) out = std::filesystem::path("out") / "studies" / (study.name + ".h5");
     std::filesystem::create_directories(out.has_parent_path() ? out.parent_path() : std::filesystem::path("."));
-    const StudyResults results = run_study(study, threads);
+    // Under an MPI launcher the runs spread over its ranks (rank 0 writes and prints), else over threads.
+    std::optional<MpiSession> session;
+    if (launched_under_mpi()) session.emplace();
+    std::optional<StudyResults> gathered = session ? run_study_on_ranks(study, *session) : run_study(study, threads);
+    if (!gathered) return 0;
+    const StudyResults& results = *gathered;
     write_study_results(out, results);
-    std::printf("%s: %zu runs of %s, %d failed (%.1f s)\n", study.name.c_str(), results.runs.size(), study.case_file.string().c_str(),
+    std::printf("%s: %zu runs of %s on %s, %d failed (%.1f s)\n", study.name.c_str(), results.runs.size(),
+                study.case_file.string().c_str(),
+                session ? (std::to_string(session->size()) + " MPI ranks").c_str() : (std::to_string(threads) + " threads").c_str(),
                 results.failed_runs, results.wall_seconds);
     for (const StudyRun& run : results.runs)
       if (!run.error.empty()) {
@@ -60,13 +69,14 @@ int sweep_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand sweep_subcommand{"sweep", R"(  cvs sweep STUDY.json [--out FILE.h5] [-j N]
+const Subcommand sweep_subcommand{"sweep", R"(  cvs sweep STUDY.json [--out FILE.h5] [-j N]   (or: mpirun -np N cvs sweep ...)
                                         a parameter study: the case with its inputs set at every
                                         run of the design (full factorial, Latin hypercube or
                                         Saltelli), its scalars and ratings collected into one HDF5
                                         table (default out/studies/<study>.h5), and for a Saltelli
                                         design the first-order and total Sobol indices of each
-                                        output with 95 % bootstrap intervals (exit 2 on bad input)
+                                        output with 95 % bootstrap intervals; under mpirun the
+                                        runs spread over its ranks (exit 2 on bad input)
 )", sweep_command};
 
 } // namespace cvs

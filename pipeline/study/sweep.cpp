@@ -28,8 +28,11 @@ std::string file_text(const std::filesystem::path& file) {
   return bytes.str();
 }
 
+} // namespace
+
 // One run: the variant loaded, simulated, its outputs read.
-void run_one(const Study& study, const std::string& case_text, StudyRun& run) {
+void run_study_sample(const Study& study, const std::string& case_text, StudyRun& run) {
+  run.error.clear();
   run.outputs.assign(study.outputs.size(), std::numeric_limits<double>::quiet_NaN());
   try {
     const LoadedCase loaded = load_case(study.case_file, case_variant(study, case_text, run.inputs));
@@ -63,8 +66,6 @@ void run_one(const Study& study, const std::string& case_text, StudyRun& run) {
   }
 }
 
-} // namespace
-
 std::string case_variant(const Study& study, const std::string& case_text, const std::vector<double>& values) {
   nlohmann::ordered_json document = nlohmann::ordered_json::parse(case_text);
   for (std::size_t i = 0; i < study.inputs.size(); ++i) {
@@ -90,18 +91,33 @@ std::string case_variant(const Study& study, const std::string& case_text, const
   return document.dump(1);
 }
 
-StudyResults run_study(const Study& study, int threads) {
-  const auto wall_start = std::chrono::steady_clock::now();
+StudyResults prepare_study(const Study& study, std::string& case_text) {
   StudyResults results;
   results.study = study.name;
   results.case_file = study.case_file.string();
   for (const StudyInput& input : study.inputs) results.input_names.push_back(input.name);
   for (const StudyOutput& output : study.outputs) results.output_labels.push_back(output.label());
-  const std::string case_text = file_text(study.case_file);
+  case_text = file_text(study.case_file);
   // A pointer that cannot be written fails the study before any run.
   (void)case_variant(study, case_text, std::vector<double>(study.inputs.size(), 0.0));
   for (auto& values : design_runs(study.inputs, study.design)) results.runs.push_back({std::move(values), {}, {}});
-  parallel_for(results.runs.size(), threads, [&](std::size_t k) { run_one(study, case_text, results.runs[k]); });
+  return results;
+}
+
+StudyResults run_study(const Study& study, int threads) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::string case_text;
+  StudyResults results = prepare_study(study, case_text);
+  parallel_for(results.runs.size(), threads, [&](std::size_t k) { run_study_sample(study, case_text, results.runs[k]); });
+  finish_study(study, results);
+  results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return results;
+}
+
+void finish_study(const Study& study, StudyResults& results) {
+  results.failed_runs = 0;
+  results.indices.clear();
+  results.index_errors.clear();
   for (const StudyRun& run : results.runs) {
     bool failed = false;
     for (double value : run.outputs) failed = failed || !std::isfinite(value);
@@ -120,8 +136,6 @@ StudyResults run_study(const Study& study, int threads) {
         results.index_errors.emplace_back(error.what());
       }
     }
-  results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return results;
 }
 
 } // namespace cvs

@@ -37,4 +37,11 @@ std::string case_variant(const Study& study, const std::string& case_text, const
 
 StudyResults run_study(const Study& study, int threads);
 
+// The steps of run_study, for runs spread another way (pipeline/study/study_ranks): the results
+// with every run's inputs and no outputs yet, and the case's text; one run; the counts and indices
+// once every run is done.
+StudyResults prepare_study(const Study& study, std::string& case_text);
+void run_study_sample(const Study& study, const std::string& case_text, StudyRun& run);
+void finish_study(const Study& study, StudyResults& results);
+
 } // namespace cvs

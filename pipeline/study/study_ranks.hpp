@@ -1,0 +1,34 @@
+// Parameter studies over MPI ranks (Open MPI, under `mpirun -np N` or a batch scheduler's
+// launcher). Rank 0 hands out runs to whichever rank returns one (dynamic load balance; each rank
+// holds the next run queued while it works), runs some itself while no rank is waiting, and
+// gathers every run's outputs and error. A run's results are run_study_sample's whichever rank runs it, so the table is the one
+// the threads give. Only rank 0 returns the results; the other ranks return nothing.
+#pragma once
+
+#include "pipeline/study/sweep.hpp"
+
+#include <optional>
+
+namespace cvs {
+
+// Whether this process was started by an MPI launcher (Open MPI's, or a PMI/PMIx one).
+bool launched_under_mpi();
+
+// MPI for the life of the object: initialised on construction, finalised on destruction.
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+// The study's runs spread over the session's ranks; the results on rank 0, nothing elsewhere.
+std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSession& session);
+
+} // namespace cvs

@@ -1,0 +1,78 @@
+// Studies over MPI ranks (pipeline/study/study_ranks): `mpirun -np 2 cvs sweep` gives the same
+// HDF5 table as threads for the same seed, bit for bit, failures included; run on this machine
+// by `make test` (Open MPI's mpirun, allowed to run as root where the tests do).
+#include "pipeline/study/study_results_file.hpp"
+#include "pipeline/study/sweep.hpp"
+
+#include "tests/test_support/scratch_directory.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace cvs {
+namespace {
+
+const char* falling_ball = R"({
+  "name": "falling_ball",
+  "description": "A free ball falling from rest under gravity; its weight must be positive.",
+  "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
+  "segments": [{"name": "BALL", "weight": 10.0, "inertia": [0.1, 0.1, 0.1]}],
+  "initial_state": {"segments": {"BALL": {"position": [0, 0, 0], "velocity": [0, 0, 0]}}},
+  "solver": {"method": "adams", "relative_tolerance": 1e-10, "absolute_tolerance": 1e-12,
+             "end_time": 0.3, "output_interval": 0.01},
+  "outputs": [{"name": "ball", "kind": "segment_position", "segment": "BALL", "components": ["z"], "unit": "in"}],
+  "scalars": [{"name": "z_end", "channel": "ball.z", "statistic": "value_at", "at": 0.3}]
+})";
+
+class StudyRanks : public test::ScratchDirectoryTest {};
+
+TEST_F(StudyRanks, TwoMpiRanksGiveTheThreadsTableBitForBit) {
+  std::ofstream(directory_ / "ball.json") << falling_ball;
+  // Weights from -5 lb: the runs below zero fail, on whichever rank they land.
+  const nlohmann::json study = nlohmann::json::parse(R"({
+    "name": "ranks", "case": "ball.json",
+    "inputs": [{"name": "v0", "pointer": "/initial_state/segments/BALL/velocity/2", "uniform": [-50, 50]},
+               {"name": "weight", "pointer": "/segments/0/weight", "uniform": [-5, 20]}],
+    "design": {"kind": "saltelli", "samples": 40, "seed": 11},
+    "outputs": [{"scalar": "z_end"}]})");
+  std::ofstream(directory_ / "study.json") << study.dump(1);
+  const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 '" +
+                              std::string(CVS_BINARY) + "' sweep '" + (directory_ / "study.json").string() + "' --out '" +
+                              (directory_ / "ranks.h5").string() + "' 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<char, 4096> buffer;
+  for (std::size_t read; (read = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) output.append(buffer.data(), read);
+  const int status = ::pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  EXPECT_NE(output.find("160 runs of"), std::string::npos) << output;
+  EXPECT_NE(output.find("on 2 MPI ranks"), std::string::npos) << output;
+  const StudyResults ranks = read_study_results(directory_ / "ranks.h5");
+  const StudyResults threads = run_study(load_study(directory_ / "study.json"), 2);
+  ASSERT_EQ(ranks.runs.size(), 160u);
+  ASSERT_EQ(threads.runs.size(), 160u);
+  int failed = 0;
+  for (std::size_t k = 0; k < ranks.runs.size(); ++k) {
+    EXPECT_EQ(ranks.runs[k].inputs, threads.runs[k].inputs) << k;
+    ASSERT_EQ(ranks.runs[k].outputs.size(), 1u);
+    if (std::isnan(threads.runs[k].outputs[0])) {
+      EXPECT_TRUE(std::isnan(ranks.runs[k].outputs[0])) << k;
+      ++failed;
+    } else {
+      EXPECT_EQ(ranks.runs[k].outputs[0], threads.runs[k].outputs[0]) << k;
+    }
+    EXPECT_EQ(ranks.runs[k].error, threads.runs[k].error) << k;
+  }
+  EXPECT_GT(failed, 0) << "some weights were negative";
+  EXPECT_LT(failed, 160);
+}
+
+} // namespace
+} // namespace cvs
