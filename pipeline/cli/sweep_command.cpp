@@ -34,7 +34,8 @@ int sweep_command(const std::vector<std::string>& arguments) {
     // Under an MPI launcher the runs spread over its ranks (rank 0 writes and prints), else over threads.
     std::optional<MpiSession> session;
     if (launched_under_mpi()) session.emplace();
-    std::optional<StudyResults> gathered = session ? run_study_on_ranks(study, *session) : run_study(study, threads);
+    // The file holds the runs so far while the study runs; a restart resumes from it.
+    std::optional<StudyResults> gathered = session ? run_study_on_ranks(study, *session, out) : run_study(study, threads, out);
     if (!gathered) return 0;
     const StudyResults& results = *gathered;
     write_study_results(out, results);
@@ -42,6 +43,9 @@ int sweep_command(const std::vector<std::string>& arguments) {
                 study.case_file.string().c_str(),
                 session ? (std::to_string(session->size()) + " MPI ranks").c_str() : (std::to_string(threads) + " threads").c_str(),
                 results.failed_runs, results.wall_seconds);
+    if (results.resumed_runs > 0)
+      std::printf("resumed %d runs from %s, ran %zu\n", results.resumed_runs, out.string().c_str(),
+                  results.runs.size() - static_cast<std::size_t>(results.resumed_runs));
     for (const StudyRun& run : results.runs)
       if (!run.error.empty()) {
         std::printf("first failure: %s\n", run.error.c_str());

@@ -1,7 +1,10 @@
 #include "pipeline/study/study_ranks.hpp"
 
+#include "pipeline/study/study_results_file.hpp"
+
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
@@ -41,6 +44,7 @@ void receive_result(int source, StudyResults& results) {
   StudyRun& run = results.runs.at(static_cast<std::size_t>(numbers[0]));
   run.outputs.assign(numbers.begin() + 1, numbers.end());
   run.error = error;
+  run.completed = true;
 }
 
 } // namespace
@@ -59,7 +63,7 @@ MpiSession::MpiSession() {
 
 MpiSession::~MpiSession() { MPI_Finalize(); }
 
-std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSession& session) {
+std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSession& session, const std::filesystem::path& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::string case_text;
   StudyResults results = prepare_study(study, case_text);
@@ -78,26 +82,41 @@ std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSess
   // Each rank holds up to two runs, the next one queued while it works on the current one.
   constexpr int queued_per_rank = 2;
   std::vector<int> outstanding(static_cast<std::size_t>(session.size()), 0);
+  // The runs left to do (all, unless a partial file of this study holds some), and when to write.
+  if (!progress.empty()) results.resumed_runs = resume_runs(progress, results);
+  std::vector<int> pending;
+  for (int k = 0; k < total; ++k)
+    if (!results.runs[static_cast<std::size_t>(k)].completed) pending.push_back(k);
+  const int to_do = static_cast<int>(pending.size());
+  const int batch = std::max(2 * session.size(), total / 20);
+  int since_written = 0;
+  auto count_done = [&] {
+    if (!progress.empty() && ++since_written >= batch) {
+      write_study_results(progress, results);
+      since_written = 0;
+    }
+  };
   int next = 0, done = 0, working = session.size() - 1;
   auto hand_out = [&](int source) {
-    while (next < total && outstanding[static_cast<std::size_t>(source)] < queued_per_rank) {
-      check_mpi(MPI_Send(&next, 1, MPI_INT, source, work, MPI_COMM_WORLD), "MPI_Send");
+    while (next < to_do && outstanding[static_cast<std::size_t>(source)] < queued_per_rank) {
+      check_mpi(MPI_Send(&pending[static_cast<std::size_t>(next)], 1, MPI_INT, source, work, MPI_COMM_WORLD), "MPI_Send");
       ++next;
       ++outstanding[static_cast<std::size_t>(source)];
     }
-    if (next >= total && outstanding[static_cast<std::size_t>(source)] == 0) {
+    if (next >= to_do && outstanding[static_cast<std::size_t>(source)] == 0) {
       check_mpi(MPI_Send(nullptr, 0, MPI_INT, source, stop, MPI_COMM_WORLD), "MPI_Send");
       --working;
     }
   };
-  while (done < total || working > 0) {
+  while (done < to_do || working > 0) {
     // A rank's message first; else a run here; else wait for a rank.
     int waiting = 0;
     MPI_Status status;
     check_mpi(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status), "MPI_Iprobe");
-    if (!waiting && next < total) {
-      run_study_sample(study, case_text, results.runs[static_cast<std::size_t>(next++)]);
+    if (!waiting && next < to_do) {
+      run_study_sample(study, case_text, results.runs[static_cast<std::size_t>(pending[static_cast<std::size_t>(next++)])]);
       ++done;
+      count_done();
       continue;
     }
     if (!waiting) check_mpi(MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status), "MPI_Probe");
@@ -108,6 +127,7 @@ std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSess
       receive_result(source, results);
       --outstanding[static_cast<std::size_t>(source)];
       ++done;
+      count_done();
     }
     hand_out(source);
   }

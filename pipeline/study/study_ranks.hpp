@@ -29,6 +29,9 @@ class MpiSession {
 };
 
 // The study's runs spread over the session's ranks; the results on rank 0, nothing elsewhere.
-std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSession& session);
+// With `progress` given, rank 0 resumes from it and writes the results so far to it after about
+// every twentieth of the design, as run_study does.
+std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSession& session,
+                                               const std::filesystem::path& progress = {});
 
 } // namespace cvs

@@ -47,18 +47,20 @@ void write_study_results(const std::filesystem::path& file, const StudyResults& 
     if (root < 0) throw std::runtime_error(file.string() + ": cannot create the HDF5 file");
     try {
       const std::size_t runs = results.runs.size(), inputs = results.input_names.size(), outputs = results.output_labels.size();
-      std::vector<double> input_table, output_table;
+      std::vector<double> input_table, output_table, completed;
       nlohmann::json errors = nlohmann::json::array();
       for (const StudyRun& run : results.runs) {
         input_table.insert(input_table.end(), run.inputs.begin(), run.inputs.end());
         output_table.insert(output_table.end(), run.outputs.begin(), run.outputs.end());
         errors.push_back(run.error);
+        completed.push_back(run.completed ? 1.0 : 0.0);
       }
       write_table(root, "inputs", runs, inputs, input_table, file);
       write_table(root, "outputs", runs, outputs, output_table, file);
       check_study_call(H5LTmake_dataset_string(root, "errors", errors.dump().c_str()), file, "writing errors");
+      write_vector(root, "completed", completed, file);
       for (const auto& [name, value] :
-           {std::pair<const char*, std::string>{"study", results.study}, {"case_file", results.case_file},
+           {std::pair<const char*, std::string>{"study", results.study}, {"case_file", results.case_file}, {"key", results.key},
             {"input_names", nlohmann::json(results.input_names).dump()}, {"output_labels", nlohmann::json(results.output_labels).dump()}})
         check_study_call(H5LTset_attribute_string(root, "/", name, value.c_str()), file, std::string("writing ") + name);
       if (!results.indices.empty()) {
@@ -102,6 +104,7 @@ StudyResults read_study_results(const std::filesystem::path& file) {
   try {
     results.study = string_attribute(root, "study", file);
     results.case_file = string_attribute(root, "case_file", file);
+    results.key = string_attribute(root, "key", file);
     results.input_names = nlohmann::json::parse(string_attribute(root, "input_names", file)).get<std::vector<std::string>>();
     results.output_labels = nlohmann::json::parse(string_attribute(root, "output_labels", file)).get<std::vector<std::string>>();
     auto read_table = [&](const char* name, std::size_t columns) {
@@ -123,12 +126,15 @@ StudyResults read_study_results(const std::filesystem::path& file) {
     check_study_call(H5LTread_dataset_string(root, "errors", text.data()), file, "reading errors");
     while (!text.empty() && text.back() == '\0') text.pop_back();
     const auto errors = nlohmann::json::parse(text).get<std::vector<std::string>>();
+    std::vector<double> completed(runs);
+    check_study_call(H5LTread_dataset_double(root, "completed", completed.data()), file, "reading completed");
     const std::size_t k = results.input_names.size(), m = results.output_labels.size();
     for (std::size_t r = 0; r < runs; ++r) {
       StudyRun run;
       run.inputs.assign(input_table.begin() + static_cast<long>(r * k), input_table.begin() + static_cast<long>((r + 1) * k));
       run.outputs.assign(output_table.begin() + static_cast<long>(r * m), output_table.begin() + static_cast<long>((r + 1) * m));
       run.error = r < errors.size() ? errors[r] : "";
+      run.completed = completed[r] != 0.0;
       results.runs.push_back(std::move(run));
     }
   } catch (...) {

@@ -7,6 +7,9 @@
 #include "pipeline/parallel_for.hpp"
 #include "pipeline/run/case_scalars.hpp"
 #include "pipeline/run/run_case.hpp"
+#include "pipeline/study/study_results_file.hpp"
+#include "pipeline/files/sha256.hpp"
+#include "pipeline/version.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -64,6 +67,7 @@ void run_study_sample(const Study& study, const std::string& case_text, StudyRun
   } catch (...) {
     run.error = case_error_message(study.case_file);
   }
+  run.completed = true;
 }
 
 std::string case_variant(const Study& study, const std::string& case_text, const std::vector<double>& values) {
@@ -91,6 +95,25 @@ std::string case_variant(const Study& study, const std::string& case_text, const
   return document.dump(1);
 }
 
+int resume_runs(const std::filesystem::path& progress, StudyResults& results) {
+  std::error_code missing;
+  if (!std::filesystem::exists(progress, missing)) return 0;
+  StudyResults earlier;
+  try {
+    earlier = read_study_results(progress);
+  } catch (const std::exception&) {
+    return 0; // not a study file, or not this one's: run everything
+  }
+  if (earlier.key != results.key || earlier.runs.size() != results.runs.size()) return 0;
+  int resumed = 0;
+  for (std::size_t k = 0; k < results.runs.size(); ++k)
+    if (earlier.runs[k].completed && earlier.runs[k].inputs == results.runs[k].inputs) {
+      results.runs[k] = earlier.runs[k];
+      ++resumed;
+    }
+  return resumed;
+}
+
 StudyResults prepare_study(const Study& study, std::string& case_text) {
   StudyResults results;
   results.study = study.name;
@@ -98,17 +121,31 @@ StudyResults prepare_study(const Study& study, std::string& case_text) {
   for (const StudyInput& input : study.inputs) results.input_names.push_back(input.name);
   for (const StudyOutput& output : study.outputs) results.output_labels.push_back(output.label());
   case_text = file_text(study.case_file);
+  results.key = sha256_hex(std::string(code_version()) + "\n" + file_text(study.file) + "\n" + case_text);
   // A pointer that cannot be written fails the study before any run.
   (void)case_variant(study, case_text, std::vector<double>(study.inputs.size(), 0.0));
   for (auto& values : design_runs(study.inputs, study.design)) results.runs.push_back({std::move(values), {}, {}});
   return results;
 }
 
-StudyResults run_study(const Study& study, int threads) {
+StudyResults run_study(const Study& study, int threads, const std::filesystem::path& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::string case_text;
   StudyResults results = prepare_study(study, case_text);
-  parallel_for(results.runs.size(), threads, [&](std::size_t k) { run_study_sample(study, case_text, results.runs[k]); });
+  if (progress.empty()) {
+    parallel_for(results.runs.size(), threads, [&](std::size_t k) { run_study_sample(study, case_text, results.runs[k]); });
+  } else {
+    results.resumed_runs = resume_runs(progress, results);
+    std::vector<std::size_t> pending;
+    for (std::size_t k = 0; k < results.runs.size(); ++k)
+      if (!results.runs[k].completed) pending.push_back(k);
+    const std::size_t batch = std::max<std::size_t>(2 * static_cast<std::size_t>(std::max(1, threads)), results.runs.size() / 20);
+    for (std::size_t start = 0; start < pending.size(); start += batch) {
+      const std::size_t count = std::min(batch, pending.size() - start);
+      parallel_for(count, threads, [&](std::size_t k) { run_study_sample(study, case_text, results.runs[pending[start + k]]); });
+      write_study_results(progress, results);
+    }
+  }
   finish_study(study, results);
   results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return results;

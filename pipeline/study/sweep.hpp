@@ -17,10 +17,13 @@ struct StudyRun {
   std::vector<double> inputs;  // per input, in the case's units
   std::vector<double> outputs; // per output; NaN where the run failed or lacks the output
   std::string error;           // why the run failed, or why an output is missing ("" for none)
+  bool completed = false;      // it ran (a study's partial file holds runs not yet run)
 };
 
 struct StudyResults {
   std::string study, case_file;
+  // Of the study file, the case file and the program: a partial file resumes only the same study.
+  std::string key;
   std::vector<std::string> input_names, output_labels;
   std::vector<StudyRun> runs; // in the design's order
   // A Saltelli design's Sobol indices per output (empty for other designs); index_errors says why
@@ -28,6 +31,7 @@ struct StudyResults {
   std::vector<std::optional<SobolIndices>> indices;
   std::vector<std::string> index_errors;
   int failed_runs = 0;
+  int resumed_runs = 0; // taken from the partial file of an earlier, interrupted run
   double wall_seconds = 0.0;
 };
 
@@ -35,7 +39,11 @@ struct StudyResults {
 // study and the input's pointer) where a pointer addresses something other than a number.
 std::string case_variant(const Study& study, const std::string& case_text, const std::vector<double>& values);
 
-StudyResults run_study(const Study& study, int threads);
+// With `progress` given, the runs go in batches of about a twentieth of the design, and after
+// each batch the results so far are written to `progress` (study_results_file, atomically), whose
+// runs a later call of the same study (the same key) takes instead of running them again: a study
+// killed and restarted resumes from the runs already written.
+StudyResults run_study(const Study& study, int threads, const std::filesystem::path& progress = {});
 
 // The steps of run_study, for runs spread another way (pipeline/study/study_ranks): the results
 // with every run's inputs and no outputs yet, and the case's text; one run; the counts and indices
@@ -43,5 +51,8 @@ StudyResults run_study(const Study& study, int threads);
 StudyResults prepare_study(const Study& study, std::string& case_text);
 void run_study_sample(const Study& study, const std::string& case_text, StudyRun& run);
 void finish_study(const Study& study, StudyResults& results);
+// Takes from `progress` (a partial file of the same study, if there is one) the runs it holds
+// completed; returns how many.
+int resume_runs(const std::filesystem::path& progress, StudyResults& results);
 
 } // namespace cvs
