@@ -4,6 +4,7 @@
 #include "pipeline/study/study_ranks.hpp"
 #include "pipeline/study/study_results_file.hpp"
 #include "pipeline/study/sweep.hpp"
+#include "reports/study_page.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -18,18 +19,20 @@ namespace {
 
 int sweep_command(const std::vector<std::string>& arguments) {
   try {
-    std::filesystem::path study_file, out;
+    std::filesystem::path study_file, out, page;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     for (std::size_t k = 0; k < arguments.size(); ++k) {
       const std::string& argument = arguments[k];
       if (argument == "--out" && k + 1 < arguments.size()) out = arguments[++k];
+      else if (argument == "--page" && k + 1 < arguments.size()) page = arguments[++k];
       else if (argument == "-j" && k + 1 < arguments.size()) threads = std::max(1, std::stoi(arguments[++k]));
       else if (study_file.empty() && argument.rfind("-", 0) != 0) study_file = argument;
       else throw std::invalid_argument("unexpected argument " + argument);
     }
-    if (study_file.empty()) throw std::invalid_argument("usage: cvs sweep STUDY.json [--out FILE.h5] [-j N]");
+    if (study_file.empty()) throw std::invalid_argument("usage: cvs sweep STUDY.json [--out FILE.h5] [--page DIR] [-j N]");
     const Study study = load_study(study_file);
     if (out.empty()) out = std::filesystem::path("out") / "studies" / (study.name + ".h5");
+    if (page.empty()) page = std::filesystem::path(out).replace_extension("");
     std::filesystem::create_directories(out.has_parent_path() ? out.parent_path() : std::filesystem::path("."));
     // Under an MPI launcher the runs spread over its ranks (rank 0 writes and prints), else over threads.
     std::optional<MpiSession> session;
@@ -39,6 +42,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
     if (!gathered) return 0;
     const StudyResults& results = *gathered;
     write_study_results(out, results);
+    write_study_page(study, results, page);
     std::printf("%s: %zu runs of %s on %s, %d failed (%.1f s)\n", study.name.c_str(), results.runs.size(),
                 study.case_file.string().c_str(),
                 session ? (std::to_string(session->size()) + " MPI ranks").c_str() : (std::to_string(threads) + " threads").c_str(),
@@ -63,7 +67,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
                     indices.first_order[i].value, indices.first_order[i].low, indices.first_order[i].high, indices.total[i].value,
                     indices.total[i].low, indices.total[i].high);
     }
-    std::printf("wrote %s\n", out.string().c_str());
+    std::printf("wrote %s and %s\n", out.string().c_str(), (page / "index.html").string().c_str());
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "cvs sweep: " << error.what() << "\n";
@@ -73,11 +77,12 @@ int sweep_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand sweep_subcommand{"sweep", R"(  cvs sweep STUDY.json [--out FILE.h5] [-j N]   (or: mpirun -np N cvs sweep ...)
+const Subcommand sweep_subcommand{"sweep", R"(  cvs sweep STUDY.json [--out FILE.h5] [--page DIR] [-j N]   (or: mpirun -np N cvs sweep ...)
                                         a parameter study: the case with its inputs set at every
                                         run of the design (full factorial, Latin hypercube or
                                         Saltelli), its scalars and ratings collected into one HDF5
-                                        table (default out/studies/<study>.h5), and for a Saltelli
+                                        table (default out/studies/<study>.h5) and a page of scatter
+                                        plots (default beside it, out/studies/<study>/), and for a Saltelli
                                         design the first-order and total Sobol indices of each
                                         output with 95 % bootstrap intervals; under mpirun the
                                         runs spread over its ranks (exit 2 on bad input)
