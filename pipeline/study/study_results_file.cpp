@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <stdexcept>
+#include <string>
 
 namespace cvs {
 
@@ -50,6 +51,10 @@ void write_study_results(const std::filesystem::path& file, const StudyResults& 
       std::vector<double> input_table, output_table, completed;
       nlohmann::json errors = nlohmann::json::array();
       for (const StudyRun& run : results.runs) {
+        if (run.inputs.size() != inputs || run.outputs.size() != outputs)
+          throw std::invalid_argument(file.string() + ": a run holds " + std::to_string(run.inputs.size()) + " inputs and " +
+                                      std::to_string(run.outputs.size()) + " outputs, not " + std::to_string(inputs) + " and " +
+                                      std::to_string(outputs));
         input_table.insert(input_table.end(), run.inputs.begin(), run.inputs.end());
         output_table.insert(output_table.end(), run.outputs.begin(), run.outputs.end());
         errors.push_back(run.error);

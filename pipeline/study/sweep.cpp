@@ -124,7 +124,9 @@ StudyResults prepare_study(const Study& study, std::string& case_text) {
   results.key = sha256_hex(std::string(code_version()) + "\n" + file_text(study.file) + "\n" + case_text);
   // A pointer that cannot be written fails the study before any run.
   (void)case_variant(study, case_text, std::vector<double>(study.inputs.size(), 0.0));
-  for (auto& values : design_runs(study.inputs, study.design)) results.runs.push_back({std::move(values), {}, {}});
+  // Every run's outputs NaN until it runs, so that a partial file has a whole table.
+  const std::vector<double> not_yet(study.outputs.size(), std::numeric_limits<double>::quiet_NaN());
+  for (auto& values : design_runs(study.inputs, study.design)) results.runs.push_back({std::move(values), not_yet, {}});
   return results;
 }
 

@@ -133,6 +133,23 @@ TEST_F(Sweep, AScalarTheStudyDefinesIsAddedToEveryRunsCase) {
   }
 }
 
+TEST_F(Sweep, APartialFileBeforeAnyRunHoldsAWholeTableOfNaNAndARunOfTheWrongSizeIsRefused) {
+  // Found by AddressSanitizer: a partial file written before a run's outputs existed read past them.
+  const Study study = load_study(write_study({{"kind", "latin_hypercube"}, {"samples", 6}}, three_inputs()));
+  std::string case_text;
+  StudyResults results = prepare_study(study, case_text);
+  write_study_results(directory_ / "partial.h5", results);
+  const StudyResults read = read_study_results(directory_ / "partial.h5");
+  ASSERT_EQ(read.runs.size(), 6u);
+  for (const StudyRun& run : read.runs) {
+    EXPECT_FALSE(run.completed);
+    ASSERT_EQ(run.outputs.size(), 1u);
+    EXPECT_TRUE(std::isnan(run.outputs[0]));
+  }
+  results.runs[2].outputs.clear();
+  EXPECT_THROW(write_study_results(directory_ / "partial.h5", results), std::invalid_argument);
+}
+
 TEST_F(Sweep, BadStudiesAndPointersAreNamedWithTheirFileAndJsonPointer) {
   auto error_of = [&](const nlohmann::json& design, const nlohmann::json& inputs) {
     try {
