@@ -91,6 +91,11 @@ struct Results {
       if (channel.name == name) return &channel;
     return nullptr;
   }
+  const Scalar* find_scalar(const std::string& name) const {
+    for (const auto& scalar : scalars)
+      if (scalar.name == name) return &scalar;
+    return nullptr;
+  }
 };
 
 } // namespace cvs

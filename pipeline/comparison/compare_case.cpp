@@ -41,8 +41,7 @@ const MeasuredChannel& measured_channel(const MeasuredDataset& dataset, const st
 }
 
 double scalar_named(const Results& results, const std::string& name) {
-  for (const auto& scalar : results.scalars)
-    if (scalar.name == name) return scalar.value;
+  if (const Scalar* scalar = results.find_scalar(name)) return scalar->value;
   throw std::runtime_error("no scalar " + name + " in the results");
 }
 
@@ -163,9 +162,7 @@ ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Re
   comparison.measured_source = request.measured.string() + " : " + request.measured_scalar;
   comparison.uncertainty = std::numeric_limits<double>::quiet_NaN();
   try {
-    const Scalar* simulated = nullptr;
-    for (const auto& scalar : results.scalars)
-      if (scalar.name == request.scalar) simulated = &scalar;
+    const Scalar* simulated = results.find_scalar(request.scalar);
     if (!simulated) throw std::runtime_error("the results have no scalar " + request.scalar);
     const std::vector<MeasuredScalar> measured = read_measured_scalars(request.measured);
     const auto found = std::find_if(measured.begin(), measured.end(), [&](const MeasuredScalar& m) { return m.name == request.measured_scalar; });

@@ -17,12 +17,6 @@ std::string at_time(const Results& results, std::size_t sample) {
   return text;
 }
 
-const Scalar* find_scalar(const Results& results, const std::string& name) {
-  for (const Scalar& scalar : results.scalars)
-    if (scalar.name == name) return &scalar;
-  return nullptr;
-}
-
 std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);
@@ -59,11 +53,10 @@ std::vector<PhysicsGate> physics_gates(const Model& model, const Results& result
   for (const Contact& contact : model.contacts) {
     const double last_point = contact.force_deflection.parts.empty() ? 0.0 : contact.force_deflection.parts.back().end;
     if (!std::isfinite(last_point)) continue;
-    for (const Scalar& scalar : results.scalars)
-      if (scalar.name == contact.name + ".largest_deflection" && scalar.value > last_point * (1.0 + 1e-9))
-        gates.push_back({"deflection_beyond_function", "contact " + contact.name + " deflected " + number(scalar.value / 0.0254) +
-                                                           " in, beyond its force-deflection function's last point at " +
-                                                           number(last_point / 0.0254) + " in, where the force is held"});
+    if (const Scalar* deflection = results.find_scalar(contact.name + ".largest_deflection"); deflection && deflection->value > last_point * (1.0 + 1e-9))
+      gates.push_back({"deflection_beyond_function", "contact " + contact.name + " deflected " + number(deflection->value / 0.0254) +
+                                                         " in, beyond its force-deflection function's last point at " +
+                                                         number(last_point / 0.0254) + " in, where the force is held"});
   }
   for (const std::string& name : injury_channels) {
     const Channel* channel = results.find_channel(name);
@@ -77,14 +70,14 @@ std::vector<PhysicsGate> physics_gates(const Model& model, const Results& result
                                               number(hic36.t2) + " s)"});
   }
   // The energy balance and the quaternions' drift (core/simulate's scalars).
-  const Scalar* imbalance = find_scalar(results, "energy.largest_imbalance");
-  const Scalar* scale = find_scalar(results, "energy.balance_scale");
+  const Scalar* imbalance = results.find_scalar("energy.largest_imbalance");
+  const Scalar* scale = results.find_scalar("energy.balance_scale");
   if (imbalance && scale && imbalance->value > gate_energy_imbalance_limit * scale->value)
     gates.push_back({"energy_imbalance_above_1_percent",
                      "the energy changed by " + number(imbalance->value) + " J more or less than the vehicle's work, " +
                          number(100.0 * imbalance->value / scale->value) + " % of the " + number(scale->value) +
                          " J at play (" + imbalance->description + ")"});
-  if (const Scalar* drift = find_scalar(results, "joints.largest_quaternion_drift"); drift && drift->value > gate_quaternion_drift_limit)
+  if (const Scalar* drift = results.find_scalar("joints.largest_quaternion_drift"); drift && drift->value > gate_quaternion_drift_limit)
     gates.push_back({"quaternion_drift_above_1_percent",
                      "a joint's quaternion left unit length by " + number(100.0 * drift->value) + " %"});
   return gates;

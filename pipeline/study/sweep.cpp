@@ -48,11 +48,10 @@ void run_study_sample(const Study& study, const std::string& case_text, StudyRun
       const StudyOutput& output = study.outputs[o];
       bool found = false;
       if (output.kind == StudyOutput::Kind::scalar) {
-        for (const Scalar& scalar : results.scalars)
-          if (scalar.name == output.name) {
-            run.outputs[o] = scalar.value;
-            found = true;
-          }
+        if (const Scalar* scalar = results.find_scalar(output.name)) {
+          run.outputs[o] = scalar->value;
+          found = true;
+        }
       } else {
         if (!compared) compare_with_measurements(loaded, results, validation);
         compared = true;

@@ -64,8 +64,7 @@ Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate, d
 }
 
 double scalar_value(const Results& results, const std::string& name) {
-  for (const Scalar& scalar : results.scalars)
-    if (scalar.name == name) return scalar.value;
+  if (const Scalar* scalar = results.find_scalar(name)) return scalar->value;
   ADD_FAILURE() << "no scalar " << name;
   return 0.0;
 }

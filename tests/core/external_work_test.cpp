@@ -40,8 +40,7 @@ Model ball_in_a_vehicle(bool with_gravity_and_floor) {
 }
 
 double scalar_of(const Results& results, const std::string& name) {
-  for (const Scalar& scalar : results.scalars)
-    if (scalar.name == name) return scalar.value;
+  if (const Scalar* scalar = results.find_scalar(name)) return scalar->value;
   ADD_FAILURE() << "no scalar " << name;
   return 0.0;
 }

@@ -21,8 +21,7 @@ constexpr double pound = 4.4482216152605; // N
 constexpr double table_3_2_weight = 161.64 * pound;
 
 double sled_scalar(const Results& results, const std::string& name) {
-  for (const Scalar& s : results.scalars)
-    if (s.name == name) return s.value;
+  if (const Scalar* scalar = results.find_scalar(name)) return scalar->value;
   ADD_FAILURE() << "no scalar " << name;
   return 0.0;
 }

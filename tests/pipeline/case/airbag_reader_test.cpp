@@ -48,9 +48,9 @@ TEST_F(CaseLoaderTest, InflatingBagLoadsItsSupplyAndVentInSI) {
 
 TEST_F(CaseLoaderTest, InflatingBagCaseRunsAndSaysWhenTheBagWasFull) {
   const Results results = simulate(load_case(write("case.json", inflating_bag_case())).model);
-  double full_time = -2.0;
-  for (const Scalar& scalar : results.scalars)
-    if (scalar.name == "bag.time_full") full_time = scalar.value;
+  const Scalar* full = results.find_scalar("bag.time_full");
+  ASSERT_NE(full, nullptr);
+  const double full_time = full->value;
   // The supply delivers the bag's volume at best asymptotically (V0 = g pa V_full / p0), so the
   // bag away from the bob never fills: -1, and no pressure.
   EXPECT_EQ(full_time, -1.0);

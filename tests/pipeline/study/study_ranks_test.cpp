@@ -4,6 +4,7 @@
 #include "pipeline/study/study_results_file.hpp"
 #include "pipeline/study/sweep.hpp"
 
+#include "tests/test_support/free_ball_case.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -18,22 +19,10 @@
 namespace cvs {
 namespace {
 
-const char* falling_ball = R"({
-  "name": "falling_ball",
-  "description": "A free ball falling from rest under gravity; its weight must be positive.",
-  "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
-  "segments": [{"name": "BALL", "weight": 10.0, "inertia": [0.1, 0.1, 0.1]}],
-  "initial_state": {"segments": {"BALL": {"position": [0, 0, 0], "velocity": [0, 0, 0]}}},
-  "solver": {"method": "adams", "relative_tolerance": 1e-10, "absolute_tolerance": 1e-12,
-             "end_time": 0.3, "output_interval": 0.01},
-  "outputs": [{"name": "ball", "kind": "segment_position", "segment": "BALL", "components": ["z"], "unit": "in"}],
-  "scalars": [{"name": "z_end", "channel": "ball.z", "statistic": "value_at", "at": 0.3}]
-})";
-
 class StudyRanks : public test::ScratchDirectoryTest {};
 
 TEST_F(StudyRanks, TwoMpiRanksGiveTheThreadsTableBitForBit) {
-  std::ofstream(directory_ / "ball.json") << falling_ball;
+  std::ofstream(directory_ / "ball.json") << test::free_ball_case("falling_ball", 0.0, 0.3).dump(1);
   // Weights from -5 lb: the runs below zero fail, on whichever rank they land.
   const nlohmann::json study = nlohmann::json::parse(R"({
     "name": "ranks", "case": "ball.json",

@@ -7,6 +7,7 @@
 #include "pipeline/study/sweep.hpp"
 
 #include "pipeline/json/case_error.hpp"
+#include "tests/test_support/free_ball_case.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -20,23 +21,12 @@ namespace {
 
 constexpr double end_of_throw = 0.5;
 
-const char* ball_case = R"({
-  "name": "thrown_ball",
-  "description": "A free ball thrown along z under gravity: z(T) = z0 + v0 T + g T^2 / 2.",
-  "units": {"length": "in", "force": "lb", "time": "s", "angle": "deg"},
-  "segments": [{"name": "BALL", "weight": 10.0, "inertia": [0.1, 0.1, 0.1]}],
-  "initial_state": {"segments": {"BALL": {"position": [0, 0, 0], "velocity": [0, 0, 0]}}},
-  "gravity": [0, 0, 386.0886],
-  "solver": {"method": "adams", "relative_tolerance": 1e-10, "absolute_tolerance": 1e-12,
-             "end_time": 0.5, "output_interval": 0.01},
-  "outputs": [{"name": "ball", "kind": "segment_position", "segment": "BALL", "components": ["z"], "unit": "in"}],
-  "scalars": [{"name": "z_end", "channel": "ball.z", "statistic": "value_at", "at": 0.5}]
-})";
+std::string ball_case() { return test::free_ball_case("thrown_ball", 386.0886, end_of_throw).dump(1); }
 
 class Sweep : public test::ScratchDirectoryTest {
  protected:
   std::filesystem::path write_study(const nlohmann::json& design, const nlohmann::json& inputs) {
-    std::ofstream(directory_ / "ball.json") << ball_case;
+    std::ofstream(directory_ / "ball.json") << ball_case();
     const nlohmann::json study = {{"name", "ball_study"},
                                   {"case", "ball.json"},
                                   {"inputs", inputs},
@@ -117,7 +107,7 @@ TEST_F(Sweep, ARunWithABadValueKeepsItsErrorAndTheOthersRun) {
 
 TEST_F(Sweep, AScalarTheStudyDefinesIsAddedToEveryRunsCase) {
   // The highest point of a ball thrown up at v0 from z0 = 0 (Z down: the smallest z) is -v0^2 / 2g.
-  std::ofstream(directory_ / "ball.json") << ball_case;
+  std::ofstream(directory_ / "ball.json") << ball_case();
   const nlohmann::json study = nlohmann::json::parse(R"({
     "name": "apex", "case": "ball.json",
     "inputs": [{"name": "v0", "pointer": "/initial_state/segments/BALL/velocity/2", "levels": [-40, -80, -120]}],
