@@ -56,6 +56,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
+# Boost.Random's Sobol sequence (Joe-Kuo direction numbers) for the studies' designs; headers only.
+find_package(Boost 1.74 REQUIRED)
 
 # HDF5: the serial C library (Debian also ships the OpenMPI flavour side by side).
 set(HDF5_PREFER_PARALLEL FALSE)
@@ -176,7 +178,7 @@ target_link_libraries(cvs_core ${core_scope} Eigen3::Eigen cvs_sundials)
 add_library(cvs_pipeline STATIC ${pipeline_sources} ${code_version_source})
 add_dependencies(cvs_pipeline cvs_code_version)
 target_include_directories(cvs_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cvs_pipeline PUBLIC cvs_core hdf5::hdf5 hdf5::hdf5_hl MPI::MPI_CXX nlohmann_json::nlohmann_json NLopt::nlopt)
+target_link_libraries(cvs_pipeline PUBLIC cvs_core hdf5::hdf5 hdf5::hdf5_hl MPI::MPI_CXX Boost::headers nlohmann_json::nlohmann_json NLopt::nlopt)
 
 # Report generator: HTML pages with gnuplot plots, over the pipeline's comparisons.
 if(report_sources)

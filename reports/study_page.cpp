@@ -90,6 +90,25 @@ std::string page(const Study& study, const StudyResults& results, const std::vec
         html += "<p>No Sobol indices: " + html_escape(results.index_errors[o]) + "</p>\n";
       }
     }
+    if (o < results.effects.size()) {
+      if (results.effects[o]) {
+        const ElementaryEffects& effects = *results.effects[o];
+        html += "<p>Morris elementary effects: the output's change across each input's range, one input moved at a time; "
+                "&mu;* (the mean of their sizes, with its 95 % bootstrap interval) ranks how much an input matters, "
+                "&sigma; large against &mu;* says it acts nonlinearly or with the others.</p>\n<table>\n" +
+                html_page::header_row({"input", "&mu;", "&mu;*", "&sigma;", "effects"});
+        for (std::size_t i = 0; i < results.input_names.size(); ++i)
+          html += "<tr>" + html_page::td(html_escape(results.input_names[i])) + html_page::td(html_page::format("%.4g", effects.mean[i])) +
+                  html_page::td_num(html_page::format("%.4g", effects.mean_absolute[i].value) + " [" +
+                                    html_page::format("%.4g", effects.mean_absolute[i].low) + ", " +
+                                    html_page::format("%.4g", effects.mean_absolute[i].high) + "]") +
+                  html_page::td(html_page::format("%.4g", effects.standard_deviation[i])) +
+                  html_page::td(std::to_string(effects.effects_used[i])) + "</tr>\n";
+        html += "</table>\n";
+      } else {
+        html += "<p>No elementary effects: " + html_escape(results.index_errors[o]) + "</p>\n";
+      }
+    }
     for (std::size_t i = 0; i < results.input_names.size(); ++i) {
       const Plot& plot = plots[o][i];
       html += plot.file.empty() ? "<p class=\"error\">" + html_escape(plot.error) + "</p>\n"

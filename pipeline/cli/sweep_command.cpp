@@ -67,6 +67,18 @@ int sweep_command(const std::vector<std::string>& arguments) {
                     indices.first_order[i].value, indices.first_order[i].low, indices.first_order[i].high, indices.total[i].value,
                     indices.total[i].low, indices.total[i].high);
     }
+    for (std::size_t o = 0; o < results.effects.size(); ++o) {
+      if (!results.effects[o]) {
+        std::printf("%s: no elementary effects: %s\n", results.output_labels[o].c_str(), results.index_errors[o].c_str());
+        continue;
+      }
+      const ElementaryEffects& effects = *results.effects[o];
+      std::printf("%s (Morris elementary effects):\n", results.output_labels[o].c_str());
+      for (std::size_t i = 0; i < results.input_names.size(); ++i)
+        std::printf("  %-24s mu %10.4g  mu* %10.4g [%10.4g, %10.4g]  sigma %10.4g\n", results.input_names[i].c_str(), effects.mean[i],
+                    effects.mean_absolute[i].value, effects.mean_absolute[i].low, effects.mean_absolute[i].high,
+                    effects.standard_deviation[i]);
+    }
     std::printf("wrote %s and %s\n", out.string().c_str(), (page / "index.html").string().c_str());
     return 0;
   } catch (const std::exception& error) {
@@ -79,12 +91,13 @@ int sweep_command(const std::vector<std::string>& arguments) {
 
 const Subcommand sweep_subcommand{"sweep", R"(  cvs sweep STUDY.json [--out FILE.h5] [--page DIR] [-j N]   (or: mpirun -np N cvs sweep ...)
                                         a parameter study: the case with its inputs set at every
-                                        run of the design (full factorial, Latin hypercube or
-                                        Saltelli), its scalars and ratings collected into one HDF5
+                                        run of the design (full factorial, Latin hypercube, Sobol
+                                        sequence, Saltelli or Morris), its scalars and ratings collected into one HDF5
                                         table (default out/studies/<study>.h5) and a page of scatter
                                         plots (default beside it, out/studies/<study>/), and for a Saltelli
                                         design the first-order and total Sobol indices of each
-                                        output with 95 % bootstrap intervals; under mpirun the
+                                        output with 95 % bootstrap intervals (Morris: each input's
+                                        elementary effects mu, mu*, sigma); under mpirun the
                                         runs spread over its ranks (exit 2 on bad input)
 )", sweep_command};
 

@@ -40,6 +40,8 @@ Estimates estimate(const std::vector<double>& f, int n, int k, const std::vector
   return e;
 }
 
+} // namespace
+
 double percentile(std::vector<double> values, double p) {
   std::sort(values.begin(), values.end());
   const double at = p * static_cast<double>(values.size() - 1);
@@ -47,8 +49,6 @@ double percentile(std::vector<double> values, double p) {
   const std::size_t above = std::min(below + 1, values.size() - 1);
   return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
 }
-
-} // namespace
 
 SobolIndices sobol_indices(const std::vector<double>& outputs, int samples, int inputs, int bootstrap, std::uint64_t seed) {
   if (samples < 1 || inputs < 1 || outputs.size() != static_cast<std::size_t>(samples) * static_cast<std::size_t>(inputs + 2))

@@ -29,6 +29,10 @@ struct SobolIndices {
   int rows_used = 0;                         // rows of the design without a failed run
 };
 
+// The p-quantile (0 <= p <= 1) of non-empty `values`, interpolated linearly between order
+// statistics: the bootstrap intervals' ends.
+double percentile(std::vector<double> values, double p);
+
 // `outputs` holds the output of every run of the design in its order (samples x (inputs + 2)).
 // Throws std::invalid_argument when the sizes do not match or fewer than 2 rows are complete.
 SobolIndices sobol_indices(const std::vector<double>& outputs, int samples, int inputs, int bootstrap = 200,

@@ -1,5 +1,7 @@
 #include "pipeline/study/study_design.hpp"
 
+#include <boost/random/sobol.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -14,8 +16,74 @@ namespace {
 double open_unit(std::mt19937_64& generator) { return (static_cast<double>(generator() >> 11) + 0.5) * 0x1.0p-53; }
 
 constexpr long largest_run_count = 1000000;
+// Of Boost.Random's Joe-Kuo table.
+constexpr int largest_sobol_dimension = static_cast<int>(boost::random::default_sobol_table::max_dimension);
+
+// A Morris trajectory as grid indices per run (inputs + 1 runs), and its steps.
+struct MorrisTrajectory {
+  std::vector<std::vector<int>> grid;
+  std::vector<MorrisStep> steps;
+};
+
+std::vector<MorrisTrajectory> morris_trajectories(int trajectories, int inputs, int levels, std::uint64_t seed) {
+  std::mt19937_64 generator(seed);
+  const int jump = levels / 2; // delta in grid steps
+  std::vector<MorrisTrajectory> all(static_cast<std::size_t>(trajectories));
+  for (MorrisTrajectory& trajectory : all) {
+    // A base point whose every coordinate can move by delta, each input's direction, and the order.
+    std::vector<int> point(static_cast<std::size_t>(inputs)), direction(static_cast<std::size_t>(inputs)), order(static_cast<std::size_t>(inputs));
+    for (int i = 0; i < inputs; ++i) {
+      const int base = static_cast<int>(generator() % static_cast<std::uint64_t>(levels - jump));
+      direction[static_cast<std::size_t>(i)] = (generator() >> 63) != 0 ? 1 : -1;
+      point[static_cast<std::size_t>(i)] = direction[static_cast<std::size_t>(i)] > 0 ? base : base + jump;
+    }
+    std::iota(order.begin(), order.end(), 0);
+    for (int j = inputs - 1; j > 0; --j) std::swap(order[static_cast<std::size_t>(j)], order[generator() % static_cast<std::uint64_t>(j + 1)]);
+    trajectory.grid.push_back(point);
+    for (const int i : order) {
+      point[static_cast<std::size_t>(i)] += direction[static_cast<std::size_t>(i)] * jump;
+      trajectory.grid.push_back(point);
+      trajectory.steps.push_back({i, direction[static_cast<std::size_t>(i)]});
+    }
+  }
+  return all;
+}
 
 } // namespace
+
+std::vector<std::vector<double>> sobol_points(int count, int dimensions, std::uint64_t seed) {
+  if (dimensions < 1 || dimensions > largest_sobol_dimension) throw std::invalid_argument("a Sobol sequence takes 1 to 3667 dimensions");
+  std::mt19937_64 generator(seed);
+  std::vector<std::uint64_t> shift(static_cast<std::size_t>(dimensions));
+  for (auto& word : shift) word = generator();
+  boost::random::sobol sequence(static_cast<std::size_t>(dimensions));
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(count), std::vector<double>(static_cast<std::size_t>(dimensions)));
+  for (int j = 0; j < count; ++j)
+    for (int d = 0; d < dimensions; ++d) {
+      // Boost's engine starts at point 1; point 0 is the origin.
+      const std::uint64_t bits = (j == 0 ? 0 : sequence()) ^ shift[static_cast<std::size_t>(d)];
+      rows[static_cast<std::size_t>(j)][static_cast<std::size_t>(d)] = (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
+    }
+  return rows;
+}
+
+double morris_value(const StudyInput& input, int grid_index, int levels) {
+  switch (input.distribution) {
+    case StudyInput::Distribution::uniform: return input.low + (input.high - input.low) * grid_index / (levels - 1);
+    case StudyInput::Distribution::normal: return input_value(input, (grid_index + 0.5) / levels);
+    case StudyInput::Distribution::levels: {
+      const auto last = static_cast<long>(input.levels.size()) - 1;
+      return input.levels[static_cast<std::size_t>(std::lround(static_cast<double>(grid_index) * last / (levels - 1)))];
+    }
+  }
+  return 0.0;
+}
+
+std::vector<std::vector<MorrisStep>> morris_steps(int trajectories, int inputs, int levels, std::uint64_t seed) {
+  std::vector<std::vector<MorrisStep>> steps;
+  for (const MorrisTrajectory& trajectory : morris_trajectories(trajectories, inputs, levels, seed)) steps.push_back(trajectory.steps);
+  return steps;
+}
 
 double normal_quantile(double u) {
   if (!(u > 0.0 && u < 1.0)) throw std::invalid_argument("normal_quantile: u must lie in (0, 1)");
@@ -106,11 +174,33 @@ std::vector<std::vector<double>> design_runs(const std::vector<StudyInput>& inpu
       for (const auto& row : latin_hypercube(design.samples, k, design.seed)) runs.push_back(values_at(row));
       return runs;
     }
+    case StudyDesign::Kind::sobol_sequence: {
+      if (design.samples < 2) throw std::invalid_argument("a Sobol sequence needs 2 samples or more");
+      if (design.samples > largest_run_count) throw std::invalid_argument("the design has over 1,000,000 runs");
+      if (k > largest_sobol_dimension) throw std::invalid_argument("a Sobol sequence takes at most 3667 inputs");
+      for (const auto& row : sobol_points(design.samples, k, design.seed)) runs.push_back(values_at(row));
+      return runs;
+    }
+    case StudyDesign::Kind::morris: {
+      if (design.samples < 2) throw std::invalid_argument("a Morris design needs 2 trajectories or more");
+      if (design.levels < 2 || design.levels % 2 != 0) throw std::invalid_argument("a Morris design needs an even number of levels");
+      if (static_cast<long>(design.samples) * (k + 1) > largest_run_count) throw std::invalid_argument("the design has over 1,000,000 runs");
+      for (const MorrisTrajectory& trajectory : morris_trajectories(design.samples, k, design.levels, design.seed))
+        for (const auto& grid : trajectory.grid) {
+          std::vector<double> values(inputs.size());
+          for (std::size_t i = 0; i < inputs.size(); ++i) values[i] = morris_value(inputs[i], grid[i], design.levels);
+          runs.push_back(std::move(values));
+        }
+      return runs;
+    }
     case StudyDesign::Kind::saltelli: {
       if (design.samples < 2) throw std::invalid_argument("a Saltelli design needs 2 samples or more");
       if (static_cast<long>(design.samples) * (k + 2) > largest_run_count) throw std::invalid_argument("the design has over 1,000,000 runs");
-      // A and B: the two halves of one Latin hypercube in 2k dimensions.
-      const auto both = latin_hypercube(design.samples, 2 * k, design.seed);
+      if (design.points == StudyDesign::Points::sobol_sequence && 2 * k > largest_sobol_dimension)
+        throw std::invalid_argument("a Saltelli design on a Sobol sequence takes at most 1833 inputs");
+      // A and B: the two halves of one Latin hypercube, or of one Sobol sequence, in 2k dimensions.
+      const auto both = design.points == StudyDesign::Points::sobol_sequence ? sobol_points(design.samples, 2 * k, design.seed)
+                                                                             : latin_hypercube(design.samples, 2 * k, design.seed);
       std::vector<std::vector<double>> a, b;
       for (const auto& row : both) {
         a.emplace_back(row.begin(), row.begin() + k);

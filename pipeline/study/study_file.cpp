@@ -118,14 +118,27 @@ Study load_study(const std::filesystem::path& file) {
     if (!names.insert(study.inputs.back().name).second) inputs.element(k).at("name").fail("another input has this name");
   }
   const Field design = top.at("design");
-  design.allow_only({"kind", "samples", "levels", "seed", "bootstrap"});
+  design.allow_only({"kind", "samples", "levels", "seed", "bootstrap", "points"});
   const std::string kind = design.at("kind").text();
   if (kind == "saltelli") study.design.kind = StudyDesign::Kind::saltelli;
   else if (kind == "latin_hypercube") study.design.kind = StudyDesign::Kind::latin_hypercube;
+  else if (kind == "sobol_sequence") study.design.kind = StudyDesign::Kind::sobol_sequence;
+  else if (kind == "morris") study.design.kind = StudyDesign::Kind::morris;
   else if (kind == "full_factorial") study.design.kind = StudyDesign::Kind::full_factorial;
-  else design.at("kind").fail("expected \"saltelli\", \"latin_hypercube\" or \"full_factorial\", not \"" + kind + "\"");
+  else
+    design.at("kind").fail("expected \"saltelli\", \"latin_hypercube\", \"sobol_sequence\", \"morris\" or \"full_factorial\", not \"" +
+                           kind + "\"");
   if (study.design.kind != StudyDesign::Kind::full_factorial) study.design.samples = design.at("samples").whole(2);
+  if (study.design.kind == StudyDesign::Kind::morris) study.design.levels = 4;
   if (design.has("levels")) study.design.levels = design.at("levels").whole(2);
+  if (study.design.kind == StudyDesign::Kind::morris && study.design.levels % 2 != 0)
+    design.at("levels").fail("a Morris design needs an even number of levels");
+  if (design.has("points")) {
+    if (study.design.kind != StudyDesign::Kind::saltelli) design.at("points").fail("only a Saltelli design takes points");
+    const std::string points = design.at("points").text();
+    if (points == "sobol_sequence") study.design.points = StudyDesign::Points::sobol_sequence;
+    else if (points != "latin_hypercube") design.at("points").fail("expected \"latin_hypercube\" or \"sobol_sequence\", not \"" + points + "\"");
+  }
   if (design.has("seed")) study.design.seed = static_cast<std::uint64_t>(design.at("seed").whole(0));
   if (design.has("bootstrap")) study.bootstrap = design.at("bootstrap").whole(0);
   const Field outputs = top.at("outputs");

@@ -28,6 +28,13 @@ void write_vector(hid_t location, const std::string& name, const std::vector<dou
   check_study_call(H5LTmake_dataset_double(location, name.c_str(), 1, dimensions, values.data()), file, "writing " + name);
 }
 
+// A new group under `location`; `path` names it in errors.
+hid_t create_group(hid_t location, const std::string& name, const std::string& path, const std::filesystem::path& file) {
+  const hid_t group = H5Gcreate2(location, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  check_study_call(group < 0 ? -1 : 0, file, "creating " + path);
+  return group;
+}
+
 std::string string_attribute(hid_t root, const char* name, const std::filesystem::path& file) {
   hsize_t dimensions = 0;
   H5T_class_t type_class;
@@ -69,13 +76,11 @@ void write_study_results(const std::filesystem::path& file, const StudyResults& 
             {"input_names", nlohmann::json(results.input_names).dump()}, {"output_labels", nlohmann::json(results.output_labels).dump()}})
         check_study_call(H5LTset_attribute_string(root, "/", name, value.c_str()), file, std::string("writing ") + name);
       if (!results.indices.empty()) {
-        const hid_t sobol = H5Gcreate2(root, "sobol", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        check_study_call(sobol < 0 ? -1 : 0, file, "creating /sobol");
+        const hid_t sobol = create_group(root, "sobol", "/sobol", file);
         for (std::size_t o = 0; o < results.indices.size(); ++o) {
           if (!results.indices[o]) continue;
           const SobolIndices& indices = *results.indices[o];
-          const hid_t group = H5Gcreate2(sobol, results.output_labels[o].c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-          check_study_call(group < 0 ? -1 : 0, file, "creating /sobol/" + results.output_labels[o]);
+          const hid_t group = create_group(sobol, results.output_labels[o], "/sobol/" + results.output_labels[o], file);
           auto column = [&](const std::vector<SensitivityIndex>& list, double SensitivityIndex::*member) {
             std::vector<double> values;
             for (const SensitivityIndex& index : list) values.push_back(index.*member);
@@ -93,6 +98,29 @@ void write_study_results(const std::filesystem::path& file, const StudyResults& 
           H5Gclose(group);
         }
         H5Gclose(sobol);
+      }
+      if (!results.effects.empty()) {
+        const hid_t morris = create_group(root, "morris", "/morris", file);
+        for (std::size_t o = 0; o < results.effects.size(); ++o) {
+          if (!results.effects[o]) continue;
+          const ElementaryEffects& effects = *results.effects[o];
+          const hid_t group = create_group(morris, results.output_labels[o], "/morris/" + results.output_labels[o], file);
+          std::vector<double> mean_absolute, low, high, used;
+          for (const SensitivityIndex& index : effects.mean_absolute) {
+            mean_absolute.push_back(index.value);
+            low.push_back(index.low);
+            high.push_back(index.high);
+          }
+          for (const int count : effects.effects_used) used.push_back(count);
+          write_vector(group, "mu", effects.mean, file);
+          write_vector(group, "mu_star", mean_absolute, file);
+          write_vector(group, "mu_star_low", low, file);
+          write_vector(group, "mu_star_high", high, file);
+          write_vector(group, "sigma", effects.standard_deviation, file);
+          write_vector(group, "effects_used", used, file);
+          H5Gclose(group);
+        }
+        H5Gclose(morris);
       }
     } catch (...) {
       H5Fclose(root);

@@ -155,25 +155,30 @@ StudyResults run_study(const Study& study, int threads, const std::filesystem::p
 void finish_study(const Study& study, StudyResults& results) {
   results.failed_runs = 0;
   results.indices.clear();
+  results.effects.clear();
   results.index_errors.clear();
   for (const StudyRun& run : results.runs) {
     bool failed = false;
     for (double value : run.outputs) failed = failed || !std::isfinite(value);
     results.failed_runs += failed;
   }
-  if (study.design.kind == StudyDesign::Kind::saltelli)
-    for (std::size_t o = 0; o < study.outputs.size(); ++o) {
-      std::vector<double> values;
-      for (const StudyRun& run : results.runs) values.push_back(run.outputs[o]);
-      try {
-        results.indices.push_back(sobol_indices(values, study.design.samples, static_cast<int>(study.inputs.size()),
-                                                study.bootstrap, study.design.seed));
-        results.index_errors.emplace_back();
-      } catch (const std::invalid_argument& error) {
-        results.indices.emplace_back();
-        results.index_errors.emplace_back(error.what());
-      }
+  const bool saltelli = study.design.kind == StudyDesign::Kind::saltelli, morris = study.design.kind == StudyDesign::Kind::morris;
+  if (!saltelli && !morris) return;
+  // Each output's indices or effects, or why it has none.
+  const int samples = study.design.samples, inputs = static_cast<int>(study.inputs.size());
+  for (std::size_t o = 0; o < study.outputs.size(); ++o) {
+    std::vector<double> values;
+    for (const StudyRun& run : results.runs) values.push_back(run.outputs[o]);
+    if (saltelli) results.indices.emplace_back();
+    if (morris) results.effects.emplace_back();
+    try {
+      if (saltelli) results.indices.back() = sobol_indices(values, samples, inputs, study.bootstrap, study.design.seed);
+      if (morris) results.effects.back() = elementary_effects(values, samples, inputs, study.design.levels, study.design.seed, study.bootstrap);
+      results.index_errors.emplace_back();
+    } catch (const std::invalid_argument& error) {
+      results.index_errors.emplace_back(error.what());
     }
+  }
 }
 
 } // namespace cvs

@@ -4,6 +4,7 @@
 // others go on. Runs spread over threads; the results do not depend on how many.
 #pragma once
 
+#include "pipeline/study/elementary_effects.hpp"
 #include "pipeline/study/sobol_indices.hpp"
 #include "pipeline/study/study_file.hpp"
 
@@ -26,9 +27,10 @@ struct StudyResults {
   std::string key;
   std::vector<std::string> input_names, output_labels;
   std::vector<StudyRun> runs; // in the design's order
-  // A Saltelli design's Sobol indices per output (empty for other designs); index_errors says why
-  // an output has none.
+  // A Saltelli design's Sobol indices per output, or a Morris design's elementary effects (empty
+  // for other designs); index_errors says why an output has none.
   std::vector<std::optional<SobolIndices>> indices;
+  std::vector<std::optional<ElementaryEffects>> effects;
   std::vector<std::string> index_errors;
   int failed_runs = 0;
   int resumed_runs = 0; // taken from the partial file of an earlier, interrupted run

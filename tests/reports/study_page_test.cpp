@@ -1,5 +1,5 @@
 // The study page (reports/study_page): the inputs, each output's Sobol indices with their
-// intervals, a scatter plot per output and input drawn by gnuplot, and a rewrite that drops the
+// intervals or its Morris elementary effects, a scatter plot per output and input drawn by gnuplot, and a rewrite that drops the
 // plots the new page does not show.
 #include "reports/study_page.hpp"
 
@@ -65,6 +65,19 @@ TEST_F(StudyPage, ShowsTheInputsTheIndicesAndAScatterPlotPerOutputAndInput) {
   EXPECT_TRUE(std::filesystem::exists(directory_ / "page" / "plots/scatter-scalar_peak-r.svg"));
   EXPECT_FALSE(std::filesystem::exists(directory_ / "page" / "plots/scatter-scalar_peak-g.svg"));
   EXPECT_EQ(text_of(directory_ / "page" / "index.html").find("Sobol indices"), std::string::npos) << "not a Saltelli design";
+  // A Morris design's elementary effects, in the output's units.
+  ElementaryEffects effects;
+  effects.mean = {-1250.0};
+  effects.mean_absolute = {{1250.0, 1100.0, 1400.0}};
+  effects.standard_deviation = {37.5};
+  effects.effects_used = {19};
+  results.effects = {effects};
+  results.index_errors = {""};
+  write_study_page(study, results, directory_ / "page");
+  const std::string morris = text_of(directory_ / "page" / "index.html");
+  EXPECT_NE(morris.find("Morris elementary effects"), std::string::npos);
+  EXPECT_NE(morris.find("1250 [1100, 1400]"), std::string::npos) << "mu* of r with its interval";
+  EXPECT_NE(morris.find("37.5"), std::string::npos) << "sigma of r";
 }
 
 } // namespace

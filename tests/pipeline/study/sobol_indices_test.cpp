@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -21,7 +22,8 @@ double ishigami(const std::vector<double>& x) {
   return std::sin(x[0]) + a * std::sin(x[1]) * std::sin(x[1]) + b * std::pow(x[2], 4) * std::sin(x[0]);
 }
 
-std::vector<double> ishigami_outputs(int samples, std::vector<std::vector<double>>* runs_out = nullptr) {
+std::vector<double> ishigami_outputs(int samples, std::vector<std::vector<double>>* runs_out = nullptr,
+                                     StudyDesign::Points points = StudyDesign::Points::latin_hypercube) {
   std::vector<StudyInput> inputs(3);
   for (auto& input : inputs) {
     input.low = -pi;
@@ -31,6 +33,7 @@ std::vector<double> ishigami_outputs(int samples, std::vector<std::vector<double
   design.kind = StudyDesign::Kind::saltelli;
   design.samples = samples;
   design.seed = 3;
+  design.points = points;
   const auto runs = design_runs(inputs, design);
   std::vector<double> outputs;
   for (const auto& run : runs) outputs.push_back(ishigami(run));
@@ -38,12 +41,23 @@ std::vector<double> ishigami_outputs(int samples, std::vector<std::vector<double
   return outputs;
 }
 
-TEST(SobolIndices, IshigamiIndicesMatchTheClosedFormsWithinTheirBootstrapIntervals) {
+// The closed forms of the header.
+struct IshigamiIndices {
+  double variance;
+  std::array<double, 3> first, total;
+};
+IshigamiIndices ishigami_indices() {
   const double v1 = 0.5 * std::pow(1.0 + b * std::pow(pi, 4) / 5.0, 2), v2 = a * a / 8.0;
   const double v13 = b * b * std::pow(pi, 8) * (1.0 / 18.0 - 1.0 / 50.0);
   const double v = v1 + v2 + v13;
-  const double first[] = {v1 / v, v2 / v, 0.0};
-  const double total[] = {(v1 + v13) / v, v2 / v, v13 / v};
+  return {v, {v1 / v, v2 / v, 0.0}, {(v1 + v13) / v, v2 / v, v13 / v}};
+}
+
+TEST(SobolIndices, IshigamiIndicesMatchTheClosedFormsWithinTheirBootstrapIntervals) {
+  const IshigamiIndices exact = ishigami_indices();
+  const double v = exact.variance;
+  const auto& first = exact.first;
+  const auto& total = exact.total;
   ASSERT_NEAR(first[0], 0.3139, 1e-4);
   ASSERT_NEAR(total[2], 0.2437, 1e-4);
   const int samples = 20000;
@@ -62,6 +76,25 @@ TEST(SobolIndices, IshigamiIndicesMatchTheClosedFormsWithinTheirBootstrapInterva
     EXPECT_LT(t.high - t.low, 0.06);
     EXPECT_NEAR(s.value, first[i], 0.03);
     EXPECT_NEAR(t.value, total[i], 0.03);
+  }
+}
+
+TEST(SobolIndices, IshigamiIndicesOnSobolPointsMatchTheClosedFormsWithFewerRuns) {
+  // A and B from one Sobol sequence in 6 dimensions: a fifth of the rows above, the same accuracy.
+  const IshigamiIndices exact = ishigami_indices();
+  const double v = exact.variance;
+  const auto& first = exact.first;
+  const auto& total = exact.total;
+  const int samples = 4096;
+  const SobolIndices indices = sobol_indices(ishigami_outputs(samples, nullptr, StudyDesign::Points::sobol_sequence), samples, 3, 200, 5);
+  EXPECT_NEAR(indices.variance, v, 0.03 * v);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LE(indices.first_order[i].low, first[i]) << "S" << i + 1 << " = " << indices.first_order[i].value;
+    EXPECT_GE(indices.first_order[i].high, first[i]) << "S" << i + 1 << " = " << indices.first_order[i].value;
+    EXPECT_LE(indices.total[i].low, total[i]) << "ST" << i + 1 << " = " << indices.total[i].value;
+    EXPECT_GE(indices.total[i].high, total[i]) << "ST" << i + 1 << " = " << indices.total[i].value;
+    EXPECT_NEAR(indices.first_order[i].value, first[i], 0.03);
+    EXPECT_NEAR(indices.total[i].value, total[i], 0.03);
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 
 namespace cvs {
 namespace {
@@ -140,6 +141,49 @@ TEST_F(Sweep, APartialFileBeforeAnyRunHoldsAWholeTableOfNaNAndARunOfTheWrongSize
   EXPECT_THROW(write_study_results(directory_ / "partial.h5", results), std::invalid_argument);
 }
 
+TEST_F(Sweep, ThrownBallsMorrisEffectsAreEachInputsSlopeTimesItsRangeClosedForm) {
+  // z(T) is linear: every effect is c_i (high - low): 20 in for z0, T 40 for v0, T^2 / 2 70 for g.
+  const Study study = load_study(write_study({{"kind", "morris"}, {"samples", 10}, {"seed", 2}}, three_inputs()));
+  EXPECT_EQ(study.design.levels, 4) << "Morris's default grid";
+  const StudyResults results = run_study(study, 2);
+  ASSERT_EQ(results.runs.size(), 10u * 4u);
+  ASSERT_EQ(results.effects.size(), 1u);
+  ASSERT_TRUE(results.effects[0].has_value()) << results.index_errors[0];
+  EXPECT_TRUE(results.indices.empty());
+  const double t = end_of_throw;
+  const double exact[] = {20.0, t * 40.0, 0.5 * t * t * 70.0};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(results.effects[0]->mean[i], exact[i], 1e-5) << study.inputs[i].name;
+    EXPECT_NEAR(results.effects[0]->mean_absolute[i].value, exact[i], 1e-5) << study.inputs[i].name;
+    EXPECT_NEAR(results.effects[0]->standard_deviation[i], 0.0, 1e-5) << study.inputs[i].name;
+  }
+  write_study_results(directory_ / "morris.h5", results);
+  EXPECT_EQ(read_study_results(directory_ / "morris.h5").runs.size(), results.runs.size());
+}
+
+TEST_F(Sweep, ASobolSequenceStudyRunsItsPointsAndASaltelliOneTakesThemForAAndB) {
+  const Study sequence = load_study(write_study({{"kind", "sobol_sequence"}, {"samples", 16}, {"seed", 3}}, three_inputs()));
+  const StudyResults points = run_study(sequence, 2);
+  ASSERT_EQ(points.runs.size(), 16u);
+  // 16 points: each input's range in 16 strata, one run in each.
+  std::set<int> strata;
+  for (const StudyRun& run : points.runs) strata.insert(static_cast<int>((run.inputs[0] + 10.0) / 20.0 * 16.0));
+  EXPECT_EQ(strata.size(), 16u);
+  const Study saltelli =
+      load_study(write_study({{"kind", "saltelli"}, {"samples", 256}, {"seed", 4}, {"points", "sobol_sequence"}}, three_inputs()));
+  EXPECT_EQ(saltelli.design.points, StudyDesign::Points::sobol_sequence);
+  const StudyResults results = run_study(saltelli, 2);
+  ASSERT_EQ(results.runs.size(), 256u * 5u);
+  ASSERT_TRUE(results.indices[0].has_value()) << results.index_errors[0];
+  const double t = end_of_throw;
+  const double shares[] = {400.0 / 12.0, t * t * 1600.0 / 12.0, std::pow(0.5 * t * t, 2) * 4900.0 / 12.0};
+  const double variance = shares[0] + shares[1] + shares[2];
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(results.indices[0]->first_order[i].value, shares[i] / variance, 0.05) << saltelli.inputs[i].name;
+    EXPECT_NEAR(results.indices[0]->total[i].value, shares[i] / variance, 0.05) << saltelli.inputs[i].name;
+  }
+}
+
 TEST_F(Sweep, BadStudiesAndPointersAreNamedWithTheirFileAndJsonPointer) {
   auto error_of = [&](const nlohmann::json& design, const nlohmann::json& inputs) {
     try {
@@ -153,7 +197,15 @@ TEST_F(Sweep, BadStudiesAndPointersAreNamedWithTheirFileAndJsonPointer) {
   EXPECT_NE(error_of(lhs, nlohmann::json::parse(R"([{"name": "a", "pointer": "/gravity/2", "uniform": [5, 1]}])"))
                 .find("study.json: /inputs/0/uniform: expected low < high"),
             std::string::npos);
-  EXPECT_NE(error_of({{"kind", "sobol_sequence"}, {"samples", 4}}, three_inputs()).find("study.json: /design/kind: expected"),
+  EXPECT_NE(error_of({{"kind", "halton"}, {"samples", 4}}, three_inputs()).find("study.json: /design/kind: expected"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"kind", "latin_hypercube"}, {"samples", 4}, {"points", "sobol_sequence"}}, three_inputs())
+                .find("study.json: /design/points: only a Saltelli design takes points"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"kind", "saltelli"}, {"samples", 4}, {"points", "halton"}}, three_inputs()).find("study.json: /design/points: expected"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"kind", "morris"}, {"samples", 4}, {"levels", 5}}, three_inputs())
+                .find("study.json: /design/levels: a Morris design needs an even number of levels"),
             std::string::npos);
   EXPECT_NE(error_of(lhs, nlohmann::json::parse(R"([{"name": "a", "pointer": "/segments/0", "uniform": [1, 5]}])"))
                 .find("study.json: /inputs/0/pointer: /segments/0 addresses object in"),
