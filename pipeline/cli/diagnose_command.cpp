@@ -10,6 +10,8 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 
 namespace cvs {
 
@@ -51,12 +53,18 @@ int diagnose_command(const std::vector<std::string>& arguments) {
     return 2;
   }
   try {
+    // Under an MPI launcher the candidates' fits spread over its ranks; rank 0 writes and prints.
+    std::optional<MpiSession> session;
+    if (launched_under_mpi()) session.emplace();
+    const bool writes = !session || session->rank() == 0;
+    if (session && session->size() > 1) options.ranks = &*session;
     const LoadedCase loaded = load_case(case_file);
     const std::filesystem::path directory = out.empty() ? std::filesystem::path("out") / "diagnosis" / loaded.name : std::filesystem::path(out);
     // The same case, data, options and program: the page already says it all.
     if (!force) {
       if (const auto stored = reusable_diagnosis(directory, diagnosis_input_hash(loaded, options))) {
         const auto text = [&](const char* key) { return stored->value(key, std::string()); };
+        if (!writes) return 0;
         std::printf("%s: reused %s (case, measured data, options and program unchanged; --force reruns)\n",
                     loaded.name.c_str(), (directory / "index.html").string().c_str());
         std::printf("verdict: %s: %s\n", text("verdict").c_str(), text("reason").c_str());
@@ -66,6 +74,7 @@ int diagnose_command(const std::vector<std::string>& arguments) {
       }
     }
     const Diagnosis diagnosis = diagnose(loaded, options);
+    if (!writes) return 0;
     write_diagnosis_page(diagnosis, directory);
     std::printf("%s: rating %.3f, noise floor %.3f +- %.3f\n", diagnosis.case_name.c_str(), diagnosis.rating_before,
                 diagnosis.noise_floor, diagnosis.noise_floor_tolerance);
@@ -89,7 +98,8 @@ int diagnose_command(const std::vector<std::string>& arguments) {
     // A fix only when it reaches the noise floor; partial claims are printed as leads, not to paste.
     if (!diagnosis.found.empty()) std::printf("fix: %s\n", diagnosis.fix.dump().c_str());
     if (!diagnosis.leads.empty()) std::printf("leads (not a fix): %s\n", diagnosis.leads.dump().c_str());
-    std::printf("wrote %s (%.1f s)\n", (directory / "index.html").string().c_str(), diagnosis.wall_seconds);
+    const std::string spread = options.ranks ? ", the fits on " + std::to_string(options.ranks->size()) + " MPI ranks" : "";
+    std::printf("wrote %s (%.1f s%s)\n", (directory / "index.html").string().c_str(), diagnosis.wall_seconds, spread.c_str());
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "cvs diagnose: " << error.what() << "\n";
@@ -115,7 +125,8 @@ const Subcommand diagnose_subcommand{"diagnose", R"(  cvs diagnose CASE.json [--
                                         fits' derivatives from CVODES's forward sensitivities
                                         instead of differences of runs; --no-screening fits every
                                         candidate to convergence, also those one iteration shows
-                                        far behind the best
+                                        far behind the best; under mpirun -np N the candidates'
+                                        fits spread over its ranks (the same diagnosis as threads)
 )", diagnose_command};
 
 } // namespace cvs

@@ -99,7 +99,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     context.targets = loaded.diagnosis_targets;
     context.screening = options.screening;
     DiagnosisSearch found = search_candidates(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
-                                              diagnosis.noise_floor_tolerance);
+                                              diagnosis.noise_floor_tolerance, options.ranks);
     const bool complete = found.verdict == "explained" || found.verdict == "parameter";
     const bool claimed = complete || found.verdict == "partly_explained";
     if (claimed) {

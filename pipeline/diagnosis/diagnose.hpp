@@ -26,6 +26,7 @@
 #include "pipeline/case/loaded_case.hpp"
 #include "pipeline/diagnosis/diagnosis_result.hpp"
 #include "pipeline/diagnosis/effect_fit.hpp"
+#include "pipeline/ranks/mpi_session.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -39,6 +40,9 @@ struct DiagnosisOptions {
   int max_evaluations = 90; // per candidate fit
   JacobianSource jacobian = JacobianSource::run_differences; // of the fits' Levenberg-Marquardt steps
   bool screening = true; // false: every candidate fitted to convergence (a full table, slower)
+  // Under an MPI launcher, the session: the candidates' fits spread over its ranks, every rank
+  // running the diagnosis alike and ending with the same one (null or 1 rank: threads only).
+  const MpiSession* ranks = nullptr;
 };
 
 // The diagnosis of one case (pipeline/diagnosis/diagnosis_result.hpp holds what it finds).

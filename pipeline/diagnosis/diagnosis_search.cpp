@@ -2,12 +2,14 @@
 
 #include "core/simulate.hpp"
 #include "pipeline/case/effect_loader.hpp"
+#include "pipeline/diagnosis/candidate_bytes.hpp"
 #include "pipeline/diagnosis/effect_fit.hpp"
 #include "pipeline/diagnosis/failure_evidence.hpp"
 #include "pipeline/diagnosis/parameter_corrections.hpp"
 #include "pipeline/diagnosis/residual_spectrum.hpp"
 #include "pipeline/joined_names.hpp"
 #include "pipeline/parallel_for.hpp"
+#include "pipeline/ranks/rank_tasks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -309,6 +311,22 @@ void rate_candidate(const SearchContext& context, CandidateDiagnosis& result) {
   result.evidence.insert(result.evidence.begin(), moved.begin(), moved.end());
 }
 
+// work(k) for every k < count, each filling the candidate results[slot(k)]: on threads, or with
+// a session of several MPI ranks spread over them, every rank ending with every candidate.
+template <class Slot, class Work>
+void spread_candidate_work(std::size_t count, int threads, const MpiSession* ranks, std::vector<CandidateDiagnosis>& results,
+                           const Slot& slot, const Work& work) {
+  if (!ranks || ranks->size() < 2) {
+    parallel_for(count, threads, work);
+    return;
+  }
+  const std::vector<std::string> fitted = run_shared_tasks(*ranks, count, [&](std::size_t k) {
+    work(k);
+    return candidate_to_bytes(results[slot(k)]);
+  });
+  for (std::size_t k = 0; k < count; ++k) results[slot(k)] = candidate_from_bytes(fitted[k]);
+}
+
 } // namespace
 
 std::string format_numbers(const char* pattern, double a, double b, double c) {
@@ -347,7 +365,7 @@ double fitted_uncertainty(const CandidateDiagnosis& candidate, const UnitSystem&
 }
 
 DiagnosisSearch search_candidates(const SearchContext& context, const Model& base_model, const std::set<std::string>& enabled,
-                                  int depth, int threads, double noise_floor, double tolerance) {
+                                  int depth, int threads, double noise_floor, double tolerance, const MpiSession* ranks) {
   DiagnosisSearch found;
   found.depth = depth;
   for (const auto& name : enabled) found.enabled_before.push_back(name);
@@ -378,7 +396,7 @@ DiagnosisSearch search_candidates(const SearchContext& context, const Model& bas
   // others cost no runs and are fitted at once); only those that may still come near the best
   // criterion found are then fitted on to convergence.
   std::vector<CandidateDiagnosis> results(candidates.size());
-  parallel_for(candidates.size(), threads, [&](std::size_t k) {
+  spread_candidate_work(candidates.size(), threads, ranks, results, [&](std::size_t k) { return order[k]; }, [&](std::size_t k) {
     const std::size_t i = order[k];
     results[i] = diagnose_candidate(context, candidates[i], context.screening && cost[i] >= 1.0 ? 1 : 0);
   });
@@ -408,7 +426,7 @@ DiagnosisSearch search_candidates(const SearchContext& context, const Model& bas
     else
       result.screened = true;
   }
-  parallel_for(refitted.size(), threads, [&](std::size_t k) {
+  spread_candidate_work(refitted.size(), threads, ranks, results, [&](std::size_t k) { return refitted[k]; }, [&](std::size_t k) {
     const std::size_t i = refitted[k];
     const CandidateDiagnosis screening = results[i];
     results[i] = diagnose_candidate(context, candidates[i], 0, &screening);
@@ -426,7 +444,8 @@ DiagnosisSearch search_candidates(const SearchContext& context, const Model& bas
     if (results[i].error.empty() &&
         (i < rated_candidates || results[i].information_criterion - results.front().information_criterion < equal_fit_criterion))
       rated.push_back(i);
-  parallel_for(rated.size(), threads, [&](std::size_t k) { rate_candidate(context, results[rated[k]]); });
+  spread_candidate_work(rated.size(), threads, ranks, results, [&](std::size_t k) { return rated[k]; },
+                        [&](std::size_t k) { rate_candidate(context, results[rated[k]]); });
   found.candidates = std::move(results);
   const double threshold = noise_floor - tolerance;
   if (!found.candidates.empty() && found.candidates.front().error.empty()) {

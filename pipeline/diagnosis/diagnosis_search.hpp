@@ -10,6 +10,7 @@
 #include "pipeline/diagnosis/diagnosis_channels.hpp"
 #include "pipeline/diagnosis/diagnosis_result.hpp"
 #include "pipeline/diagnosis/effect_fit.hpp"
+#include "pipeline/ranks/mpi_session.hpp"
 #include "pipeline/units/units.hpp"
 
 #include <set>
@@ -63,9 +64,11 @@ SearchContext search_context(const Model& model, const std::vector<EnabledEffect
                              bool first_search);
 
 // The search on `base_model` (its effects and corrections `enabled`, "type on", are not candidates
-// again) on `threads` threads; the floor is reached at noise_floor - tolerance.
+// again) on `threads` threads, or with `ranks` (a session of 2 or more) its fits spread over the
+// MPI ranks, every rank calling it alike and ending with the same search; the floor is reached
+// at noise_floor - tolerance.
 DiagnosisSearch search_candidates(const SearchContext& context, const Model& base_model, const std::set<std::string>& enabled,
-                                  int depth, int threads, double noise_floor, double tolerance);
+                                  int depth, int threads, double noise_floor, double tolerance, const MpiSession* ranks = nullptr);
 
 // A candidate's fitted effect or correction in SI (its estimates are in the case's units), and
 // the standard error of its first parameter, SI.

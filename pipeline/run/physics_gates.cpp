@@ -1,5 +1,7 @@
 #include "pipeline/run/physics_gates.hpp"
 
+#include "pipeline/metrics/injury_summary.hpp"
+#include "pipeline/signal/signal.hpp"
 #include "pipeline/units/measured_units.hpp"
 
 #include <cmath>
@@ -9,7 +11,6 @@
 namespace cvs {
 
 namespace {
-
 
 std::string at_time(const Results& results, std::size_t sample) {
   char text[48];

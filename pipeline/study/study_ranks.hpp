@@ -5,28 +5,12 @@
 // the threads give. Only rank 0 returns the results; the other ranks return nothing.
 #pragma once
 
+#include "pipeline/ranks/mpi_session.hpp"
 #include "pipeline/study/sweep.hpp"
 
 #include <optional>
 
 namespace cvs {
-
-// Whether this process was started by an MPI launcher (Open MPI's, or a PMI/PMIx one).
-bool launched_under_mpi();
-
-// MPI for the life of the object: initialised on construction, finalised on destruction.
-class MpiSession {
- public:
-  MpiSession();
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-
- private:
-  int rank_ = 0, size_ = 1;
-};
 
 // The study's runs spread over the session's ranks; the results on rank 0, nothing elsewhere.
 // With `progress` given, rank 0 resumes from it and writes the results so far to it after about

@@ -30,12 +30,13 @@ std::string folder_of(const std::string& relative) {
 // What each folder may include besides itself and the shared pipeline headers.
 const std::map<std::string, std::set<std::string>>& allowed_dependencies() {
   static const std::set<std::string> below_case{"core", "pipeline/units", "pipeline/json", "pipeline/files",
-                                                "pipeline/signal", "pipeline/measured"};
+                                                "pipeline/ranks", "pipeline/signal", "pipeline/measured"};
   static const std::map<std::string, std::set<std::string>> rules = [] {
     std::map<std::string, std::set<std::string>> r;
     r["core"] = {};
     r["pipeline/units"] = {"core"};
     r["pipeline/files"] = {};
+    r["pipeline/ranks"] = {};
     r["pipeline/signal"] = {};
     r["pipeline/json"] = {"core", "pipeline/units"};
     r["pipeline/measured"] = {"core", "pipeline/units", "pipeline/json", "pipeline/files", "pipeline/signal"};

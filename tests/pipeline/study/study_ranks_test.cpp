@@ -5,6 +5,7 @@
 #include "pipeline/study/sweep.hpp"
 
 #include "tests/test_support/free_ball_case.hpp"
+#include "tests/test_support/run_cvs.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -31,16 +32,10 @@ TEST_F(StudyRanks, TwoMpiRanksGiveTheThreadsTableBitForBit) {
     "design": {"kind": "saltelli", "samples": 40, "seed": 11},
     "outputs": [{"scalar": "z_end"}]})");
   std::ofstream(directory_ / "study.json") << study.dump(1);
-  const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 '" +
-                              std::string(CVS_BINARY) + "' sweep '" + (directory_ / "study.json").string() + "' --out '" +
-                              (directory_ / "ranks.h5").string() + "' 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::array<char, 4096> buffer;
-  for (std::size_t read; (read = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) output.append(buffer.data(), read);
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const test::CommandOutcome launch = test::run_cvs_on_ranks(
+      2, "sweep '" + (directory_ / "study.json").string() + "' --out '" + (directory_ / "ranks.h5").string() + "'");
+  ASSERT_EQ(launch.exit_code, 0) << launch.output;
+  const std::string& output = launch.output;
   EXPECT_NE(output.find("160 runs of"), std::string::npos) << output;
   EXPECT_NE(output.find("on 2 MPI ranks"), std::string::npos) << output;
   const StudyResults ranks = read_study_results(directory_ / "ranks.h5");
@@ -61,6 +56,11 @@ TEST_F(StudyRanks, TwoMpiRanksGiveTheThreadsTableBitForBit) {
   }
   EXPECT_GT(failed, 0) << "some weights were negative";
   EXPECT_LT(failed, 160);
+  // Again on the same file: rank 0 resumes every run, hands none out, and the ranks still end.
+  const test::CommandOutcome again = test::run_cvs_on_ranks(
+      2, "sweep '" + (directory_ / "study.json").string() + "' --out '" + (directory_ / "ranks.h5").string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("resumed 160 runs"), std::string::npos) << again.output;
 }
 
 } // namespace
