@@ -75,7 +75,8 @@ void broadcast_results(std::vector<std::string>& results) {
 } // namespace
 
 void farm_out_tasks(const MpiSession& session, const std::vector<std::size_t>& tasks,
-                    const std::function<std::string(std::size_t)>& task, const std::function<void(std::size_t, std::string)>& gather) {
+                    const std::function<std::string(std::size_t)>& task, const std::function<void(std::size_t, std::string)>& gather,
+                    int queued_per_rank) {
   if (session.rank() != 0) {
     check_mpi(MPI_Send(nullptr, 0, MPI_INT, 0, task_ready, MPI_COMM_WORLD), "MPI_Send");
     for (;;) {
@@ -86,24 +87,33 @@ void farm_out_tasks(const MpiSession& session, const std::vector<std::size_t>& t
       send_task_result(index, run_or_abort(task, static_cast<std::size_t>(index)));
     }
   }
-  // Each rank holds up to two tasks, the next one queued while it works on the current one.
-  constexpr int queued_per_rank = 2;
+  // Each rank holds up to queued_per_rank tasks, the next ones queued while it works, as long as
+  // more tasks are left than ranks (else a queued task could wait while a rank idles).
+  queued_per_rank = std::max(1, queued_per_rank);
   std::vector<int> outstanding(static_cast<std::size_t>(session.size()), 0);
   const std::size_t count = tasks.size();
   std::size_t next = 0, done = 0;
   int working = session.size() - 1;
   auto hand_out = [&](int source) {
-    while (next < count && outstanding[static_cast<std::size_t>(source)] < queued_per_rank) {
+    int& held = outstanding[static_cast<std::size_t>(source)];
+    while (next < count && held < queued_per_rank && (held == 0 || count - next > static_cast<std::size_t>(session.size()))) {
       const std::uint64_t id = tasks[next];
       check_mpi(MPI_Send(&id, 1, MPI_UINT64_T, source, task_work, MPI_COMM_WORLD), "MPI_Send");
       ++next;
-      ++outstanding[static_cast<std::size_t>(source)];
+      ++held;
     }
-    if (next >= count && outstanding[static_cast<std::size_t>(source)] == 0) {
+    if (next >= count && held == 0) {
       check_mpi(MPI_Send(nullptr, 0, MPI_UINT64_T, source, task_stop, MPI_COMM_WORLD), "MPI_Send");
       --working;
     }
   };
+  // Every rank's first tasks before rank 0 takes one: the ranks arrive together, as they run the
+  // same steps before, and a task taken at once would keep rank 0 from handing out until it ends.
+  for (int r = 1; r < session.size(); ++r) {
+    MPI_Status status;
+    check_mpi(MPI_Recv(nullptr, 0, MPI_INT, MPI_ANY_SOURCE, task_ready, MPI_COMM_WORLD, &status), "MPI_Recv");
+    hand_out(status.MPI_SOURCE);
+  }
   while (done < count || working > 0) {
     // A rank's message first; else a task here; else wait for a rank.
     int waiting = 0;
@@ -117,13 +127,9 @@ void farm_out_tasks(const MpiSession& session, const std::vector<std::size_t>& t
     }
     if (!waiting) check_mpi(MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status), "MPI_Probe");
     const int source = status.MPI_SOURCE;
-    if (status.MPI_TAG == task_ready) {
-      check_mpi(MPI_Recv(nullptr, 0, MPI_INT, source, task_ready, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-    } else {
-      receive_task_result(source, gather);
-      --outstanding[static_cast<std::size_t>(source)];
-      ++done;
-    }
+    receive_task_result(source, gather);
+    --outstanding[static_cast<std::size_t>(source)];
+    ++done;
     hand_out(source);
   }
 }
@@ -133,7 +139,7 @@ std::vector<std::string> run_shared_tasks(const MpiSession& session, std::size_t
   std::vector<std::string> results(count);
   std::vector<std::size_t> ids(count);
   for (std::size_t k = 0; k < count; ++k) ids[k] = k;
-  farm_out_tasks(session, ids, task, [&](std::size_t k, std::string bytes) { results.at(k) = std::move(bytes); });
+  farm_out_tasks(session, ids, task, [&](std::size_t k, std::string bytes) { results.at(k) = std::move(bytes); }, 1);
   broadcast_results(results);
   return results;
 }

@@ -44,7 +44,8 @@ std::optional<StudyResults> run_study_on_ranks(const Study& study, const MpiSess
       since_written = 0;
     }
   };
-  farm_out_tasks(session, pending, task, gather);
+  // Two runs held per rank: a run of a pendulum takes a few milliseconds, as long as the messages.
+  farm_out_tasks(session, pending, task, gather, 2);
   if (session.rank() != 0) return std::nullopt;
   finish_study(study, results);
   results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
