@@ -45,7 +45,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
     write_study_page(study, results, page);
     std::printf("%s: %zu runs of %s on %s, %d failed (%.1f s)\n", study.name.c_str(), results.runs.size(),
                 study.case_file.string().c_str(),
-                session ? (std::to_string(session->size()) + " MPI ranks").c_str() : (std::to_string(threads) + " threads").c_str(),
+                session ? (std::to_string(session->size()) + (session->size() == 1 ? " MPI rank" : " MPI ranks")).c_str() : (std::to_string(threads) + " threads").c_str(),
                 results.failed_runs, results.wall_seconds);
     if (results.resumed_runs > 0)
       std::printf("resumed %d runs from %s, ran %zu\n", results.resumed_runs, out.string().c_str(),

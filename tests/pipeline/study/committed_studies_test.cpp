@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 namespace cvs {
 namespace {
 
@@ -32,6 +35,26 @@ TEST(CommittedStudies, HoneycombUnloadingParametersMoveTheReboundOnlyAndFriction
   EXPECT_GT(rebound.first_order[1].low, rebound.first_order[0].high);
   EXPECT_GT(rebound.first_order[1].low, rebound.first_order[2].high);
   EXPECT_GT(rebound.total[0].low, 0.0) << "R acts on the rebound too";
+}
+
+TEST(CommittedStudies, EveryCommittedStudyLoadsAndItsDesignAndPointersHold) {
+  // Too long to run here (the sleds' studies take about a minute each): their design, and every
+  // input's pointer into the case's text, are checked.
+  std::size_t studies = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_directory / "cases/studies")) {
+    if (entry.path().extension() != ".json") continue;
+    ++studies;
+    const Study study = load_study(entry.path());
+    std::string case_text;
+    StudyResults prepared;
+    ASSERT_NO_THROW(prepared = prepare_study(study, case_text)) << entry.path();
+    ASSERT_FALSE(prepared.runs.empty()) << entry.path();
+    EXPECT_NO_THROW(case_variant(study, case_text, prepared.runs.front().inputs)) << entry.path();
+  }
+  EXPECT_GE(studies, 3u);
+  const Study screening = load_study(test::source_directory / "cases/studies/belted_sled_screening.json");
+  EXPECT_EQ(screening.design.kind, StudyDesign::Kind::morris);
+  EXPECT_EQ(design_runs(screening.inputs, screening.design).size(), 8u * 7u);
 }
 
 } // namespace
