@@ -47,6 +47,7 @@ struct KeyFile {
   std::vector<HeaderField> fields;
   std::vector<SampleLine> samples;
   std::size_t header_end_line = 1; // the first line after the header
+  std::string encoding;            // what the file was read as
 
   const HeaderField* find(std::string_view name) const {
     for (const auto& field : fields)
@@ -82,7 +83,9 @@ struct KeyFile {
 KeyFile parse_key_file(const fs::path& path, bool with_samples) {
   KeyFile file;
   file.path = path;
-  const std::vector<std::string> lines = split_lines(read_text_as_utf8(path));
+  DecodedText decoded = read_text_decoded(path);
+  file.encoding = std::move(decoded.encoding);
+  const std::vector<std::string> lines = split_lines(decoded.text);
   std::size_t index = 0;
   for (; index < lines.size(); ++index) {
     const std::string& line = lines[index];
@@ -163,6 +166,7 @@ ChannelFile read_channel_file(const fs::path& path, const std::string& listed_co
   const KeyFile& file = result.file;
   MeasuredChannel& channel = result.channel;
   channel.attributes = file.attributes();
+  channel.text_encoding = file.encoding;
 
   const HeaderField* code = file.find_value(key::code);
   const std::string code_text = code ? code->value : (is_no_value(listed_code) ? "" : listed_code);
@@ -312,9 +316,19 @@ MeasuredDataset read_iso_mme(const std::filesystem::path& directory) {
   dataset.test_name = mme_path.stem().string();
   const KeyFile mme = parse_key_file(mme_path, false);
   dataset.attributes = mme.attributes();
+  dataset.text_encoding = mme.encoding;
 
+  // The Channel/ folder and its index <test>.chn, named when missing.
   const fs::path channel_directory = entry_in(directory, "Channel");
+  std::error_code error;
+  if (!fs::is_directory(channel_directory, error))
+    throw MeasuredDataError(directory, 0, "ISO-MME test folder",
+                            "no Channel/ folder (it holds the index " + dataset.test_name + ".chn and the channels' data files)");
   const fs::path chn_path = entry_in(channel_directory, dataset.test_name + ".chn");
+  if (!fs::is_regular_file(chn_path, error))
+    throw MeasuredDataError(directory, 0, "ISO-MME test folder",
+                            "no Channel/" + dataset.test_name + ".chn (the index of the test's channels, named after its " +
+                                mme_path.filename().string() + ")");
   const KeyFile chn = parse_key_file(chn_path, false);
   const HeaderField& count_entry = chn.require(key::channel_count);
   const std::size_t count = count_field(chn, count_entry);
@@ -357,7 +371,6 @@ MeasuredDataset read_iso_mme(const std::filesystem::path& directory) {
   std::vector<ChannelFile> channels;
   for (const auto& entry : listed) {
     const fs::path data_path = entry_in(channel_directory, dataset.test_name + "." + three_digits(entry.number));
-    std::error_code error;
     if (!fs::is_regular_file(data_path, error))
       chn.fail(entry.field->line, entry.field->key, "data file " + data_path.string() + " not found");
     channels.push_back(read_channel_file(data_path, entry.code, is_no_value(entry.name) ? "" : entry.name));

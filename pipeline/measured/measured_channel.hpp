@@ -24,6 +24,7 @@ struct MeasuredChannel {
   std::string filter_class;   // "CFC1000", "CFC600", "CFC180", "CFC60", ..., "none", or "unknown"
   std::string source;         // provenance text (ISO-MME "Data source", or the file and column)
   std::map<std::string, std::string> attributes; // format-specific header fields as read (e.g. the original unit)
+  std::string text_encoding;  // what its file was read as (pipeline/measured/measured_text decode_text)
 };
 
 // One measured number.
@@ -39,6 +40,7 @@ struct MeasuredScalar {
 struct MeasuredDataset {
   std::string test_name;
   std::map<std::string, std::string> attributes; // repeated keys are joined with '\n'
+  std::string text_encoding;                     // of its test-level file (ISO-MME: the .mme)
   std::vector<MeasuredChannel> channels;
 };
 

@@ -95,7 +95,8 @@ void append_comment(std::string& out, const std::string& text) {
 } // namespace
 
 MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
-  const std::vector<std::string> lines = split_lines(read_text_as_utf8(file));
+  const DecodedText decoded = read_text_decoded(file);
+  const std::vector<std::string> lines = split_lines(decoded.text);
   std::size_t index = 0;
   while (index < lines.size() && is_comment_or_blank(lines[index])) ++index;
   if (index == lines.size()) throw MeasuredDataError(file, lines.size() + 1, "header", "missing header row \"time [s],<channel> [<unit>],...\"");
@@ -115,6 +116,7 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
       throw MeasuredDataError(file, header_line, column_field(k + 1, cells[k]), "duplicate channel name");
 
   MeasuredDataset dataset;
+  dataset.text_encoding = decoded.encoding;
   dataset.test_name = file.stem().string();
   std::vector<double> time;
   std::vector<std::vector<double>> values(columns.size() - 1);
@@ -156,6 +158,7 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
     channel.values = std::move(values[k - 1]);
     channel.filter_class = "unknown";
     channel.source = file.string() + " column " + std::to_string(k + 1);
+    channel.text_encoding = decoded.encoding;
     channel.attributes["Unit"] = columns[k].unit_text;
     dataset.channels.push_back(std::move(channel));
   }

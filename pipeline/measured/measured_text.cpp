@@ -2,10 +2,12 @@
 
 #include "pipeline/measured/measured_data_error.hpp"
 
+#include <iconv.h>
 
 #include <charconv>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
@@ -46,31 +48,45 @@ bool is_valid_utf8(std::string_view bytes) {
   return true;
 }
 
-std::string latin1_to_utf8(std::string_view bytes) {
-  std::string text;
-  text.reserve(bytes.size());
-  for (char c : bytes) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x80) {
-      text += c;
-    } else {
-      text += static_cast<char>(0xC0 | (byte >> 6));
-      text += static_cast<char>(0x80 | (byte & 0x3F));
-    }
-  }
+namespace {
+
+// `bytes` converted from `encoding` to UTF-8 by iconv; nullopt where a byte is not a character of it.
+std::optional<std::string> converted_to_utf8(std::string_view bytes, const char* encoding) {
+  const iconv_t converter = iconv_open("UTF-8", encoding);
+  if (converter == reinterpret_cast<iconv_t>(-1)) throw std::runtime_error(std::string("iconv cannot convert from ") + encoding);
+  // A single-byte encoding takes at most three UTF-8 bytes per byte.
+  std::string text(3 * bytes.size() + 4, '\0');
+  char* in = const_cast<char*>(bytes.data());
+  std::size_t in_left = bytes.size();
+  char* out = text.data();
+  std::size_t out_left = text.size();
+  const std::size_t result = iconv(converter, &in, &in_left, &out, &out_left);
+  iconv_close(converter);
+  if (result == static_cast<std::size_t>(-1) || in_left != 0) return std::nullopt;
+  text.resize(text.size() - out_left);
   return text;
 }
 
-std::string read_text_as_utf8(const std::filesystem::path& file) {
+} // namespace
+
+DecodedText decode_text(std::string_view bytes) {
+  if (bytes.starts_with("\xEF\xBB\xBF") && is_valid_utf8(bytes.substr(3))) return {std::string(bytes.substr(3)), "UTF-8 with BOM"};
+  if (is_valid_utf8(bytes)) return {std::string(bytes), "UTF-8"};
+  if (auto text = converted_to_utf8(bytes, "WINDOWS-1252")) return {std::move(*text), "Windows-1252"};
+  // Every byte is a character of ISO-8859-1.
+  return {converted_to_utf8(bytes, "ISO-8859-1").value_or(std::string(bytes)), "ISO-8859-1"};
+}
+
+DecodedText read_text_decoded(const std::filesystem::path& file) {
   // A file that a folder's index names but that is missing or unreadable: the data's error.
   std::ifstream stream(file, std::ios::binary);
   if (!stream) throw MeasuredDataError(file, 0, "file", "cannot read it (missing or not readable)");
   std::string bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
   if (stream.bad()) throw MeasuredDataError(file, 0, "file", "cannot read it");
-  if (bytes.rfind("\xEF\xBB\xBF", 0) == 0) bytes.erase(0, 3);
-  if (is_valid_utf8(bytes)) return bytes;
-  return latin1_to_utf8(bytes);
+  return decode_text(bytes);
 }
+
+std::string read_text_as_utf8(const std::filesystem::path& file) { return read_text_decoded(file).text; }
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
