@@ -11,6 +11,9 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
+#include <utility>
 #include <set>
 #include <stdexcept>
 
@@ -22,12 +25,12 @@ namespace fs = std::filesystem;
 
 constexpr double missing_value = std::numeric_limits<double>::quiet_NaN();
 
-// The cells of a line, split at every comma, blanks trimmed.
-std::vector<std::string> split_cells(const std::string& line) {
+// The cells of a line, split at every separator, blanks trimmed.
+std::vector<std::string> split_cells(const std::string& line, char separator) {
   std::vector<std::string> cells;
   std::size_t start = 0;
   while (true) {
-    const std::size_t comma = line.find(',', start);
+    const std::size_t comma = line.find(separator, start);
     cells.emplace_back(trim_blanks(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) return cells;
     start = comma + 1;
@@ -39,7 +42,7 @@ bool is_comment_or_blank(const std::string& line) {
   return text.empty() || text.front() == '#';
 }
 
-// A header cell "<name> [<unit>]".
+// A header cell: a name and its unit.
 struct ColumnHeader {
   std::string name;
   std::string unit_text;
@@ -50,21 +53,59 @@ std::string column_field(std::size_t column, const std::string& cell) {
   return "column " + std::to_string(column) + " \"" + cell + "\"";
 }
 
-ColumnHeader parse_header_cell(const fs::path& file, std::size_t line, std::size_t column, const std::string& cell) {
+// "<name> [<unit>]", "<name> (<unit>)", "<name>_<unit>" (a unit the project knows after the last
+// underscore), or a bare name whose unit `units` gives.
+ColumnHeader parse_header_cell(const fs::path& file, std::size_t line, std::size_t column, const std::string& cell,
+                               const std::map<std::string, std::string>& units) {
   const std::string field = column_field(column, cell);
-  const auto open = cell.rfind('[');
-  if (cell.empty() || cell.back() != ']' || open == std::string::npos)
-    throw MeasuredDataError(file, line, field, "expected \"<name> [<unit>]\" (the unit in brackets)");
   ColumnHeader header;
-  header.name = std::string(trim_blanks(std::string_view(cell).substr(0, open)));
-  header.unit_text = std::string(trim_blanks(std::string_view(cell).substr(open + 1, cell.size() - open - 2)));
+  for (const auto& [open_mark, close_mark] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
+    const auto open = cell.rfind(open_mark);
+    if (cell.empty() || cell.back() != close_mark || open == std::string::npos) continue;
+    header.name = std::string(trim_blanks(std::string_view(cell).substr(0, open)));
+    header.unit_text = std::string(trim_blanks(std::string_view(cell).substr(open + 1, cell.size() - open - 2)));
+    if (header.unit_text.empty()) throw MeasuredDataError(file, line, field, std::string("missing unit in the ") + (open_mark == '[' ? "brackets" : "parentheses"));
+    break;
+  }
+  if (header.unit_text.empty()) {
+    header.name = cell;
+    if (const auto underscore = cell.rfind('_'); underscore != std::string::npos && underscore > 0 &&
+                                                  find_measured_unit(cell.substr(underscore + 1))) {
+      header.name = cell.substr(0, underscore);
+      header.unit_text = cell.substr(underscore + 1);
+    }
+  }
   if (header.name.empty()) throw MeasuredDataError(file, line, field, "missing name before the unit");
-  if (header.unit_text.empty()) throw MeasuredDataError(file, line, field, "missing unit in the brackets");
+  if (header.unit_text.empty()) {
+    const auto given = units.find(header.name);
+    if (given == units.end())
+      throw MeasuredDataError(file, line, field,
+                              "no unit: write it \"" + header.name + " [<unit>]\", \"" + header.name + " (<unit>)\" or \"" + header.name +
+                                  "_<unit>\", or give it (--unit " + header.name + "=<unit>)");
+    header.unit_text = given->second;
+  }
   const auto unit = find_measured_unit(header.unit_text);
   if (!unit)
     throw MeasuredDataError(file, line, field, "unknown unit \"" + header.unit_text + "\" (" + known_measured_units_text() + ")");
   header.unit = *unit;
   return header;
+}
+
+// The header line's separator: a tab or a semicolon when the line holds one and no comma, else a comma.
+char detected_separator(const std::string& header) {
+  if (header.find(',') != std::string::npos) return ',';
+  if (header.find(';') != std::string::npos) return ';';
+  if (header.find('\t') != std::string::npos) return '\t';
+  return ',';
+}
+
+// A cell's number with `decimal` as its decimal mark ("1,25" in a European export).
+std::optional<double> parse_cell_number(const std::string& cell, char decimal) {
+  if (decimal == '.') return parse_decimal(cell);
+  if (cell.find('.') != std::string::npos) return std::nullopt;
+  std::string text = cell;
+  std::replace(text.begin(), text.end(), decimal, '.');
+  return parse_decimal(text);
 }
 
 // True for a 16-character ISO-MME channel code (upper-case letters and digits).
@@ -94,7 +135,7 @@ void append_comment(std::string& out, const std::string& text) {
 
 } // namespace
 
-MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
+MeasuredDataset read_measured_csv(const std::filesystem::path& file, const CsvReadOptions& options) {
   const DecodedText decoded = read_text_decoded(file);
   const std::vector<std::string> lines = split_lines(decoded.text);
   std::size_t index = 0;
@@ -102,13 +143,18 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
   if (index == lines.size()) throw MeasuredDataError(file, lines.size() + 1, "header", "missing header row \"time [s],<channel> [<unit>],...\"");
 
   const std::size_t header_line = index + 1;
-  const std::vector<std::string> cells = split_cells(lines[index]);
+  const char separator = options.separator != 0 ? options.separator : detected_separator(lines[index]);
+  // A semicolon-separated file is a European export: its decimal mark is a comma.
+  const char decimal = options.decimal != 0 ? options.decimal : separator == ';' ? ',' : '.';
+  if (decimal == separator) throw MeasuredDataError(file, header_line, "header", "the decimal mark and the separator are both '" + std::string(1, separator) + "'");
+  const std::vector<std::string> cells = split_cells(lines[index], separator);
   std::vector<ColumnHeader> columns;
-  for (std::size_t k = 0; k < cells.size(); ++k) columns.push_back(parse_header_cell(file, header_line, k + 1, cells[k]));
+  for (std::size_t k = 0; k < cells.size(); ++k) columns.push_back(parse_header_cell(file, header_line, k + 1, cells[k], options.units));
   std::string first_name = columns.front().name;
   std::transform(first_name.begin(), first_name.end(), first_name.begin(), [](unsigned char c) { return std::tolower(c); });
   if (first_name != "time" || columns.front().unit.dimension != Dimension::time)
-    throw MeasuredDataError(file, header_line, column_field(1, cells.front()), "expected the time column \"time [s]\" or \"time [ms]\"");
+    throw MeasuredDataError(file, header_line, column_field(1, cells.front()),
+                            "expected the time column first: \"time [s]\", \"time (ms)\", \"time_s\", ...");
   if (columns.size() < 2) throw MeasuredDataError(file, header_line, "header", "expected at least one channel column after time");
   std::set<std::string> names;
   for (std::size_t k = 1; k < columns.size(); ++k)
@@ -123,11 +169,11 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
   for (++index; index < lines.size(); ++index) {
     if (is_comment_or_blank(lines[index])) continue;
     const std::size_t line = index + 1;
-    const std::vector<std::string> row = split_cells(lines[index]);
+    const std::vector<std::string> row = split_cells(lines[index], separator);
     if (row.size() != columns.size())
       throw MeasuredDataError(file, line, "row",
                               "expected " + std::to_string(columns.size()) + " cells, got " + std::to_string(row.size()));
-    const auto t = parse_decimal(row.front());
+    const auto t = parse_cell_number(row.front(), decimal);
     if (!t || !std::isfinite(*t)) throw MeasuredDataError(file, line, column_field(1, cells.front()), "expected a number, got \"" + row.front() + "\"");
     const double seconds = *t * columns.front().unit.si_per_unit;
     if (!time.empty() && !(seconds > time.back()))
@@ -139,7 +185,7 @@ MeasuredDataset read_measured_csv(const std::filesystem::path& file) {
         values[k - 1].push_back(missing_value);
         continue;
       }
-      const auto value = parse_decimal(row[k]);
+      const auto value = parse_cell_number(row[k], decimal);
       if (!value) throw MeasuredDataError(file, line, column_field(k + 1, cells[k]), "expected a number, got \"" + row[k] + "\"");
       values[k - 1].push_back(*value);
     }

@@ -122,10 +122,13 @@ TEST_F(MeasuredCsvTest, CommentAndBlankLinesAreSkipped) {
   EXPECT_TRUE(std::isnan(x.sampling_interval)); // not uniform
 }
 
-TEST_F(MeasuredCsvTest, UnitlessHeaderIsAnError) {
+TEST_F(MeasuredCsvTest, UnitlessHeaderIsAnErrorNamingTheColumnAndTheWaysToGiveIt) {
   const fs::path file = write_file("unitless.csv", "# a comment\ntime [s],head_ax\n0,1\n");
-  EXPECT_EQ(csv_error(file),
-            file.string() + ":2: column 2 \"head_ax\": expected \"<name> [<unit>]\" (the unit in brackets)");
+  EXPECT_EQ(csv_error(file), file.string() + ":2: column 2 \"head_ax\": no unit: write it \"head_ax [<unit>]\", \"head_ax (<unit>)\" or "
+                                             "\"head_ax_<unit>\", or give it (--unit head_ax=<unit>)");
+  // Given, it reads.
+  const MeasuredDataset given = read_measured_csv(file, {.units = {{"head_ax", "g"}}});
+  EXPECT_EQ(given.channels.at(0).unit, "g");
   const fs::path empty_unit = write_file("empty_unit.csv", "time [s],head_ax []\n0,1\n");
   EXPECT_EQ(csv_error(empty_unit), empty_unit.string() + ":1: column 2 \"head_ax []\": missing unit in the brackets");
 }
@@ -139,7 +142,40 @@ TEST_F(MeasuredCsvTest, UnknownUnitIsAnError) {
 
 TEST_F(MeasuredCsvTest, FirstColumnMustBeTime) {
   const fs::path file = write_file("time.csv", "t [g],x [g]\n0,1\n");
-  EXPECT_EQ(csv_error(file), file.string() + ":1: column 1 \"t [g]\": expected the time column \"time [s]\" or \"time [ms]\"");
+  EXPECT_EQ(csv_error(file), file.string() + ":1: column 1 \"t [g]\": expected the time column first: \"time [s]\", \"time (ms)\", \"time_s\", ...");
+}
+
+TEST_F(MeasuredCsvTest, HeadersAsPeopleWriteThemBracketsParenthesesOrUnderscore) {
+  for (const char* header : {"time [s],force [N]", "time (s),force (N)", "time_s,force_N", "Time [ms],force_kN", "TIME_ms,force (lb)"}) {
+    const fs::path file = write_file("headers.csv", std::string(header) + "\n0,1.5\n2,2.5\n");
+    const MeasuredDataset dataset = read_measured_csv(file);
+    ASSERT_EQ(dataset.channels.size(), 1u) << header;
+    const MeasuredChannel& force = dataset.channels[0];
+    EXPECT_EQ(force.name, "force") << header;
+    const bool milliseconds = std::string(header).find("ms") != std::string::npos;
+    EXPECT_EQ(force.time.at(1), milliseconds ? 0.002 : 2.0) << header;
+    EXPECT_EQ(force.values.at(1), 2.5) << header;
+  }
+  // An underscore before something that is not a unit is part of the name.
+  const MeasuredDataset named = read_measured_csv(write_file("named.csv", "time_s,head_ax [g]\n0,1\n"));
+  EXPECT_EQ(named.channels.at(0).name, "head_ax");
+}
+
+TEST_F(MeasuredCsvTest, ASemicolonSeparatedEuropeanExportTakesItsDecimalComma) {
+  const fs::path file = write_file("european.csv", "Time [ms];Kraft [N];Weg (mm)\n0,0;12,5;-0,25\n0,1;13;1,5\n");
+  const MeasuredDataset dataset = read_measured_csv(file);
+  ASSERT_EQ(dataset.channels.size(), 2u);
+  EXPECT_EQ(dataset.channels[0].name, "Kraft");
+  EXPECT_EQ(dataset.channels[0].values, (std::vector<double>{12.5, 13.0}));
+  EXPECT_EQ(dataset.channels[1].values, (std::vector<double>{-0.25, 1.5}));
+  EXPECT_EQ(dataset.channels[0].time, (std::vector<double>{0.0, 0.0001}));
+  // A point in a decimal-comma file is refused, not misread.
+  const fs::path mixed = write_file("mixed.csv", "time [s];x [g]\n0;1.5\n");
+  EXPECT_EQ(csv_error(mixed), mixed.string() + ":2: column 2 \"x [g]\": expected a number, got \"1.5\"");
+  // Set by hand: tabs with a decimal point.
+  const fs::path tabs = write_file("tabs.csv", "time [s]\tx [g]\n0\t1.5\n");
+  EXPECT_EQ(read_measured_csv(tabs).channels.at(0).values.at(0), 1.5);
+  EXPECT_EQ(read_measured_csv(mixed, {.decimal = '.'}).channels.at(0).values.at(0), 1.5);
 }
 
 TEST_F(MeasuredCsvTest, BadNumberNamesLineAndColumn) {
