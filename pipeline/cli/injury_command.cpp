@@ -10,9 +10,11 @@ namespace cvs {
 
 namespace {
 
-int injury_command(const std::vector<std::string>& arguments) {
+int injury_command(const std::vector<std::string>& given) {
+  std::vector<std::string> arguments = given;
+  const CsvReadOptions csv = take_csv_flags(arguments);
   if (arguments.empty()) return usage_error();
-  FirstCurve read = read_first_curve(arguments[0]);
+  FirstCurve read = read_first_curve(arguments[0], csv);
   Signal& curve = read.curve;
   for (double& value : curve.values) value *= read.si_per_unit / 9.80665; // to g
   const InjurySummary summary = injury_summary(curve);
@@ -29,8 +31,10 @@ int injury_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand injury_subcommand{"injury", R"(  cvs injury IN.csv [--json]            HIC15 and HIC36 with t1/t2, severity index (HSI/CSI) and
-                                        3 ms clip of a resultant acceleration (g or m/s^2)
+const Subcommand injury_subcommand{"injury", R"(  cvs injury CURVE [--json] [--unit NAME=UNIT] [--separator ;|,|tab] [--decimal ,|.]
+                                        HIC15 and HIC36 with t1/t2, severity index (HSI/CSI) and
+                                        3 ms clip of a resultant acceleration (g or m/s^2); the
+                                        curve as cvs score takes it (CSV, ISO-MME:CHANNEL, .h5:CHANNEL)
 )", injury_command};
 
 } // namespace cvs

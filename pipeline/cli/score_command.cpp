@@ -10,11 +10,13 @@ namespace cvs {
 
 namespace {
 
-int score_command(const std::vector<std::string>& arguments) {
+int score_command(const std::vector<std::string>& given) {
+  std::vector<std::string> arguments = given;
+  const CsvReadOptions csv = take_csv_flags(arguments);
   if (arguments.size() < 2) return usage_error();
   const bool json = arguments.size() > 2 && arguments[2] == "--json";
-  const FirstCurve test = read_first_curve(arguments[0]);
-  FirstCurve cae = read_first_curve(arguments[1]);
+  const FirstCurve test = read_first_curve(arguments[0], csv);
+  FirstCurve cae = read_first_curve(arguments[1], csv);
   if (test.known && cae.known && test.known->dimension != cae.known->dimension) {
     std::cerr << "cvs score: the curves' units do not measure the same quantity (" << test.unit << ", " << cae.unit << ")\n";
     return 1;
@@ -39,10 +41,14 @@ int score_command(const std::vector<std::string>& arguments) {
 
 } // namespace
 
-const Subcommand score_subcommand{"score", R"(  cvs score TEST.csv CAE.csv [--json]   ISO/TS 18571 ratings (corridor, phase, magnitude, slope,
+const Subcommand score_subcommand{"score", R"(  cvs score TEST CAE [--json] [--unit NAME=UNIT] [--separator ;|,|tab] [--decimal ,|.]
+                                        ISO/TS 18571 ratings (corridor, phase, magnitude, slope,
                                         overall, grade), peak and timing errors, Sprague & Geers and
-                                        NRMSE of two curves (CSV: time column, one value column),
-                                        on a common 10 kHz base over their shared time range
+                                        NRMSE of two curves on a common 10 kHz base over their
+                                        shared time range; a curve is a CSV (its first value
+                                        column), an ISO-MME folder or a results file .h5, with
+                                        :CHANNEL (ISO code, name or number), e.g.
+                                        LAB_DIR:11HEAD0000H3ACXA out/results/run.h5:head.accel.x
 )", score_command};
 
 } // namespace cvs
