@@ -23,6 +23,7 @@ extern const Subcommand filter_subcommand;
 extern const Subcommand injury_subcommand;
 extern const Subcommand reference_subcommand;
 extern const Subcommand synthesize_subcommand;
+extern const Subcommand export_subcommand;
 extern const Subcommand diagnose_subcommand;
 extern const Subcommand sweep_subcommand;
 extern const Subcommand version_subcommand;

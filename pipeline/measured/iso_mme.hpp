@@ -10,7 +10,8 @@
 // channel of the same test whose values are the times. A channel with a time unit and neither a
 // reference nor a sampling interval is a time channel: its own values are its times.
 //
-// Files are UTF-8, or ISO-8859-1 (converted to UTF-8). Unit spellings are normalised to the
+// Files are UTF-8 (with or without a BOM), else Windows-1252, else ISO-8859-1 (converted to UTF-8;
+// MeasuredChannel::text_encoding and MeasuredDataset::text_encoding say which). Unit spellings are normalised to the
 // project's names (pipeline/measured_units.hpp); values are not rescaled. Every header field of a
 // channel, as read, is kept in MeasuredChannel::attributes (so "Unit" keeps the original spelling),
 // and every .mme field (plus the .chn's "Instrumentation standard") in MeasuredDataset::attributes.

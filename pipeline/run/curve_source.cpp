@@ -1,12 +1,11 @@
 #include "pipeline/run/curve_source.hpp"
 
 #include "pipeline/measured/iso_mme.hpp"
+#include "pipeline/run/results_export.hpp"
 #include "pipeline/run/results_file.hpp"
-#include "pipeline/signal/signal.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <limits>
 #include <stdexcept>
 #include <system_error>
 
@@ -27,27 +26,6 @@ CurveSource::Kind kind_of(const fs::path& path) {
 std::string lowercase_text(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
   return text;
-}
-
-// A results file's channels as measured ones, in their units.
-MeasuredDataset dataset_of_results(const fs::path& file) {
-  const Results results = read_results_file(file);
-  MeasuredDataset dataset;
-  dataset.test_name = results.case_name;
-  const double interval = uniform_interval(results.time).value_or(std::numeric_limits<double>::quiet_NaN());
-  for (const Channel& result : results.channels) {
-    MeasuredChannel channel;
-    channel.name = result.name;
-    channel.unit = result.unit;
-    channel.time = results.time;
-    channel.first_time = results.time.empty() ? channel.first_time : results.time.front();
-    channel.values = result.values;
-    channel.sampling_interval = interval;
-    channel.filter_class = "none";
-    channel.source = file.string() + " " + result.name;
-    dataset.channels.push_back(std::move(channel));
-  }
-  return dataset;
 }
 
 // The channel `selector` names: its ISO code (any case), its name (exactly, else in any case), or its number.
@@ -88,7 +66,7 @@ CurveSource parse_curve_source(const std::string& text) {
 MeasuredDataset read_curve_source(const std::string& text, const CsvReadOptions& options) {
   const CurveSource source = parse_curve_source(text);
   MeasuredDataset dataset = source.kind == CurveSource::Kind::iso_mme   ? read_iso_mme(source.path)
-                            : source.kind == CurveSource::Kind::results ? dataset_of_results(source.path)
+                            : source.kind == CurveSource::Kind::results ? results_as_dataset(read_results_file(source.path), source.path.string())
                                                                         : read_measured_csv(source.path, options);
   if (source.selector.empty()) return dataset;
   const MeasuredChannel* channel = selected_channel(dataset, source.selector);

@@ -13,7 +13,7 @@ using cvs::test::run_cvs;
 using Outcome = cvs::test::CommandOutcome;
 
 const char* const subcommands[] = {"run",    "validate",  "history",    "show",     "score",  "filter",
-                                   "injury", "reference", "synthesize", "diagnose", "version"};
+                                   "injury", "reference", "synthesize", "diagnose", "export", "version"};
 
 TEST(CommandLineHelp, EverySubcommandAnswersHelpWithItsOwnUsage) {
   for (const std::string subcommand : subcommands)
