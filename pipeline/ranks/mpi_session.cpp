@@ -1,10 +1,8 @@
 #include "pipeline/ranks/mpi_session.hpp"
 
-#include <mpi.h>
+#include "pipeline/ranks/mpi_runtime_allocations.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/lsan_interface.h>
-#endif
+#include <mpi.h>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -21,27 +19,6 @@ bool launched_under_mpi() {
 void check_mpi(int status, const char* call) {
   if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI ") + call + " failed");
 }
-
-namespace {
-
-// Under AddressSanitizer (make sanitize): what Open MPI allocates while it starts and stops is
-// left out of the leak check. Its runtime keeps that memory to the process's end, in plugins it
-// unloads at MPI_Finalize, so a suppression by library cannot match their frames; what the
-// project allocates between the two is still checked.
-struct MpiRuntimeAllocations {
-  MpiRuntimeAllocations() {
-#if defined(__SANITIZE_ADDRESS__)
-    __lsan_disable();
-#endif
-  }
-  ~MpiRuntimeAllocations() {
-#if defined(__SANITIZE_ADDRESS__)
-    __lsan_enable();
-#endif
-  }
-};
-
-} // namespace
 
 MpiSession::MpiSession() {
   const MpiRuntimeAllocations ignored;
