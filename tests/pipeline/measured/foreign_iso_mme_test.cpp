@@ -6,6 +6,7 @@
 
 #include "pipeline/measured/measured_data_error.hpp"
 #include "pipeline/measured/measured_text.hpp"
+#include "tests/test_support/same_values.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -19,14 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path fixtures = fs::path(CVS_SOURCE_DIR) / "tests/pipeline/measured/foreign_iso_mme";
-
-void expect_values(const std::vector<double>& expected, const std::vector<double>& actual) {
-  ASSERT_EQ(actual.size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) {
-    if (std::isnan(expected[i])) EXPECT_TRUE(std::isnan(actual[i])) << "sample " << i;
-    else EXPECT_EQ(actual[i], expected[i]) << "sample " << i;
-  }
-}
 
 TEST(ForeignIsoMme, Windows1252FolderWithCrlfTabsAndNovalueReadsEveryFieldRight) {
   const MeasuredDataset test = read_iso_mme(fixtures / "windows_1252");
@@ -50,13 +43,13 @@ TEST(ForeignIsoMme, Windows1252FolderWithCrlfTabsAndNovalueReadsEveryFieldRight)
   EXPECT_EQ(head.text_encoding, "Windows-1252");
   EXPECT_EQ(head.first_time, -0.001);
   EXPECT_EQ(head.sampling_interval, 0.0005);
-  expect_values({0.0, 1.25, std::nan(""), -25.0, 3.75}, head.values);
+  test::expect_same_values({0.0, 1.25, std::nan(""), -25.0, 3.75}, head.values);
   const MeasuredChannel& chest = test.channels[1];
   EXPECT_EQ(chest.iso_code, "11CHST0000H3DSXC");
   EXPECT_EQ(chest.name, "Brusteindr\u00FCckung");
   EXPECT_EQ(chest.unit, "mm");
   EXPECT_EQ(chest.filter_class, "CFC180");
-  expect_values({1.0, 2.5, -0.125}, chest.values);
+  test::expect_same_values({1.0, 2.5, -0.125}, chest.values);
 }
 
 TEST(ForeignIsoMme, Utf8WithAByteOrderMarkKeepsItsTextAndSaysSo) {
@@ -73,7 +66,7 @@ TEST(ForeignIsoMme, Utf8WithAByteOrderMarkKeepsItsTextAndSaysSo) {
   EXPECT_EQ(neck.unit, "kN");
   EXPECT_EQ(neck.filter_class, "CFC600");
   EXPECT_EQ(neck.sampling_interval, 1e-4);
-  expect_values({0.5, 1.5, std::nan(""), -0.25}, neck.values);
+  test::expect_same_values({0.5, 1.5, std::nan(""), -0.25}, neck.values);
 }
 
 TEST(ForeignIsoMme, TextWithAByteWindows1252LeavesUndefinedIsReadAsIso8859_1) {
@@ -84,7 +77,7 @@ TEST(ForeignIsoMme, TextWithAByteWindows1252LeavesUndefinedIsReadAsIso8859_1) {
   ASSERT_EQ(test.channels.size(), 1u);
   EXPECT_EQ(test.channels[0].text_encoding, "UTF-8") << "its own file is plain ASCII";
   EXPECT_EQ(test.channels[0].name, "Oberschenkel links");
-  expect_values({100.0, -50.5}, test.channels[0].values);
+  test::expect_same_values({100.0, -50.5}, test.channels[0].values);
 }
 
 TEST(ForeignIsoMme, DecodingTriesUtf8ThenWindows1252ThenIso8859_1) {

@@ -3,6 +3,7 @@
 #include "pipeline/measured/measured_data_error.hpp"
 #include "pipeline/measured/measured_text.hpp"
 #include "tests/test_support/error_message.hpp"
+#include "tests/test_support/same_values.hpp"
 #include "tests/test_support/scratch_directory.hpp"
 
 #include <gtest/gtest.h>
@@ -28,14 +29,7 @@ std::string field(const std::string& key, const std::string& value) {
   return line + ":" + value + "\n";
 }
 
-// NaN-aware equality of two value vectors.
-void expect_same_values(const std::vector<double>& expected, const std::vector<double>& actual) {
-  ASSERT_EQ(actual.size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) {
-    if (std::isnan(expected[i])) EXPECT_TRUE(std::isnan(actual[i])) << "sample " << i;
-    else EXPECT_EQ(actual[i], expected[i]) << "sample " << i;
-  }
-}
+using test::expect_same_values;
 
 // Each test works in its own fresh directory under the system temporary directory.
 class IsoMmeTest : public test::ScratchDirectoryTest {

@@ -11,11 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace cvs {
 namespace {
