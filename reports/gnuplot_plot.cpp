@@ -1,6 +1,7 @@
 #include "reports/gnuplot_plot.hpp"
 
 #include "pipeline/files/atomic_file.hpp"
+#include "reports/replicate_overlay.hpp"
 #include "reports/text_escape.hpp"
 #include "reports/text_file.hpp"
 
@@ -478,7 +479,7 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
     << "set format y '%g'\n"
     << "set label 1 " << string_literal(heading) << " at screen 0.5, screen 0.965 center noenhanced\n"
     << "set label 2 " << string_literal(rating) << " at screen 0.5, screen 0.932 center noenhanced\n"
-    << "set key at screen 0.54, screen 0.91 center top horizontal maxcols 2 noenhanced samplen 3\n"
+    << time_overlay_key(comparison)
     << "set ylabel " << string_literal(value_label) << " noenhanced\n"
     << "inner = " << gnuplot::number(comparison.inner_corridor) << "\nouter = " << gnuplot::number(comparison.outer_corridor) << "\n";
   const bool with_residual = !residual.empty();
@@ -495,12 +496,12 @@ void plot_overlay_svg(const CurveComparison& comparison, const fs::path& svg_fil
                       "fs solid 1.0 noborder title 'outer corridor \u00b10.5\u00b7max|test|'");
     clauses.push_back("data index 0 using 1:($2-inner):($2+inner) with filledcurves fc rgb '#a9c4e6' "
                       "fs solid 1.0 noborder title 'inner corridor \u00b10.05\u00b7max|test|'");
-    clauses.push_back("data index 0 using 1:2 with lines lw 2 lc rgb '#000000' title 'measured'");
+    append_replicate_layers(comparison, 3, data, clauses); // indices 3 on
+    clauses.push_back(std::string("data index 0 using 1:2 with lines lw 2 lc rgb '#000000' title ") + measured_title(comparison));
   }
-  if (!simulated.empty())
-    clauses.push_back("data index 1 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated'");
+  if (!simulated.empty()) clauses.push_back("data index 1 using 1:2 with lines lw 2 lc rgb '#d62728' title 'simulated'");
   s << plot_command(clauses);
-  if (with_residual) s << "unset label 1\nunset label 2\nunset key\n" << residual_panel(2, "0.35", "0.09", unit);
+  if (with_residual) s << "unset label 1\nunset label 2\nunset label 3\nunset key\n" << residual_panel(2, "0.35", "0.09", unit);
   s << "unset multiplot\n";
   gnuplot::render_svg(svg_file, data, s.str(), {time_overlay_height, "cvs-overlay-", "gnuplot plot"});
 }

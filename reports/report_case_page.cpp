@@ -21,6 +21,31 @@ std::string plot_html(const Plot& plot, const std::string& alt, int height = 600
   return "<p class=\"notice\">No plot: " + html_escape(plot.error) + "</p>\n";
 }
 
+// " (mean of a, b)" for a scalar compared with replicate tests' values; empty for one.
+std::string replicate_values_text(const ScalarComparison& scalar) {
+  if (scalar.replicate_values.empty()) return {};
+  std::string text;
+  for (double value : scalar.replicate_values) text += (text.empty() ? "" : ", ") + number(value);
+  return " (mean of " + text + ")";
+}
+
+// The replicate tests of a comparison that names several: the corridor of their spread and each
+// test's own rating beside the rating against their mean.
+std::string replicate_details(const CurveComparison& curve) {
+  if (curve.replicates.empty()) return {};
+  std::string html = "<p>Rated against the mean of " + std::to_string(curve.replicates.size()) +
+                     " replicate tests (the ratings above). ISO/TS 18571 corridor rating with the corridors widened by "
+                     "the tests' standard deviation: " + html_escape(rating(curve.spread_corridor_rating)) + ".</p>\n";
+  html += "<table>\n<tr><th>test</th><th>R against this test alone</th><th>grade</th><th>peak error</th></tr>\n";
+  for (const ReplicateCurve& replicate : curve.replicates) {
+    const Iso18571Rating& r = replicate.score.iso18571;
+    html += "<tr><td class=\"mono\">" + html_escape(replicate.source) + "</td><td>" + html_escape(rating(r.overall)) +
+            "</td><td class=\"" + grade_class(r.grade) + "\">" + html_escape(or_dash(r.grade)) + "</td><td>" +
+            html_escape(percent(replicate.score.peak_error)) + "</td></tr>\n";
+  }
+  return html + "</table>\n";
+}
+
 std::string curve_details(const CurvePlan& plan) {
   const CurveComparison& curve = *plan.curve;
   const CurveScore& score = curve.score;
@@ -65,7 +90,7 @@ std::string curve_details(const CurvePlan& plan) {
   html += key_row("Scored range", html_escape(milliseconds(score.start) + " to " + milliseconds(score.end) + ", " +
                                               std::to_string(score.samples) + " samples"));
   html += "</table>\n";
-  return html;
+  return html + replicate_details(curve);
 }
 
 // The simulated curves without measurements: each one's plot, or why there is none.
@@ -140,8 +165,8 @@ std::string case_page(const CasePlan& plan) {
       if (!scalar.error.empty())
         html += "<td colspan=\"5\" class=\"notice\">not compared: " + html_escape(scalar.error) + "</td>";
       else
-        html += td_num(number(scalar.measured)) + td_num(uncertainty_text(scalar)) + td_num(number(scalar.simulated)) +
-                td(scalar.unit) + td_num(percent(scalar.relative_error));
+        html += td_num(number(scalar.measured) + replicate_values_text(scalar)) + td_num(uncertainty_text(scalar)) +
+                td_num(number(scalar.simulated)) + td(scalar.unit) + td_num(percent(scalar.relative_error));
       html += "</tr>\n";
     }
     html += "</table>\n";

@@ -29,7 +29,16 @@ CurveComparisonRequest read_curve_comparison(const JsonValue& item, const Path& 
                                 "against", "measured_against", "notes"});
   CurveComparisonRequest request;
   request.channel = object.text("channel");
-  request.measured = measured_path(object.at("measured"), case_folder);
+  const JsonValue measured = object.at("measured");
+  if (measured.raw().is_array()) {
+    // Replicate tests: two or more, each a file or folder.
+    for (const auto& test : measured.elements()) request.replicate_tests.push_back(measured_path(test, case_folder));
+    if (request.replicate_tests.size() < 2)
+      measured.fail("expected one measured file or folder, or an array of two or more replicate tests");
+    request.measured = request.replicate_tests.front();
+  } else {
+    request.measured = measured_path(measured, case_folder);
+  }
   request.measured_channel = object.text_or("measured_channel", request.channel);
   if (auto cfc = object.find("cfc")) {
     request.cfc = cfc->number();
@@ -62,7 +71,17 @@ ScalarComparisonRequest read_scalar_comparison(const JsonValue& item, const Path
   ScalarComparisonRequest request;
   request.scalar = object.text("scalar");
   request.measured = measured_path(object.at("measured"), case_folder);
-  request.measured_scalar = object.text_or("measured_scalar", request.scalar);
+  request.measured_scalar = request.scalar;
+  if (auto measured_scalar = object.find("measured_scalar")) {
+    if (measured_scalar->raw().is_array()) {
+      request.replicate_scalars = measured_scalar->texts();
+      if (request.replicate_scalars.size() < 2)
+        measured_scalar->fail("expected one measured scalar's name, or an array of two or more replicate tests' names");
+      request.measured_scalar = request.replicate_scalars.front();
+    } else {
+      request.measured_scalar = measured_scalar->text();
+    }
+  }
   if (auto weight = object.find("weight")) request.weight = weight->number();
   return request;
 }

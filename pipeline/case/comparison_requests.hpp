@@ -10,8 +10,12 @@ namespace cvs {
 
 struct CurveComparisonRequest {
   std::string channel;                 // simulated channel
-  std::filesystem::path measured;      // a CSV file or an ISO-MME folder
-  std::string measured_channel;        // its name (or ISO code); default: the simulated name
+  std::filesystem::path measured;      // a CSV file or an ISO-MME folder (the first, when there are several)
+  // Every measured test when the comparison names several ("measured": [...], replicates of one
+  // test configuration): the simulated curve is rated against their mean and a corridor of their
+  // spread (pipeline/metrics/replicate_corridor.hpp), each test's own rating beside. Empty: one test.
+  std::vector<std::filesystem::path> replicate_tests;
+  std::string measured_channel;        // its name (or ISO code) in every test; default: the simulated name
   double cfc = 0.0;                    // CFC class for both curves; 0: none
   double from = 0.0, to = 0.0;         // s, the window (to = 0: the end)
   std::string time_zero;               // scalar whose value is the simulated curve's time zero
@@ -32,7 +36,11 @@ struct PlotRequest {
 struct ScalarComparisonRequest {
   std::string scalar;                  // simulated (engine or case) scalar
   std::filesystem::path measured;      // a measured-scalars JSON file
-  std::string measured_scalar;         // its name there
+  std::string measured_scalar;         // its name there (the first, when there are several)
+  // Every replicate test's scalar when the comparison names several ("measured_scalar": [...], e.g.
+  // Table 4-1's tests 18 and 19): compared with their mean, their sample standard deviation as the
+  // measured uncertainty. Empty: one scalar.
+  std::vector<std::string> replicate_scalars;
   double weight = 1.0;
 };
 

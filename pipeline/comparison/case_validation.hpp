@@ -11,10 +11,18 @@
 #include "pipeline/signal/signal.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace cvs {
+
+// One of the replicate tests of a comparison that names several, filtered as the others.
+struct ReplicateCurve {
+  std::string source;           // file and channel
+  Signal measured;              // on the times of the comparison's `measured` (the tests' mean), windowed
+  CurveScore score;             // the simulated curve rated against this test alone
+};
 
 struct CurveComparison {
   std::string channel;          // simulated channel, e.g. "honeycomb.force"
@@ -37,6 +45,13 @@ struct CurveComparison {
   Signal simulated_against;             // at the times of `simulated`, sample by sample, unfiltered
   Signal measured_against;              // at the times of `measured`, sample by sample, unfiltered
   CurveScore score;
+  // Replicate tests (the case names several): `measured` is their mean and `score` the rating
+  // against it; each test with its own rating; their sample standard deviation at the times of
+  // `measured`; and ISO/TS 18571's corridor rating with the corridors widened by it
+  // (pipeline/metrics/replicate_corridor.hpp). Empty and NaN for one test.
+  std::vector<ReplicateCurve> replicates;
+  std::vector<double> spread;
+  double spread_corridor_rating = std::numeric_limits<double>::quiet_NaN();
   std::string error;            // non-empty when the comparison could not be made
 };
 
@@ -46,7 +61,8 @@ struct ScalarComparison {
   std::string unit;
   double simulated = 0.0;
   double measured = 0.0;
-  double uncertainty = 0.0;     // of the measured value, NaN if unknown
+  double uncertainty = 0.0;     // of the measured value, NaN if unknown; for replicates their sample standard deviation
+  std::vector<double> replicate_values; // each replicate test's value when the comparison names several (`measured` is their mean)
   double relative_error = 0.0;  // (simulated - measured) / |measured|
   std::string error;
 };

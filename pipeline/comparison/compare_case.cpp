@@ -4,9 +4,13 @@
 #include "pipeline/signal/cfc_filter.hpp"
 #include "pipeline/measured/iso_mme.hpp"
 #include "pipeline/measured/measured_csv.hpp"
+#include "pipeline/metrics/replicate_corridor.hpp"
 #include "pipeline/units/measured_units.hpp"
 
+#include "pipeline/joined_names.hpp"
+
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -98,10 +102,73 @@ Signal window_of(const Signal& signal, double from, double to) {
   return window;
 }
 
+// The base interval of a comparison: ISO/TS 18571's 10 kHz, unless the record is longer than 20 s
+// (a static test sampled at 10 Hz over minutes, where 10 kHz would invent samples by the
+// million): then the measured rate, or 200,000 samples over the record if that is coarser.
+double base_interval_for(const Signal& test) {
+  const double duration = test.time.size() > 1 ? test.time.back() - test.time.front() : 0.0;
+  const double measured_interval = test.time.size() > 1 ? duration / static_cast<double>(test.time.size() - 1) : 0.0;
+  constexpr double iso_interval = 1e-4, longest_base = 2e5;
+  return duration / iso_interval > longest_base ? std::max({iso_interval, measured_interval, duration / longest_base})
+                                                : iso_interval;
+}
+
+// One measured test's curve in `unit`, with the channel it came from.
+struct MeasuredTest {
+  const MeasuredDataset* dataset = nullptr;
+  const MeasuredChannel* channel = nullptr;
+  Signal curve;
+};
+
+MeasuredTest measured_test(const std::filesystem::path& path, const std::string& channel_name, const std::string& unit) {
+  MeasuredTest test;
+  test.dataset = &measured_dataset(path);
+  test.channel = &measured_channel(*test.dataset, channel_name, path);
+  const double factor = conversion_factor(test.channel->unit, unit);
+  test.curve = signal_of(*test.channel);
+  for (double& value : test.curve.values) value *= factor;
+  return test;
+}
+
+// A measured test on the base it shares with the simulated curve, filtered at `cfc` unless the
+// lab already filtered it at that class (ISO-MME records it): it is not filtered twice.
+Signal measured_on_base(const MeasuredTest& test, const Signal& simulated, double interval, double cfc) {
+  Signal base = common_base(test.curve, simulated, interval);
+  if (cfc > 0.0 && !already_filtered_at(*test.channel, cfc)) base = cfc_filter(base, cfc);
+  return base;
+}
+
+// The replicate tests' mean as the measured curve, each test with its own rating, their spread
+// and the corridor rating widened by it; `simulated_base` is the filtered simulated curve.
+void compare_with_replicates(const CurveComparisonRequest& request, const std::string& unit, const Signal& simulated,
+                             const Signal& simulated_base, double interval, CurveComparison& comparison) {
+  std::vector<Signal> tests;
+  for (const auto& path : request.replicate_tests)
+    tests.push_back(measured_on_base(measured_test(path, request.measured_channel, unit), simulated, interval, request.cfc));
+  const ReplicateCorridor corridor = replicate_corridor(tests, interval);
+  comparison.measured = window_of(corridor.mean, request.from, request.to);
+  comparison.simulated = window_of(interpolated_at(simulated_base, corridor.mean.time), request.from, request.to);
+  // The spread over the window: the mean's samples inside it.
+  for (std::size_t k = 0; k < corridor.mean.time.size(); ++k) {
+    const double t = corridor.mean.time[k];
+    if (t >= request.from - 1e-12 && (request.to <= request.from || t <= request.to + 1e-12)) comparison.spread.push_back(corridor.spread[k]);
+  }
+  for (std::size_t i = 0; i < corridor.tests.size(); ++i) {
+    ReplicateCurve replicate;
+    replicate.source = request.replicate_tests[i].string() + " : " + request.measured_channel;
+    replicate.measured = window_of(corridor.tests[i], request.from, request.to);
+    replicate.score = score_curves(replicate.measured, comparison.simulated, interval);
+    comparison.replicates.push_back(std::move(replicate));
+  }
+  comparison.spread_corridor_rating = spread_corridor_rating(comparison.measured.values, comparison.spread, comparison.simulated.values);
+}
+
 CurveComparison compare_curve(const CurveComparisonRequest& request, const Results& results) {
   CurveComparison comparison;
   comparison.channel = request.channel;
   comparison.measured_source = request.measured.string() + " : " + request.measured_channel;
+  if (!request.replicate_tests.empty())
+    comparison.measured_source = "the mean of " + std::to_string(request.replicate_tests.size()) + " replicate tests : " + request.measured_channel;
   comparison.cfc = request.cfc;
   comparison.weight = request.weight;
   comparison.against = request.against;
@@ -117,38 +184,30 @@ CurveComparison compare_curve(const CurveComparisonRequest& request, const Resul
         throw std::runtime_error("the results have no channel " + request.against + " to plot " + request.channel + " against");
       comparison.against_unit = simulated_abscissa->unit;
     }
-    const MeasuredDataset& measured_data = measured_dataset(request.measured);
-    const MeasuredChannel& measured = measured_channel(measured_data, request.measured_channel, request.measured);
-    const double factor = conversion_factor(measured.unit, simulated_channel->unit);
+    const MeasuredTest test = measured_test(request.measured, request.measured_channel, simulated_channel->unit);
     Signal simulated{results.time, simulated_channel->values};
     if (!request.time_zero.empty()) {
       const double zero = scalar_named(results, request.time_zero);
       if (!(zero >= 0.0)) throw std::runtime_error("time zero " + request.time_zero + " did not happen in the run");
       for (double& t : simulated.time) t -= zero;
     }
-    Signal test = signal_of(measured);
-    for (double& value : test.values) value *= factor;
-    // Both curves on the common base, filtered there with the same class, then windowed. The
-    // base is ISO/TS 18571's 10 kHz, unless the record is longer than 20 s (a static test sampled
-    // at 10 Hz over minutes, where 10 kHz would invent samples by the million): then the measured
-    // rate, or 200,000 samples over the record if that is coarser.
-    const double duration = test.time.size() > 1 ? test.time.back() - test.time.front() : 0.0;
-    const double measured_interval = test.time.size() > 1 ? duration / static_cast<double>(test.time.size() - 1) : 0.0;
-    constexpr double iso_interval = 1e-4, longest_base = 2e5;
-    const double base_interval = duration / iso_interval > longest_base
-                                     ? std::max({iso_interval, measured_interval, duration / longest_base})
-                                     : iso_interval;
-    auto [test_base, simulated_base] = on_common_base(test, simulated, base_interval);
-    if (request.cfc > 0.0) {
-      // A measured curve the lab already filtered at this class (ISO-MME records it) is not
-      // filtered twice; the simulated one is filtered as the lab filtered the test.
-      if (!already_filtered_at(measured, request.cfc)) test_base = cfc_filter(test_base, request.cfc);
-      simulated_base = cfc_filter(simulated_base, request.cfc);
+    // Both curves on the common base, filtered there with the same class (the simulated one as
+    // the lab filtered the test), then windowed.
+    const double base_interval = base_interval_for(test.curve);
+    // With replicates the simulated curve is filtered over its whole range, then taken at the
+    // times every test shares with it.
+    Signal simulated_base = request.replicate_tests.empty()
+                                ? common_base(simulated, test.curve, base_interval)
+                                : resample(simulated, simulated.time.front(), simulated.time.back(), base_interval);
+    if (request.cfc > 0.0) simulated_base = cfc_filter(simulated_base, request.cfc);
+    if (request.replicate_tests.empty()) {
+      comparison.measured = window_of(measured_on_base(test, simulated, base_interval, request.cfc), request.from, request.to);
+      comparison.simulated = window_of(simulated_base, request.from, request.to);
+    } else {
+      compare_with_replicates(request, simulated_channel->unit, simulated, simulated_base, base_interval, comparison);
     }
-    comparison.measured = window_of(test_base, request.from, request.to);
-    comparison.simulated = window_of(simulated_base, request.from, request.to);
     add_residual_and_corridors(comparison);
-    if (simulated_abscissa) fill_abscissa(request, *simulated_abscissa, simulated.time, measured_data, comparison);
+    if (simulated_abscissa) fill_abscissa(request, *simulated_abscissa, simulated.time, *test.dataset, comparison);
     comparison.score = score_curves(comparison.measured, comparison.simulated, base_interval);
   } catch (const std::exception& error) {
     comparison.error = error.what();
@@ -165,14 +224,27 @@ ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Re
     const Scalar* simulated = results.find_scalar(request.scalar);
     if (!simulated) throw std::runtime_error("the results have no scalar " + request.scalar);
     const std::vector<MeasuredScalar> measured = read_measured_scalars(request.measured);
-    const auto found = std::find_if(measured.begin(), measured.end(), [&](const MeasuredScalar& m) { return m.name == request.measured_scalar; });
-    if (found == measured.end()) throw std::runtime_error(request.measured.string() + ": no scalar " + request.measured_scalar);
-    // The measured value in the simulated scalar's unit.
-    const double factor = si_per_unit_or_one(found->unit) / si_per_unit_or_one(simulated->unit);
+    // A measured value in the simulated scalar's unit, with its uncertainty.
+    const auto measured_value = [&](const std::string& name) {
+      const auto found = std::find_if(measured.begin(), measured.end(), [&](const MeasuredScalar& m) { return m.name == name; });
+      if (found == measured.end()) throw std::runtime_error(request.measured.string() + ": no scalar " + name);
+      const double factor = si_per_unit_or_one(found->unit) / si_per_unit_or_one(simulated->unit);
+      return std::pair{found->value * factor, found->uncertainty * factor};
+    };
     comparison.unit = simulated->unit;
     comparison.simulated = simulated->value;
-    comparison.measured = found->value * factor;
-    comparison.uncertainty = found->uncertainty * factor;
+    std::tie(comparison.measured, comparison.uncertainty) = measured_value(request.measured_scalar);
+    if (!request.replicate_scalars.empty()) {
+      // Replicates: their mean, and their sample standard deviation as its uncertainty.
+      double sum = 0.0, squares = 0.0;
+      for (const auto& name : request.replicate_scalars) comparison.replicate_values.push_back(measured_value(name).first);
+      for (double value : comparison.replicate_values) sum += value;
+      const double count = static_cast<double>(comparison.replicate_values.size());
+      comparison.measured = sum / count;
+      for (double value : comparison.replicate_values) squares += (value - comparison.measured) * (value - comparison.measured);
+      comparison.uncertainty = std::sqrt(squares / (count - 1.0));
+      comparison.measured_source = request.measured.string() + " : the mean of " + joined(request.replicate_scalars);
+    }
     comparison.relative_error = (comparison.simulated - comparison.measured) / std::abs(comparison.measured);
   } catch (const std::exception& error) {
     comparison.error = error.what();
