@@ -225,6 +225,17 @@ if(test_sources)
   target_compile_definitions(cvs_tests PRIVATE CVS_BINARY="$<TARGET_FILE:cvs>")
   add_dependencies(cvs_tests cvs)
   target_link_libraries(cvs_tests PRIVATE cvs_reports GTest::gmock GTest::gtest_main)
+  # XDMF (libxdmf-dev, its serial build): the library ParaView's XDMF3 reader is built on; the
+  # tests read the results' .xdmf files with it, as ParaView does. Its headers use Boost and libxml2.
+  find_path(XDMF_INCLUDE_DIR XdmfReader.hpp REQUIRED)
+  find_library(XDMF_LIBRARY Xdmf PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/xdmf/serial NO_DEFAULT_PATH REQUIRED)
+  find_library(XDMF_CORE_LIBRARY XdmfCore PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/xdmf/serial NO_DEFAULT_PATH REQUIRED)
+  find_package(LibXml2 REQUIRED)
+  target_include_directories(cvs_tests SYSTEM PRIVATE ${XDMF_INCLUDE_DIR})
+  target_link_libraries(cvs_tests PRIVATE ${XDMF_LIBRARY} ${XDMF_CORE_LIBRARY} LibXml2::LibXml2 Boost::headers)
+  # Its headers (Loki, Boost's shared_ptr) stay out of the other test files.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/pipeline/run/results_xdmf_test.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
   cvs_precompile(cvs_tests ${cvs_pipeline_headers} <gtest/gtest.h>)
   # It replaces the global operator new to count allocations; compiled alone so that no other
   # test file sees the replacement inline.

@@ -1,4 +1,5 @@
 #include "pipeline/run/run_case.hpp"
+#include "pipeline/run/results_xdmf.hpp"
 
 #include "core/simulate.hpp"
 #include "pipeline/case/case_loader.hpp"
@@ -48,6 +49,7 @@ CaseRun run_case(const std::filesystem::path& case_file, const std::filesystem::
       const std::lock_guard<std::mutex> lock(hdf5_mutex);
       write_results_file(results, metadata, results_file);
     }
+    write_results_xdmf(results, results_file);
     run.succeeded = true;
   } catch (...) {
     run.error = case_error_message(case_file);
