@@ -25,10 +25,12 @@ MpiSession::MpiSession() {
   check_mpi(MPI_Init(nullptr, nullptr), "MPI_Init");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  keep_mpi_components_loaded();
 }
 
 MpiSession::~MpiSession() {
   const MpiRuntimeAllocations ignored;
+  keep_mpi_components_loaded();
   MPI_Finalize();
 }
 
