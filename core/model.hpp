@@ -478,6 +478,13 @@ struct SolverSettings {
   double max_step = 0.0;     // s; 0: no limit
   double end_time = 0.0;     // s
   double output_interval = 1e-3; // s
+  // Budgets against a run that cannot make progress (core/progress_watch): it stops, saying why,
+  // after max_steps accepted steps (0: no limit; the committed cases take at most about 7,000),
+  // after max_wall_seconds of wall time (0: no limit), or after 100 accepted steps in a row
+  // shorter than min_step (s; 0: 1e-12 of the end time).
+  long max_steps = 500000;
+  double max_wall_seconds = 0.0;
+  double min_step = 0.0;
 };
 
 // What a result channel measures. Each request expands into one channel per component.

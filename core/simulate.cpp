@@ -13,6 +13,7 @@
 #include "core/external_work.hpp"
 #include "core/harness_rebalance.hpp"
 #include "core/integrator_failure.hpp"
+#include "core/progress_watch.hpp"
 #include "core/restart_jacobian.hpp"
 #include "core/seated_equilibrium.hpp"
 #include "core/standard_belt_forces.hpp"
@@ -413,25 +414,28 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
     check(CVodeSetStopTime(cvode.memory, std::min(next_belt_update, settings.end_time)), "CVodeSetStopTime", time);
   };
   set_stop_time();
+  ProgressWatch progress = start_progress_watch(settings);
   while (next_output < output_count) {
     const int flag = CVode(cvode.memory, settings.end_time, cvode.y, &time, CV_ONE_STEP);
     // CVODE gave up: say where and in what, and keep the results up to the last step reached.
     if (flag < 0) {
-      std::vector<double> errors(size), weights(size);
-      N_Vector errors_vector = N_VMake_Serial(size, errors.data(), cvode.context);
-      N_Vector weights_vector = N_VMake_Serial(size, weights.data(), cvode.context);
-      CVodeGetEstLocalErrors(cvode.memory, errors_vector);
-      CVodeGetErrWeights(cvode.memory, weights_vector);
-      N_VDestroy(errors_vector);
-      N_VDestroy(weights_vector);
       double last_step = 0.0;
       CVodeGetLastStep(cvode.memory, &last_step);
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       char* flag_name = CVodeGetReturnFlagName(flag);
-      const std::string stop = describe_integrator_failure(model, state, flag_name, time, last_step, errors.data(),
-                                                           weights.data(), size) +
-                               "; the run stops there and keeps its results up to then";
+      const std::string stop =
+          describe_integrator_failure(flag_name, time, last_step, limiting_states_of_last_step(model, state, cvode.memory, cvode.context, size)) +
+          "; the run stops there and keeps its results up to then";
       std::free(flag_name);
+      results.solver.stopped_early = stop;
+      results.messages.push_back(stop);
+      break;
+    }
+    // A run that cannot make progress stops within its budgets, saying why and where.
+    if (const std::string stall = watch_progress(settings, progress, cvode.memory, time); !stall.empty()) {
+      load_state(state, time, N_VGetArrayPointer(cvode.y));
+      const std::string stop = stall + "; " + limiting_states_of_last_step(model, state, cvode.memory, cvode.context, size) +
+                               ". " + progress_advice + "; the run stops there and keeps its results up to then";
       results.solver.stopped_early = stop;
       results.messages.push_back(stop);
       break;

@@ -3,6 +3,7 @@
 #include "pipeline/case/case_fields.hpp"
 #include "pipeline/units/units.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace cvs {
@@ -10,7 +11,7 @@ namespace cvs {
 SolverSettings read_solver(const JsonValue& value) {
   const JsonObject object = value.object();
   object.allow_only({"analysis", "method", "relative_tolerance", "absolute_tolerance", "initial_step", "max_step",
-                     "end_time", "output_interval"});
+                     "end_time", "output_interval", "max_steps", "max_wall_seconds", "min_step"});
   SolverSettings solver;
   if (auto analysis = object.find("analysis"))
     solver.analysis = analysis->choice({"dynamic", "quasi_static"}) == "quasi_static" ? Analysis::quasi_static
@@ -31,6 +32,17 @@ SolverSettings read_solver(const JsonValue& value) {
   object.at("end_time");
   solver.end_time = positive("end_time", Dimension::time, 0.0);
   solver.output_interval = positive("output_interval", Dimension::time, solver.output_interval);
+  // The budgets: a whole number of steps (0: no limit), wall seconds whatever the case's time unit.
+  if (auto steps = object.find("max_steps")) {
+    const double count = steps->number();
+    if (!(count >= 0.0) || count != std::floor(count) || count > 1e15) steps->fail("expected a whole number of steps, 0 for no limit");
+    solver.max_steps = static_cast<long>(count);
+  }
+  if (auto wall = object.find("max_wall_seconds")) {
+    solver.max_wall_seconds = wall->number();
+    if (!(solver.max_wall_seconds >= 0.0)) wall->fail("expected a number of wall-clock seconds, 0 for no limit");
+  }
+  solver.min_step = non_negative_or(object, "min_step", Dimension::time, solver.min_step);
   return solver;
 }
 
