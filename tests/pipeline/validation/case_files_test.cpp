@@ -24,5 +24,19 @@ TEST_F(SuiteCaseFiles, EveryCaseInOrderWithoutModelsAndStudies) {
   EXPECT_EQ(results_path_for(found[0], directory_, "/out"), std::filesystem::path("/out/results/a/one.h5"));
 }
 
+TEST_F(SuiteCaseFiles, ALinkedCaseKeepsItsPlaceUnderTheOutFolder) {
+  // A case linked in from elsewhere (as the crash-safety test links the committed cases): its
+  // results go under <out>/results by the link's path, not where the link points.
+  std::filesystem::create_directories(directory_ / "elsewhere/deep");
+  std::filesystem::create_directories(directory_ / "cases/verification");
+  std::ofstream(directory_ / "elsewhere/deep/pendulum.json") << "{}";
+  std::filesystem::create_symlink(directory_ / "elsewhere/deep/pendulum.json", directory_ / "cases/verification/pendulum.json");
+  const auto found = find_case_files(directory_ / "cases");
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(results_path_for(found[0], directory_ / "cases", directory_ / "out"), directory_ / "out/results/verification/pendulum.h5");
+  EXPECT_EQ(results_path_for(directory_ / "elsewhere/deep/pendulum.json", directory_ / "cases", "/out"),
+            std::filesystem::path("/out/results/pendulum.h5"));
+}
+
 } // namespace
 } // namespace cvs

@@ -138,6 +138,8 @@ TEST_F(KilledValidation, LeavesWholeResultsAParsableHistoryAndTheOldOrTheNewRepo
 
   std::set<std::string> current = use_cases(false);
   complete_validation(cases, out, history);
+  // The results are where the kills below look for them (the cases are links to elsewhere).
+  for (const std::string& name : two) ASSERT_NO_THROW(read_results_file(out / "results" / "verification" / (name + ".h5"))) << name;
   std::map<std::string, std::string> report = snapshot(out / "report");
   ASSERT_TRUE(whole_report_of(report, current));
   const double run_time = complete_validation(cases, out, history);
