@@ -18,7 +18,9 @@ std::string watch_progress(const SolverSettings& settings, ProgressWatch& watch,
   double last_step = 0.0;
   CVodeGetLastStep(cvode_memory, &last_step);
   watch.steps_below_minimum = last_step < watch.minimum_step ? watch.steps_below_minimum + 1 : 0;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - watch.start).count();
+  const double wall = settings.max_wall_seconds > 0.0
+                          ? std::chrono::duration<double>(std::chrono::steady_clock::now() - watch.start).count()
+                          : 0.0;
   // The pace of the last block, projected to the end against the steps the budget has left.
   double needed = 0.0, mean_step = 0.0;
   if (settings.max_steps > 0 && watch.accepted_steps % pace_block_steps == 0) {

@@ -415,6 +415,11 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   };
   set_stop_time();
   ProgressWatch progress = start_progress_watch(settings);
+  // A run stopped before its end keeps its results up to then, and says why.
+  auto stop_run = [&results](const std::string& why) {
+    results.solver.stopped_early = why + "; the run stops there and keeps its results up to then";
+    results.messages.push_back(results.solver.stopped_early);
+  };
   while (next_output < output_count) {
     const int flag = CVode(cvode.memory, settings.end_time, cvode.y, &time, CV_ONE_STEP);
     // CVODE gave up: say where and in what, and keep the results up to the last step reached.
@@ -423,21 +428,16 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       CVodeGetLastStep(cvode.memory, &last_step);
       load_state(state, time, N_VGetArrayPointer(cvode.y));
       char* flag_name = CVodeGetReturnFlagName(flag);
-      const std::string stop =
-          describe_integrator_failure(flag_name, time, last_step, limiting_states_of_last_step(model, state, cvode.memory, cvode.context, size)) +
-          "; the run stops there and keeps its results up to then";
+      const std::string failure =
+          describe_integrator_failure(flag_name, time, last_step, limiting_states_of_last_step(model, state, cvode.memory, cvode.context, size));
       std::free(flag_name);
-      results.solver.stopped_early = stop;
-      results.messages.push_back(stop);
+      stop_run(failure);
       break;
     }
     // A run that cannot make progress stops within its budgets, saying why and where.
     if (const std::string stall = watch_progress(settings, progress, cvode.memory, time); !stall.empty()) {
       load_state(state, time, N_VGetArrayPointer(cvode.y));
-      const std::string stop = stall + "; " + limiting_states_of_last_step(model, state, cvode.memory, cvode.context, size) +
-                               ". " + progress_advice + "; the run stops there and keeps its results up to then";
-      results.solver.stopped_early = stop;
-      results.messages.push_back(stop);
+      stop_run(stall + "; " + limiting_states_of_last_step(model, state, cvode.memory, cvode.context, size) + ". " + progress_advice);
       break;
     }
     // The quadrature at the step, to restart it from there.
@@ -475,11 +475,8 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
       }
       // A standard belt that has lost its path stops the run; the results so far are kept.
       if (!model.standard_belts.empty()) {
-        std::string stop = accept_standard_belt_step(model, state);
-        if (!stop.empty()) {
-          stop += "; the run stops there and keeps its results up to then";
-          results.solver.stopped_early = stop;
-          results.messages.push_back(stop);
+        if (const std::string lost = accept_standard_belt_step(model, state); !lost.empty()) {
+          stop_run(lost);
           break;
         }
       }

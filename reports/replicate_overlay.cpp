@@ -1,23 +1,12 @@
 #include "reports/replicate_overlay.hpp"
 
 #include "reports/gnuplot_plot.hpp"
+#include "reports/html_page.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace cvs {
-
-namespace {
-
-std::string three_decimals(double value) {
-  if (!std::isfinite(value)) return "n/a";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", value);
-  return buffer;
-}
-
-} // namespace
 
 int append_replicate_layers(const CurveComparison& comparison, int first_index, std::string& data,
                             std::vector<std::string>& clauses) {
@@ -47,9 +36,9 @@ int append_replicate_layers(const CurveComparison& comparison, int first_index, 
 
 std::string replicate_rating_line(const CurveComparison& comparison) {
   if (comparison.replicates.empty()) return {};
-  std::string line = "against the mean; corridor widened by the spread " + three_decimals(comparison.spread_corridor_rating) + "; each test R =";
+  std::string line = "against the mean; corridor widened by the spread " + html_page::rating(comparison.spread_corridor_rating) + "; each test R =";
   for (std::size_t i = 0; i < comparison.replicates.size(); ++i)
-    line += (i ? ", " : " ") + three_decimals(comparison.replicates[i].score.iso18571.overall);
+    line += (i ? ", " : " ") + html_page::rating(comparison.replicates[i].score.iso18571.overall);
   return line;
 }
 

@@ -148,11 +148,7 @@ void compare_with_replicates(const CurveComparisonRequest& request, const std::s
   const ReplicateCorridor corridor = replicate_corridor(tests, interval);
   comparison.measured = window_of(corridor.mean, request.from, request.to);
   comparison.simulated = window_of(interpolated_at(simulated_base, corridor.mean.time), request.from, request.to);
-  // The spread over the window: the mean's samples inside it.
-  for (std::size_t k = 0; k < corridor.mean.time.size(); ++k) {
-    const double t = corridor.mean.time[k];
-    if (t >= request.from - 1e-12 && (request.to <= request.from || t <= request.to + 1e-12)) comparison.spread.push_back(corridor.spread[k]);
-  }
+  comparison.spread = window_of(Signal{corridor.mean.time, corridor.spread}, request.from, request.to).values;
   for (std::size_t i = 0; i < corridor.tests.size(); ++i) {
     ReplicateCurve replicate;
     replicate.source = request.replicate_tests[i].string() + " : " + request.measured_channel;
@@ -236,13 +232,8 @@ ScalarComparison compare_scalar(const ScalarComparisonRequest& request, const Re
     std::tie(comparison.measured, comparison.uncertainty) = measured_value(request.measured_scalar);
     if (!request.replicate_scalars.empty()) {
       // Replicates: their mean, and their sample standard deviation as its uncertainty.
-      double sum = 0.0, squares = 0.0;
       for (const auto& name : request.replicate_scalars) comparison.replicate_values.push_back(measured_value(name).first);
-      for (double value : comparison.replicate_values) sum += value;
-      const double count = static_cast<double>(comparison.replicate_values.size());
-      comparison.measured = sum / count;
-      for (double value : comparison.replicate_values) squares += (value - comparison.measured) * (value - comparison.measured);
-      comparison.uncertainty = std::sqrt(squares / (count - 1.0));
+      std::tie(comparison.measured, comparison.uncertainty) = mean_and_sample_deviation(comparison.replicate_values);
       comparison.measured_source = request.measured.string() + " : the mean of " + joined(request.replicate_scalars);
     }
     comparison.relative_error = (comparison.simulated - comparison.measured) / std::abs(comparison.measured);

@@ -27,22 +27,28 @@ ReplicateCorridor replicate_corridor(const std::vector<Signal>& tests, double in
   ReplicateCorridor corridor;
   for (const Signal& test : tests) corridor.tests.push_back(resample(test, start, end, interval));
   const std::size_t samples = corridor.tests.front().time.size();
-  const double count = static_cast<double>(tests.size());
   corridor.mean.time = corridor.tests.front().time;
   corridor.mean.values.assign(samples, 0.0);
   corridor.spread.assign(samples, 0.0);
+  std::vector<double> at_time(tests.size());
   for (std::size_t k = 0; k < samples; ++k) {
-    double sum = 0.0;
-    for (const Signal& test : corridor.tests) sum += test.values[k];
-    const double mean = sum / count;
-    double squares = 0.0;
-    for (const Signal& test : corridor.tests) squares += (test.values[k] - mean) * (test.values[k] - mean);
-    if (!std::isfinite(mean) || !std::isfinite(squares))
+    for (std::size_t i = 0; i < tests.size(); ++i) at_time[i] = corridor.tests[i].values[k];
+    const auto [mean, deviation] = mean_and_sample_deviation(at_time);
+    if (!std::isfinite(mean) || !std::isfinite(deviation))
       throw std::invalid_argument("replicate corridor: a test has a non-finite value near t = " + std::to_string(corridor.mean.time[k]) + " s");
     corridor.mean.values[k] = mean;
-    corridor.spread[k] = std::sqrt(squares / (count - 1.0));
+    corridor.spread[k] = deviation;
   }
   return corridor;
+}
+
+std::pair<double, double> mean_and_sample_deviation(const std::vector<double>& values) {
+  const double count = static_cast<double>(values.size());
+  double sum = 0.0, squares = 0.0;
+  for (double value : values) sum += value;
+  const double mean = sum / count;
+  for (double value : values) squares += (value - mean) * (value - mean);
+  return {mean, std::sqrt(squares / (count - 1.0))};
 }
 
 double spread_corridor_rating(const std::vector<double>& mean, const std::vector<double>& spread,

@@ -8,6 +8,7 @@
 
 #include "pipeline/signal/signal.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace cvs {
@@ -17,6 +18,10 @@ struct ReplicateCorridor {
   std::vector<double> spread;    // sample standard deviation (n − 1 in the denominator) at each time of `mean`
   std::vector<Signal> tests;     // each test on the grid of `mean`
 };
+
+// The mean of `values` and their sample standard deviation (n − 1 in the denominator); `values`
+// must hold two or more.
+std::pair<double, double> mean_and_sample_deviation(const std::vector<double>& values);
 
 // The tests on the time range all of them cover, at `interval` (s), their mean and spread.
 // Throws std::invalid_argument for fewer than two tests, a test with fewer than two samples,
