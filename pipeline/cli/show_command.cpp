@@ -1,7 +1,9 @@
 // `cvs show`: a results file summarised (scalars, channels' ranges and extremes, solver
-// statistics, messages), or some of its channels printed as CSV.
+// statistics, messages), some of its channels printed as CSV, or its first sample in the layout of
+// CVS-IV's time-zero printout.
 #include "pipeline/cli/subcommand.hpp"
 #include "pipeline/run/results_file.hpp"
+#include "reports/time_zero_printout.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -38,6 +40,10 @@ int show_command(const std::vector<std::string>& arguments) {
   ResultsMetadata metadata;
   const Results results = read_results_file(arguments[0], &metadata);
   if (arguments.size() > 1 && arguments[1] == "--csv") return print_channels_as_csv(arguments, results);
+  if (arguments.size() > 1 && arguments[1] == "--time-zero") {
+    std::printf("%s", time_zero_printout(results).c_str());
+    return 0;
+  }
   std::printf("case %s, code %s, created %s\n", metadata.case_name.c_str(), metadata.code_version.c_str(),
               metadata.created_utc.c_str());
   // A quasi-static run counts equilibria and KINSOL's Newton iterations in the same fields.
@@ -66,6 +72,8 @@ int show_command(const std::vector<std::string>& arguments) {
 const Subcommand show_subcommand{"show", R"(  cvs show FILE.h5 [--csv CHANNEL...]   summarise a results file (scalars, channels with their
                                         range and the time of their extremes, solver statistics,
                                         messages), or print channels as CSV (time first)
+  cvs show FILE.h5 --time-zero          the first sample in the layout of CVS-IV's time-zero
+                                        printout (MAIN3D; the channels of an imported deck's case)
 )", show_command};
 
 } // namespace cvs

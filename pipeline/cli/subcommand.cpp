@@ -8,7 +8,7 @@ const std::vector<const Subcommand*>& subcommands() {
   static const std::vector<const Subcommand*> all{
       &run_subcommand,    &validate_subcommand,  &history_subcommand,    &show_subcommand,
       &score_subcommand,  &filter_subcommand,    &injury_subcommand,     &reference_subcommand,
-      &synthesize_subcommand, &diagnose_subcommand, &sweep_subcommand, &export_subcommand, &version_subcommand};
+      &synthesize_subcommand, &diagnose_subcommand, &sweep_subcommand, &export_subcommand, &import_deck_subcommand, &version_subcommand};
   return all;
 }
 

@@ -26,6 +26,7 @@ extern const Subcommand synthesize_subcommand;
 extern const Subcommand export_subcommand;
 extern const Subcommand diagnose_subcommand;
 extern const Subcommand sweep_subcommand;
+extern const Subcommand import_deck_subcommand;
 extern const Subcommand version_subcommand;
 
 // Every subcommand, in the order of the usage text.

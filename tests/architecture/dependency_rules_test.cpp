@@ -38,6 +38,8 @@ const std::map<std::string, std::set<std::string>>& allowed_dependencies() {
     r["pipeline/files"] = {};
     r["pipeline/ranks"] = {};
     r["pipeline/signal"] = {};
+    // Legacy decks made cases: text to JSON, beside the engine's rotations and results.
+    r["pipeline/deck"] = {"core"};
     r["pipeline/json"] = {"core", "pipeline/units"};
     r["pipeline/measured"] = {"core", "pipeline/units", "pipeline/json", "pipeline/files", "pipeline/signal"};
     r["pipeline/case"] = below_case;
@@ -58,6 +60,7 @@ const std::map<std::string, std::set<std::string>>& allowed_dependencies() {
     r["reports"].insert("pipeline/study");
     r["pipeline/cli"] = r["reports"];
     r["pipeline/cli"].insert("reports");
+    r["pipeline/cli"].insert("pipeline/deck");
     return r;
   }();
   return rules;
