@@ -58,8 +58,12 @@ void joint_space_inward(JointWorkspace& work, const Eigen::Matrix<double, N, 1>&
   }
   if (!has_parent) return;
   const Subspace u_d_inverse = inertia_times_subspace * inverse_joint_inertia;
+  // I^a = I^A - U D^-1 U^T, made exactly symmetric: the rounding's antisymmetric part,
+  // left in, grows along a chain (a straight 64-segment ball chain's root accelerations were noise).
   transmitted_inertia = work.articulated_inertia;
   transmitted_inertia.noalias() -= u_d_inverse * inertia_times_subspace.transpose();
+  const Mat6 symmetric = 0.5 * (transmitted_inertia + transmitted_inertia.transpose());
+  transmitted_inertia = symmetric;
   transmitted_bias = work.articulated_bias + transmitted_inertia * velocity_product;
   transmitted_bias.noalias() += u_d_inverse * bias_force;
 }

@@ -30,7 +30,9 @@ void ball_joint_torque(const Joint& joint, JointWorkspace& work, const Eigen::Re
   const Vec3 flexure_direction = Vec3::UnitZ().cross(child_z);
   const double sine = flexure_direction.norm();
 
-  const double flexure = std::acos(std::clamp(rotation(2, 2), -1.0, 1.0));
+  // atan2 of the sine and cosine, not acos of the cosine: acos resolves no flexure below about
+  // 1e-8 rad (1 - cos rounds to 0), which made the spring's torque noisy near a straight joint.
+  const double flexure = std::atan2(sine, rotation(2, 2));
   const double azimuth = std::atan2(rotation(2, 1), rotation(2, 0));
   const double torsion = std::atan2(rotation(0, 1) - rotation(1, 0), rotation(0, 0) + rotation(1, 1));
   const double flexure_rate = sine > smallest_flexure_sine ? relative_velocity.dot(flexure_direction) / sine : 0.0;

@@ -466,12 +466,20 @@ struct JointInitialState {
 
 enum class IntegrationMethod { adams, bdf };
 
+// The linear algebra of BDF's Newton iterations: a dense Jacobian by differences and its LU
+// (SUNDIALS dense; cost per Jacobian grows with the square of the states, its LU with the cube),
+// or GMRES without a matrix (SUNDIALS SPGMR: Jacobian-vector products by differences of the
+// right-hand side) preconditioned by each joint's own block (core/joint_block_preconditioner),
+// whose cost grows with the states.
+enum class LinearSolver { dense, krylov };
+
 struct SolverSettings {
   Analysis analysis = Analysis::dynamic;
   // BDF by default: the dummy's Coulomb ramps (2 F_c / full speed, e.g. 468 in-lb-s/rad at the
   // spine against a 0.02 lb-in-s^2 segment) make it stiff; on the 0.2 s dummy fall BDF takes
   // 219 steps where Adams takes 40,247. Smooth cases (pendulums, verification) choose Adams.
   IntegrationMethod method = IntegrationMethod::bdf;
+  LinearSolver linear_solver = LinearSolver::dense;
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
   double initial_step = 0.0; // s; 0 lets CVODE choose

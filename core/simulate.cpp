@@ -13,15 +13,18 @@
 #include "core/external_work.hpp"
 #include "core/harness_rebalance.hpp"
 #include "core/integrator_failure.hpp"
+#include "core/joint_block_preconditioner.hpp"
 #include "core/progress_watch.hpp"
 #include "core/restart_jacobian.hpp"
 #include "core/seated_equilibrium.hpp"
 #include "core/standard_belt_forces.hpp"
+#include "core/unloading_fallbacks.hpp"
 
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -30,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -75,6 +79,7 @@ struct Integration {
   std::vector<JointEvent> events;
   ForwardSensitivities* sensitivities = nullptr; // null: no forward sensitivities
   RestartJacobian* jacobian = nullptr;           // null: CVODE's own difference quotients
+  JointBlockPreconditioner* preconditioner = nullptr; // the Krylov solver's, or null
   // After the joint events' roots come one per contact (its contact measure: contact onset) and
   // one per air bag (its full inflation).
   int root_count() const { return static_cast<int>(events.size() + model->contacts.size() + model->airbags.size()); }
@@ -90,6 +95,26 @@ int jacobian_function(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian
                       N_Vector work_2, N_Vector work_3) {
   auto* integration = static_cast<Integration*>(user_data);
   return evaluate_restart_jacobian(*integration->jacobian, t, y, fy, jacobian, work_1, work_2, work_3);
+}
+
+// The Krylov solver's preconditioner: its joint blocks at y, or only refactored with the new
+// gamma when CVODE says the Jacobian is still good.
+int preconditioner_setup(sunrealtype t, N_Vector y, N_Vector, sunbooleantype jacobian_ok, sunbooleantype* jacobian_current,
+                         sunrealtype gamma, void* user_data) {
+  auto* integration = static_cast<Integration*>(user_data);
+  if (jacobian_ok) {
+    integration->preconditioner->refactor(gamma);
+    *jacobian_current = SUNFALSE;
+  } else {
+    integration->preconditioner->setup(*integration->model, *integration->state, t, N_VGetArrayPointer(y), gamma);
+    *jacobian_current = SUNTRUE;
+  }
+  return 0;
+}
+
+int preconditioner_solve(sunrealtype, N_Vector, N_Vector, N_Vector r, N_Vector z, sunrealtype, sunrealtype, int, void* user_data) {
+  static_cast<Integration*>(user_data)->preconditioner->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+  return 0;
 }
 
 // CVODES's sensitivity right-hand side, forwarded to the run's ForwardSensitivities.
@@ -178,38 +203,6 @@ void register_events(Cvode& cvode, Integration& integration) {
     std::vector<int> directions(count, +1);
     for (std::size_t i = 0; i < integration.events.size(); ++i) directions[i] = integration.events[i].direction;
     check(CVodeSetRootDirection(cvode.memory, directions.data()), "CVodeSetRootDirection", 0.0);
-  }
-}
-
-// The report warns that inconsistent R and G silently change R. Per contact, the unloading
-// built at its largest deflection so far: kept so the run can say, at its end, which R it used.
-struct UnloadingAtMaximum {
-  double deflection = 0.0;
-  ForceDeflectionHistory::Unloading unloading = ForceDeflectionHistory::Unloading::loading_curve;
-  double requested_r = 1.0, g = 0.0, obtained_r = 1.0;
-};
-
-void track_unloading(const State& state, std::vector<UnloadingAtMaximum>& tracked) {
-  for (std::size_t c = 0; c < tracked.size(); ++c) {
-    const ForceDeflectionHistory& history = state.contact_histories[c];
-    if (history.d_ref > tracked[c].deflection)
-      tracked[c] = {history.d_ref, history.unloading, history.r, history.g, history.obtained_r};
-  }
-}
-
-void report_unloading_fallbacks(const Model& model, const std::vector<UnloadingAtMaximum>& tracked, Results& results) {
-  using Unloading = ForceDeflectionHistory::Unloading;
-  for (std::size_t c = 0; c < tracked.size(); ++c) {
-    const UnloadingAtMaximum& at = tracked[c];
-    if (at.unloading != Unloading::zero_slope && at.unloading != Unloading::straight_line) continue;
-    char text[400];
-    std::snprintf(text, sizeof text,
-                  "contact %s: R = %.4g and G = %.4g are inconsistent at its maximum deflection, %.4g m; the unloading "
-                  "fell back to a %s, so it returns R = %.4g of the loading energy, not %.4g",
-                  model.contacts[c].name.c_str(), at.requested_r, at.g, at.deflection,
-                  at.unloading == Unloading::zero_slope ? "zero-slope quadratic" : "straight line", at.obtained_r,
-                  at.requested_r);
-    results.messages.push_back(text);
   }
 }
 
@@ -329,7 +322,14 @@ Results simulate(const Model& model, ForwardSensitivities* sensitivities) {
   // CVODE's own error printout is left out: a failure is reported by the run's message instead.
   check(CVodeSetErrHandlerFn(cvode.memory, quiet_error_handler, nullptr), "CVodeSetErrHandlerFn", 0.0);
   check(CVodeSStolerances(cvode.memory, settings.relative_tolerance, settings.absolute_tolerance), "CVodeSStolerances", 0.0);
-  if (bdf) {
+  std::optional<JointBlockPreconditioner> preconditioner;
+  if (bdf && settings.linear_solver == LinearSolver::krylov) {
+    preconditioner.emplace(model, state);
+    integration.preconditioner = &*preconditioner;
+    cvode.linear_solver = SUNLinSol_SPGMR(cvode.y, SUN_PREC_LEFT, 0, cvode.context);
+    check(CVodeSetLinearSolver(cvode.memory, cvode.linear_solver, nullptr), "CVodeSetLinearSolver", 0.0);
+    check(CVodeSetPreconditioner(cvode.memory, preconditioner_setup, preconditioner_solve), "CVodeSetPreconditioner", 0.0);
+  } else if (bdf) {
     cvode.matrix = SUNDenseMatrix(size, size, cvode.context);
     cvode.linear_solver = SUNLinSol_Dense(cvode.y, cvode.matrix, cvode.context);
     check(CVodeSetLinearSolver(cvode.memory, cvode.linear_solver, cvode.matrix), "CVodeSetLinearSolver", 0.0);

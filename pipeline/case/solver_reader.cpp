@@ -11,13 +11,17 @@ namespace cvs {
 SolverSettings read_solver(const JsonValue& value) {
   const JsonObject object = value.object();
   object.allow_only({"analysis", "method", "relative_tolerance", "absolute_tolerance", "initial_step", "max_step",
-                     "end_time", "output_interval", "max_steps", "max_wall_seconds", "min_step"});
+                     "end_time", "output_interval", "max_steps", "max_wall_seconds", "min_step", "linear_solver"});
   SolverSettings solver;
   if (auto analysis = object.find("analysis"))
     solver.analysis = analysis->choice({"dynamic", "quasi_static"}) == "quasi_static" ? Analysis::quasi_static
                                                                                         : Analysis::dynamic;
   if (auto method = object.find("method"))
     solver.method = method->choice({"adams", "bdf"}) == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
+  if (auto linear_solver = object.find("linear_solver")) {
+    solver.linear_solver = linear_solver->choice({"dense", "krylov"}) == "krylov" ? LinearSolver::krylov : LinearSolver::dense;
+    if (solver.method != IntegrationMethod::bdf) linear_solver->fail("a linear solver is BDF's: Adams iterates without one");
+  }
   auto positive = [&object](const std::string& key, Dimension dimension, double fallback) {
     const auto field = object.find(key);
     if (!field) return fallback;

@@ -72,6 +72,61 @@ TEST(ImpulseResponse, IsTheInverseOfTheMassMatrixFromKineticEnergy) {
   EXPECT_LT((mass * inverse - Eigen::MatrixXd::Identity(n, n)).norm(), 1e-9);
 }
 
+// The inertia pass of the articulated-body algorithm as I^A - U D^-1 U^T amplified its rounding
+// about 1.8 times per joint along a straight ball chain: at 64 segments the root's accelerations
+// changed by 300 rad/s^2 for a change of one unit in the last place of the attitudes. In the
+// congruence form P^T I^A P they are smooth; compared with M^-1 from the kinetic energy.
+TEST(ImpulseResponse, LongStraightBallChainIsTheInverseOfTheMassMatrixFromKineticEnergy) {
+  const Model model = test::straight_ball_chain(64);
+  State state = make_state(model);
+  const int n = state.velocity_size;
+  // A slight bend, so that no term vanishes by symmetry.
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
+    double* q = state.positions.data() + state.layout[j].position_offset;
+    q[1] = 1e-7 * std::sin(j);
+    q[2] = 1e-7 * std::cos(j);
+  }
+  Eigen::MatrixXd mass(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      const Eigen::VectorXd plus = Eigen::VectorXd::Unit(n, a) + Eigen::VectorXd::Unit(n, b);
+      const Eigen::VectorXd minus = Eigen::VectorXd::Unit(n, a) - Eigen::VectorXd::Unit(n, b);
+      mass(a, b) = mass(b, a) = 0.5 * (kinetic_energy(model, state, plus) - kinetic_energy(model, state, minus));
+    }
+  state.velocities.setZero();
+  compute_kinematics(model, state);
+  Eigen::MatrixXd inverse(n, n);
+  for (std::size_t j = 0; j < model.joints.size(); ++j)
+    for (int d = 0; d < 3; ++d) {
+      Vec6 unit = Vec6::Zero();
+      unit[d] = 1.0;
+      impulse_response(model, state, static_cast<int>(j), unit, inverse.col(state.layout[j].velocity_offset + d));
+    }
+  const Eigen::MatrixXd expected = mass.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  EXPECT_LT((inverse - expected).cwiseAbs().maxCoeff(), 1e-6 * expected.cwiseAbs().maxCoeff());
+}
+
+TEST(ForwardDynamics, LongStraightBallChainAccelerationsDoNotAmplifyRounding) {
+  const Model model = test::straight_ball_chain(64);
+  State state = make_state(model);
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
+    double* q = state.positions.data() + state.layout[j].position_offset;
+    q[1] = 1e-7 * std::sin(j);
+    q[2] = 1e-7 * std::cos(j);
+  }
+  forward_dynamics(model, state);
+  const Eigen::VectorXd first = state.accelerations;
+  // One unit in the last place of every attitude's x component.
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
+    double* q = state.positions.data() + state.layout[j].position_offset;
+    q[1] = std::nextafter(q[1], 1.0);
+  }
+  forward_dynamics(model, state);
+  const double largest = first.cwiseAbs().maxCoeff();
+  EXPECT_GT(largest, 10.0); // rad/s^2: the root swings under the chain's weight
+  EXPECT_LT((state.accelerations - first).cwiseAbs().maxCoeff(), 1e-9 * largest);
+}
+
 TEST(JointReactions, HangingPendulumPivotCarriesWeightAndCentripetalForce) {
   const double m = 3.0, i = 0.2, r = 0.4, rate = 2.0;
   const Model model = test::pin_pendulum(m, i, r, 0.0, rate);

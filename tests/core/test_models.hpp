@@ -195,4 +195,21 @@ inline Model mixed_chain(int count) {
   return model;
 }
 
+// A straight chain of `count` equal segments on ball joints (each 4.536 kg, 0.152 m long, the
+// issue's 10 lb segments), hung from the reference along z under gravity along x: a horizontal
+// cantilever, the case that long ball chains could not integrate.
+inline Model straight_ball_chain(int count) {
+  Model model;
+  model.name = "straight_ball_chain";
+  model.gravity = Vec3(standard_gravity, 0.0, 0.0);
+  for (int s = 0; s < count; ++s) {
+    model.segments.push_back(make_segment("s" + std::to_string(s), 4.536, Vec3(0.0565, 0.0565, 0.0226)));
+    model.joints.push_back(make_joint("j" + std::to_string(s), JointType::ball, s == 0 ? reference_frame : s - 1, s,
+                                      Vec3(0.0, 0.0, s == 0 ? 0.0 : 0.0762), Vec3(0.0, 0.0, -0.0762)));
+    model.initial_state.push_back(JointInitialState{});
+  }
+  finalize_model(model);
+  return model;
+}
+
 } // namespace cvs::test
