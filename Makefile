@@ -5,7 +5,7 @@ BUILD_DIR := build
 BUILD_TYPE := Release
 JOBS := 2
 DEBIAN_PACKAGES := g++ cmake make pkg-config libeigen3-dev libsundials-dev libhdf5-dev \
-                   nlohmann-json3-dev libnlopt-dev libboost-dev libopenmpi-dev openmpi-bin gnuplot-nox libgtest-dev libbenchmark-dev libxdmf-dev libxml2-dev chromium ccache
+                   nlohmann-json3-dev libnlopt-dev libboost-dev libopenmpi-dev openmpi-bin gnuplot-nox libgtest-dev libbenchmark-dev libxdmf-dev libxml2-dev libmujoco-dev chromium ccache
 
 .PHONY: all build build-tests configure deps test validate bench sanitize fuzz clean
 
