@@ -248,7 +248,7 @@ endif()
 
 # Fuzzers: one libFuzzer program per reader, each driving an entry point of tests/fuzz/.
 if(CVS_FUZZ)
-  foreach(entry case_loader iso_mme_reader measured_csv_reader)
+  foreach(entry case_loader iso_mme_reader measured_csv_reader deck_import)
     add_executable(fuzz_${entry} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzzer_main.cpp
                                  ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_entry_points.cpp)
     target_compile_definitions(fuzz_${entry} PRIVATE CVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CVS_FUZZ_ENTRY=${entry})

@@ -77,7 +77,7 @@ sanitize: deps
 # replays; the executions each target ran are printed at its end.
 FUZZ_DIR := build-fuzz
 FUZZ_SECONDS := 180
-FUZZ_TARGETS := case_loader iso_mme_reader measured_csv_reader
+FUZZ_TARGETS := case_loader iso_mme_reader measured_csv_reader deck_import
 fuzz:
 	@$(MAKE) --no-print-directory deps DEBIAN_PACKAGES="$(DEBIAN_PACKAGES) clang"
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCVS_FUZZ=ON

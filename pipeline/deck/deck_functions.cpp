@@ -83,7 +83,7 @@ int read_function(ImportState& state, int i) {
       last = i++;
       break;
     } else if (std::regex_search(line, match, tabular)) {
-      const long count = std::stol(match[1].str());
+      const long count = deck.digits(i, match[1].str(), "function card: the number of tabular points");
       deck.read(i, card);
       int k = deck.next_filled(i + 1);
       if (k >= deck.size()) deck.fail(i, 0, "function card: the table is missing");
@@ -160,7 +160,7 @@ int read_contacts(ImportState& state, int i) {
     std::smatch match;
     const std::string head = plain_digits(tokens[0].text);
     if (!std::regex_match(head, match, numbered)) break;
-    const long plane = std::stol(match[1].str());
+    const long plane = deck.digits(i, match[1].str(), "contact row: the plane");
     if (plane < 1 || plane > static_cast<long>(state.plane_names.size()))
       deck.fail(i, 0, "contact row: plane " + std::to_string(plane) + " is not one of the deck's planes");
     std::size_t k = 1;
@@ -174,7 +174,7 @@ int read_contacts(ImportState& state, int i) {
     }
     if (segment_code.empty()) deck.fail(i, tokens.size(), "contact row: expected the segment's number (\"<n>-\")");
     const std::size_t segment_token = k;
-    const long segment = std::stol(segment_code);
+    const long segment = deck.digits(i, segment_code, "contact row: the segment");
     if (segment < 1 || segment > static_cast<long>(state.segment_names.size()))
       deck.fail(i, segment_token, "contact row: segment " + segment_code + " is not one of the deck's segments");
     // Skip the segment code's second number, then collect the function numbers.

@@ -146,8 +146,8 @@ int read_joints(ImportState& state, int i) {
     std::size_t numbers_from = 5;
     if (std::regex_match(code_text, match, together)) {
       // "1-1": JNT and a negative PIN printed without a blank between them.
-      parent = std::stol(match[1].str());
-      pin = -std::stol(match[2].str());
+      parent = deck.digits(row, match[1].str(), "joint row: JNT");
+      pin = -deck.digits(row, match[2].str(), "joint row: PIN");
       run_together = true;
       numbers_from = 4;
     } else {
@@ -312,7 +312,10 @@ int read_attitudes(ImportState& state, int i) {
     // IVPR: the order the angles turn the segment, 1 yaw, 2 pitch, 3 roll (default 1 2 3).
     int order[3] = {1, 2, 3};
     if (v.size() >= 9)
-      for (int a = 0; a < 3; ++a) order[a] = static_cast<int>(v[6 + a]);
+      for (int a = 0; a < 3; ++a) {
+        if (v[6 + a] != 1.0 && v[6 + a] != 2.0 && v[6 + a] != 3.0) deck.fail(row, 8 + a, "attitude row: IVPR entries are 1, 2 or 3");
+        order[a] = static_cast<int>(v[6 + a]);
+      }
     Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
     for (int a = 0; a < 3; ++a) {
       const double angle = v[order[a] - 1] / degrees_per_radian;
@@ -353,8 +356,8 @@ int read_occupant(ImportState& state, int i) {
   std::smatch match;
   if (!std::regex_search(text, match, counts)) deck.fail(i, 0, "occupant card: expected \"CRASH VICTIM <name> <n> SEGMENTS <m> JOINTS\"");
   state.json["description"] = state.json["description"].get<std::string>() + " Occupant: " + match[1].str() + ".";
-  state.declared_segments = std::stoi(match[2].str());
-  state.declared_joints = std::stoi(match[3].str());
+  state.declared_segments = static_cast<int>(deck.digits(i, match[2].str(), "occupant card: the segments"));
+  state.declared_joints = static_cast<int>(deck.digits(i, match[3].str(), "occupant card: the joints"));
   state.occupant_line = i;
   state.notes.push_back("Card B.1 (" + line_span(deck, i, last) + "): the occupant's name to /description; " + match[2].str() +
                         " segments and " + match[3].str() + " joints, checked against the tables.");

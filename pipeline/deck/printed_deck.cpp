@@ -8,6 +8,9 @@ namespace cvs {
 
 namespace {
 
+// Characters of the longest line read (the appendices' tab-separated echoes reach about 300).
+constexpr std::size_t longest_line = 2000;
+
 // A UTF-8 continuation byte does not start a character.
 bool starts_character(char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }
 
@@ -41,6 +44,10 @@ PrintedDeck::PrintedDeck(std::string_view text, std::string file_name) : file_na
     line.number = number++;
     line.text = std::string(text.substr(start, end - start));
     if (!line.text.empty() && line.text.back() == '\r') line.text.pop_back();
+    // A printed card is at most a line printer's 132 columns; far longer lines are no deck.
+    if (line.text.size() > longest_line)
+      throw DeckError(file_name_ + ":" + std::to_string(line.number) + ": a line of " + std::to_string(line.text.size()) +
+                      " characters, longer than a printed deck's (" + std::to_string(longest_line) + ")");
     line.tokens = tokens_of(line.text);
     lines_.push_back(std::move(line));
     start = end + 1;
@@ -98,6 +105,12 @@ long PrintedDeck::integer(int index, std::size_t token, const std::string& what)
   if (token >= line.tokens.size()) fail(index, token, what + ": missing (the line ends before it)");
   const auto value = read_fortran_integer(line.tokens[token].text);
   if (!value) fail(index, token, what + ": \"" + line.tokens[token].text + "\" is not an integer");
+  return *value;
+}
+
+long PrintedDeck::digits(int index, const std::string& text, const std::string& what) const {
+  const auto value = read_fortran_integer(text);
+  if (!value || *value > 1000000000L || *value < -1000000000L) fail(index, 0, what + ": \"" + text + "\" is not a usable number");
   return *value;
 }
 

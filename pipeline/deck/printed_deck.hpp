@@ -63,6 +63,9 @@ public:
   long integer(int index, std::size_t token, const std::string& what) const;
   // Every token from `first` on as numbers; fails unless there are at least `count`.
   std::vector<double> numbers(int index, std::size_t first, std::size_t count, const std::string& what) const;
+  // Digits matched in a line's text (a count, a code run together) as a number, or the error
+  // when they do not fit one.
+  long digits(int index, const std::string& text, const std::string& what) const;
   [[noreturn]] void fail(int index, std::size_t token, const std::string& message) const;
 
 private:

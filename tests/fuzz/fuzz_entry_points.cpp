@@ -1,6 +1,7 @@
 #include "tests/fuzz/fuzz_entry_points.hpp"
 
 #include "pipeline/case/case_loader.hpp"
+#include "pipeline/deck/deck_import.hpp"
 #include "pipeline/json/case_error.hpp"
 #include "pipeline/measured/iso_mme.hpp"
 #include "pipeline/measured/measured_csv.hpp"
@@ -112,6 +113,11 @@ bool measured_csv_reader(const std::uint8_t* data, std::size_t size) {
   const fs::path file = scratch().root() / "input.csv";
   write_file(file, std::string_view(reinterpret_cast<const char*>(data), size));
   return accepted<MeasuredDataError>([&] { (void)read_measured_csv(file); });
+}
+
+bool deck_import(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  return accepted<DeckError>([&] { (void)import_printed_deck(text, "input.txt", "input"); });
 }
 
 } // namespace cvs::fuzz

@@ -1,7 +1,7 @@
 // One input of each fuzzed reader (make fuzz: clang's libFuzzer; the committed corpus and every
 // input a fuzzer found are replayed by tests/fuzz/fuzz_regressions_test.cpp). Each returns true
 // when the reader accepts the input, false when it refuses it with its own error, the one that
-// names the file (CaseError, MeasuredDataError); anything else escapes as a finding: another
+// names the file (CaseError, MeasuredDataError, DeckError); anything else escapes as a finding: another
 // exception, a crash, a hang, or a sanitizer's report.
 #pragma once
 
@@ -21,6 +21,10 @@ bool iso_mme_reader(const std::uint8_t* data, std::size_t size);
 
 // The input as a curve CSV (pipeline/measured/measured_csv).
 bool measured_csv_reader(const std::uint8_t* data, std::size_t size);
+
+// The input as a CVS-IV deck in the printed layout (pipeline/deck/deck_import), refused with
+// DeckError.
+bool deck_import(const std::uint8_t* data, std::size_t size);
 
 // The folder separator of iso_mme_reader's packed inputs.
 inline const std::string iso_mme_section_marker = "=== ";

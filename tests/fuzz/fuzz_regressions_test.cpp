@@ -53,7 +53,8 @@ TEST_P(FuzzInputs, EveryFoundInputIsAcceptedOrRefusedWithTheReadersOwnError) {
 
 INSTANTIATE_TEST_SUITE_P(Readers, FuzzInputs,
                          testing::Values(FuzzTarget{"case_loader", case_loader}, FuzzTarget{"iso_mme_reader", iso_mme_reader},
-                                         FuzzTarget{"measured_csv_reader", measured_csv_reader}),
+                                         FuzzTarget{"measured_csv_reader", measured_csv_reader},
+                                         FuzzTarget{"deck_import", deck_import}),
                          [](const testing::TestParamInfo<FuzzTarget>& info) { return info.param.name; });
 
 } // namespace

@@ -6,7 +6,7 @@
 set -eu
 out=tests/fuzz/corpus
 rm -rf "$out"
-mkdir -p "$out/case_loader" "$out/iso_mme_reader" "$out/measured_csv_reader"
+mkdir -p "$out/case_loader" "$out/iso_mme_reader" "$out/measured_csv_reader" "$out/deck_import"
 
 for case in cases/models/part572_50th.json cases/verification/compound_pendulum.json \
             cases/verification/free_chain_energy.json cases/dummy/part572_free_fall.json \
@@ -41,3 +41,7 @@ done
 for file in measured/verification/*/exact.csv; do
   head -n 40 "$file" > "$out/measured_csv_reader/$(basename "$(dirname "$file")").csv"
 done
+
+# The report's two printed decks, and Appendix B cut after its cards (no time-zero printout).
+cp cases/decks/appendix_b_torso_rubber_spine_run25.txt cases/decks/appendix_c_torso_pin_spine.txt "$out/deck_import/"
+sed '/^MAIN3D FUNCTIONS/,$d' cases/decks/appendix_b_torso_rubber_spine_run25.txt > "$out/deck_import/appendix_b_cards_only.txt"

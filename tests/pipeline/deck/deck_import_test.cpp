@@ -106,6 +106,26 @@ TEST(DeckImport, AnUnknownLineIsReportedWithItsLineAndReason) {
   EXPECT_TRUE(noted);
 }
 
+TEST(DeckImport, AnAttitudeOrderOtherThanOneTwoAndThreeIsRefused) {
+  std::ifstream in(test::source_directory / "cases/decks/appendix_c_torso_pin_spine.txt", std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string deck = text.str();
+  const std::string row = "2 LT\t0.0\t2.65000\t180.00000\t0.0\t-68.54338\t0.0\t1\t2\t3";
+  const auto at = deck.find(row);
+  ASSERT_NE(at, std::string::npos);
+  deck.replace(at, row.size(), "2 LT\t0.0\t2.65000\t180.00000\t0.0\t-68.54338\t0.0\t1\t2\t1e300");
+  const std::string message = test::error_message<DeckError>([&] { import_printed_deck(deck, "c.txt", "c"); }, "DeckError");
+  EXPECT_NE(message.find("attitude row: IVPR entries are 1, 2 or 3"), std::string::npos) << message;
+}
+
+TEST(DeckImport, CountsTooLargeForANumberAndOverlongLinesAreRefused) {
+  const std::string counts = import_error(damaged("4 SEGMENTS 4 JOINTS", "99999999999999999999 SEGMENTS 4 JOINTS"));
+  EXPECT_NE(counts.find("occupant card: the segments: \"99999999999999999999\" is not a usable number"), std::string::npos) << counts;
+  const std::string line = import_error(damaged("CARDS D.2", std::string(5000, 'x')));
+  EXPECT_EQ(line, "appendix_b.txt:96: a line of 5000 characters, longer than a printed deck's (2000)");
+}
+
 TEST(DeckImport, TextThatIsNoDeckIsRefused) {
   EXPECT_EQ(import_error("hello\nworld\n"), "appendix_b.txt: no segment table (SEGMENT I SYM PLOT ...): not a deck of the printed layout");
 }
