@@ -14,6 +14,16 @@ namespace {
 constexpr int settling_pass_factor = 20;
 // A pass moves nothing by more than this part of a stretch (ATB's step scaling, HPTURB).
 constexpr double largest_move_fraction = 0.25;
+// Webbing every stretch keeps (m): beyond its function's end the webbing force is held, so a
+// stretch past it no longer resists slip and could be drained to nothing (0/0 in its strain).
+constexpr double least_reference_length = 1e-6;
+
+// What a stretch may give up in one pass: its allowed part, but never below the least length.
+double webbing_room(const BeltStretchWorkspace& stretch) {
+  return std::min(largest_move_fraction * stretch.reference_length,
+                  std::max(0.0, stretch.reference_length - least_reference_length));
+}
+
 // Ties move a quarter of the way their own balance asks for in a pass: the full move, taken after
 // the points and slips of the same pass, overshoots and cycles with them. On the belted sled a
 // full move gave the latch plate 5900 in of travel in 140 ms, half of it 127 in, a quarter 16 in,
@@ -120,7 +130,7 @@ double slip_belt(const Model& model, State& state, const HarnessBelt& belt, Belt
   double factor = 1.0;
   for (int j = 0; j <= n; ++j) {
     const double gained = (j > 0 && work.sliding[j - 1] ? work.slip[j - 1] : 0.0) - (j < n && work.sliding[j] ? work.slip[j] : 0.0);
-    const double room = largest_move_fraction * work.stretches[work.play[j]].reference_length;
+    const double room = webbing_room(work.stretches[work.play[j]]);
     if (gained < -room) factor = std::min(factor, room / -gained);
   }
   double largest = 0.0;
@@ -193,7 +203,7 @@ double move_belt_points(const Model& model, State& state, const HarnessBelt& bel
       BeltStretchWorkspace& before = work.stretches[work.play[k - 1]];
       BeltStretchWorkspace& after = work.stretches[v];
       const double shifted = move.dot(frame.along) / (1.0 + 0.5 * (before.strain + after.strain));
-      const double room = largest_move_fraction * std::min(before.reference_length, after.reference_length);
+      const double room = std::min(webbing_room(before), webbing_room(after));
       const double transfer = std::clamp(shifted, -room, room);
       before.reference_length += transfer;
       after.reference_length -= transfer;
@@ -297,15 +307,19 @@ void update_points_in_play(const Model& model, State& state, int h) {
         const Vec3 c = segment.attitude * (belt_work.vertices[to].position - segment.position);
         const DeepestChordPoint deepest = deepest_chord_point(point_ellipsoid(model, point), a, c);
         if (deepest.level >= 1.0 - 1e-9) continue;
-        BeltVertexWorkspace& vertex = belt_work.vertices[v];
-        vertex.local = project_onto_ellipsoid(point_ellipsoid(model, point), deepest.point);
-        vertex.in_play = true;
-        const Vec3 position = segment.position + segment.attitude.transpose() * vertex.local;
+        const Vec3 local = project_onto_ellipsoid(point_ellipsoid(model, point), deepest.point);
+        const Vec3 position = segment.position + segment.attitude.transpose() * local;
         const double first_part = (position - belt_work.vertices[from].position).norm();
         const double second_part = (belt_work.vertices[to].position - position).norm();
+        const double share = first_part / std::max(first_part + second_part, 1e-300);
+        // A point coming back onto a neighbour would split off a stretch of no length (and no
+        // reference length: 0/0 in its strain); it waits until it comes back between them.
+        if (share < 1e-6 || share > 1.0 - 1e-6) continue;
+        BeltVertexWorkspace& vertex = belt_work.vertices[v];
+        vertex.local = local;
+        vertex.in_play = true;
         BeltStretchWorkspace& split = belt_work.stretches[from];
         const double whole = split.reference_length;
-        const double share = first_part / std::max(first_part + second_part, 1e-300);
         belt_work.stretches[v] = split;
         split.reference_length = whole * share;
         belt_work.stretches[v].reference_length = whole * (1.0 - share);
@@ -401,10 +415,11 @@ void initialize_harnesses(const Model& model, State& state) {
   for (std::size_t h = 0; h < model.harnesses.size(); ++h) {
     const Harness& harness = model.harnesses[h];
     HarnessWorkspace& work = state.harnesses[h];
-    // Unloaded (reference lengths huge), the points settle where a taut frictionless belt lies.
-    compute_harness_geometry(model, state, static_cast<int>(h));
+    // Unloaded (reference lengths huge), the points settle where a taut frictionless belt lies
+    // (the lengths set first: a stretch of no reference length has no strain, 0/0).
     for (BeltWorkspace& belt : work.belts)
       for (BeltStretchWorkspace& stretch : belt.stretches) stretch.reference_length = 1e30;
+    compute_harness_geometry(model, state, static_cast<int>(h));
     // Settled with every point on its surface first, so that a point placed badly is not lost.
     const int settling_passes = settling_pass_factor * std::max(harness.max_iterations, 10);
     double move = 0.0;

@@ -75,15 +75,17 @@ int skip_to_first_row(ImportState& state, int i, const std::string& card) {
 template <typename Row>
 int read_rows(ImportState& state, int i, const std::string& card, Row row, int& first, int& last) {
   PrintedDeck& deck = state.deck;
-  first = last = i;
+  first = -1;
   for (long k = 1;; ++k) {
     const int next = deck.next_filled(i);
     if (next >= deck.size() || read_fortran_integer(deck.line(next).tokens[0].text) != k) break;
     row(next, static_cast<int>(k));
     deck.read(next, card);
+    if (first < 0) first = next;
     last = next;
     i = next + 1;
   }
+  if (first < 0) deck.fail(std::min(i, deck.size() - 1), 0, card + ": the table has no rows (numbered from 1)");
   return i;
 }
 
@@ -434,11 +436,14 @@ ImportedDeck import_printed_deck(std::string_view text, const std::string& file_
       printed.read(i++, "heading");
       title_next = true;
     } else if (title_next) {
-      // Card A's two title lines.
-      const int second = printed.next_filled(i + 1);
-      json["description"] = json["description"].get<std::string>() + " Title: " + printed.normalized(i) + " / " + printed.normalized(second) + ".";
+      // Card A's two title lines (the second may be missing at the deck's end).
+      const int next = printed.next_filled(i + 1);
+      const bool two = next < printed.size();
+      const int second = two ? next : i;
+      json["description"] = json["description"].get<std::string>() + " Title: " + printed.normalized(i) +
+                            (two ? " / " + printed.normalized(second) : std::string()) + ".";
       printed.read(i, "title (card A)");
-      printed.read(second, "title (card A)");
+      if (two) printed.read(second, "title (card A)");
       state.notes.push_back("Card A (" + line_span(printed, i, second) + "): the title to /description.");
       title_next = false;
       i = second + 1;

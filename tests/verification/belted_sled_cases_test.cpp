@@ -10,8 +10,12 @@
 #include "tests/test_support/committed_cases.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace cvs {
@@ -107,6 +111,45 @@ TEST_F(BeltedSled, LowerFrictionAlongTheBeltAloneSlipsMoreAndMovesTheTiePointFur
   }
   EXPECT_GT(slip_slippery, 1.2 * slip);
   EXPECT_GT(sled_channel(slippery, "latch_plate.travel").back(), sled_channel(*harness, "latch_plate.travel").back());
+}
+
+// A set-up that once ended in NaN: the buckle held in the vehicle beside the hip (both belts
+// anchored there, as a rigid stalk holds it), the lap belt's points kept on the pelvis (ATB
+// KEEP). Its lap belt bottoms out its limiter and is stretched past the webbing function's end,
+// where the force is held; slip then drained one stretch's webbing to nothing (strain 5257 at
+// 107 ms, then 0/0). Every stretch now keeps 1e-6 m of webbing, and a point never comes back onto
+// a neighbour: the run completes and every channel stays finite.
+TEST(BeltedSledBuckleInTheVehicle, LapBeltPastItsWebbingEndStaysFinite) {
+  const auto file = test::committed_case_file("belted_sled/run2049_harness");
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json json = nlohmann::json::parse(text.str());
+  nlohmann::json& harness = json["harnesses"][0];
+  harness.erase("tie_points");
+  const nlohmann::json buckle = {{"anchor", "vehicle"}, {"position", {3.0, -7.5, 1.5}}};
+  nlohmann::json lap, shoulder;
+  for (const auto& belt : harness["belts"]) {
+    if (belt["name"] == "lap_right") lap = belt;
+    if (belt["name"] == "shoulder") shoulder = belt;
+  }
+  lap["name"] = "lap";
+  lap["to"] = buckle;
+  lap["points"].push_back({{"segment", "LT"}, {"ellipsoid", "E1"}, {"position", {3.0, -5.5, 2.5}}});
+  for (auto& point : lap["points"]) point["keep"] = true;
+  shoulder["to"] = buckle;
+  harness["belts"] = nlohmann::json::array({lap, shoulder});
+  nlohmann::json outputs = nlohmann::json::array();
+  for (const auto& output : json["outputs"])
+    if (output.value("kind", "") != "tie_point" && output.value("kind", "") != "belt") outputs.push_back(output);
+  outputs.push_back({{"name", "belt.lap"}, {"kind", "belt"}, {"belt", "lap"}});
+  outputs.push_back({{"name", "belt.shoulder"}, {"kind", "belt"}, {"belt", "shoulder"}});
+  json["outputs"] = outputs;
+  const Results results = simulate(load_case(file, json.dump()).model);
+  ASSERT_NEAR(results.time.back(), 0.14, 1e-9);
+  EXPECT_GT(*std::max_element(sled_channel(results, "belt.lap.strain").begin(), sled_channel(results, "belt.lap.strain").end()), 1.0);
+  for (const Channel& channel : results.channels)
+    for (double value : channel.values) ASSERT_TRUE(std::isfinite(value)) << channel.name;
 }
 
 TEST(BeltedSledStandardBelt, RunStopsWhereAFixedPointLeavesTheTangentPointsAndKeepsItsResults) {
