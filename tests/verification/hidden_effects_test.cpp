@@ -95,19 +95,20 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                          name_of);
 
 // The belted sled: known misses, kept visible here and not loosened (run them with
-// --gtest_also_run_disabled_tests; 220 s and 510 s on 2 cores, every candidate being whole 1.5 s
-// runs). The diagnosis names the planted effects first, in order, on the right belts, but its fits
-// stop short of the optimum, where the truth leaves a lower residual than the fit: the sled's runs
-// do not resolve the data's noise (the numerical spread is 44 times the noise's residual, as the
-// control below checks; the latch plate snaps across the pelvis about 50 ms in, and tighter
-// tolerances move the sensitivity elsewhere rather than remove it: README, "Why the fits stop
-// short"). The two sets, measured before the spread was added:
-// - belted_sled_chest_compliance: explained, at the noise floor; stiffness 655.5 against 650 lb/in
-//   (+0.9 %), softening ratio 0.529 against 0.6 (-12 %): the softer branch acts only between the
-//   knee (1300 lb) and the limiters' 1500 lb (residual 0.71 of the noise's, the truth's 0.46).
-// - belted_sled_limiter_and_slip: load_limiter_level on shoulder 1273 against 1250 lb (+1.8 %),
-//   then belt_slip_friction on lap_right 0.290 against 0.3 (-3.2 %), but 3.6 times the noise's
-//   residual (the truth's 0.25): unexplained, no fix.
+// --gtest_also_run_disabled_tests; about 210 s and 300 s on 2 cores, every candidate being whole
+// 1.5 s runs). The sled's runs do not resolve the data's noise: at half its tolerances the model
+// as given moves by 44 times the noise's residual (the control below checks it; the latch plate
+// snaps across the pelvis about 50 ms in: README, "Why the fits stop short"). Measured at 2775f4c,
+// after the articulated-body mend (the transmitted inertia made symmetric):
+// - belted_sled_chest_compliance: explained, at the noise floor (0.54 of the noise's residual,
+//   the truth's 0.46); stiffness 651.4 against 650 lb/in (+0.2 %), softening ratio 0.550 against
+//   0.6 (-8.3 %), both within the 10 %; it fails only the spread check (0.93 of the noise's
+//   residual at the fix), so the fit is not yet resolved by the runs (before the mend: 655.5 and
+//   0.529, -12 %).
+// - belted_sled_limiter_and_slip: load_limiter_level on shoulder first, then the second search
+//   picks load_limiter_level on lap_left, not belt_slip_friction on lap_right: unexplained at 6.0
+//   times the noise's residual, spread 27 (before the mend: 1273 lb, +1.8 %, and 0.290, -3.2 %,
+//   at 3.6 times).
 INSTANTIATE_TEST_SUITE_P(DISABLED_BeltedSled, HiddenEffects,
                          testing::Values(HiddenEffectCase{"belted_sled_chest_compliance", 1},
                                          HiddenEffectCase{"belted_sled_limiter_and_slip", 2}),
