@@ -1,6 +1,7 @@
 #include "core/joint_block_preconditioner.hpp"
 
 #include "core/forward_dynamics.hpp"
+#include "core/simulate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,9 +38,7 @@ JointBlockPreconditioner::JointBlockPreconditioner(const Model& model, const Sta
 }
 
 void JointBlockPreconditioner::setup(const Model& model, State& state, double time, const double* y, double gamma) {
-  state.time = time;
-  state.positions = Eigen::Map<const Eigen::VectorXd>(y, position_size_);
-  state.velocities = Eigen::Map<const Eigen::VectorXd>(y + position_size_, velocity_size_);
+  load_state(state, time, y);
   forward_dynamics(model, state);
   gather_torques(state, base_torques_);
   base_rates_ = state.position_derivatives;
@@ -88,8 +87,7 @@ void JointBlockPreconditioner::setup(const Model& model, State& state, double ti
       moved = moved_.head(moved.size());
     }
   }
-  // Back at y, with the articulated inertias of y for the blocks above already used.
-  forward_dynamics(model, state);
+  // The state is left where the last column moved it: every later use of it loads y first.
   refactor(gamma);
 }
 

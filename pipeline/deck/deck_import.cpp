@@ -71,22 +71,32 @@ int skip_to_first_row(ImportState& state, int i, const std::string& card) {
   return i;
 }
 
-// Rows k = 1, 2, ... of a table, each handed to `row(i, k)`; returns the line after the last.
+// Where a table's rows were and the line after them.
+struct TableRows {
+  int first = 0, last = 0, next = 0;
+};
+
+// A table from its heading line at `heading`: the heading and the column titles read as `card`,
+// then rows k = 1, 2, ... each handed to `row(i, k)`. A table without rows is a damaged card.
 template <typename Row>
-int read_rows(ImportState& state, int i, const std::string& card, Row row, int& first, int& last) {
+TableRows read_table(ImportState& state, int heading, const std::string& card, Row row) {
   PrintedDeck& deck = state.deck;
-  first = -1;
+  deck.read(heading, card);
+  int i = skip_to_first_row(state, heading + 1, card);
+  TableRows rows;
+  rows.first = -1;
   for (long k = 1;; ++k) {
     const int next = deck.next_filled(i);
     if (next >= deck.size() || read_fortran_integer(deck.line(next).tokens[0].text) != k) break;
     row(next, static_cast<int>(k));
     deck.read(next, card);
-    if (first < 0) first = next;
-    last = next;
+    if (rows.first < 0) rows.first = next;
+    rows.last = next;
     i = next + 1;
   }
-  if (first < 0) deck.fail(std::min(i, deck.size() - 1), 0, card + ": the table has no rows (numbered from 1)");
-  return i;
+  if (rows.first < 0) deck.fail(std::min(i, deck.size() - 1), 0, card + ": the table has no rows (numbered from 1)");
+  rows.next = i;
+  return rows;
 }
 
 nlohmann::ordered_json vector_of(const std::vector<double>& values, std::size_t first) {
@@ -103,12 +113,8 @@ int segment_index(ImportState& state, int i, std::size_t token, long number, con
 // Cards B.2 (B.1 and B.2 in Appendix C): weight, principal moments, ellipsoid, [principal axes].
 int read_segments(ImportState& state, int i) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "segments (cards B.2)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
   auto& segments = state.json["segments"] = nlohmann::ordered_json::array();
-  int first = 0, last = 0;
-  i = read_rows(state, i, card, [&](int row, int) {
+  const TableRows rows = read_table(state, i, "segments (cards B.2)", [&](int row, int) {
     const auto& tokens = deck.line(row).tokens;
     const std::size_t numbers = tokens.size() >= 2 ? tokens.size() - 2 : 0;
     const std::size_t from = (numbers == 11 || numbers == 14) ? 3 : 2;
@@ -121,23 +127,19 @@ int read_segments(ImportState& state, int i) {
     if (v.size() == 13 && (v[10] != 0.0 || v[11] != 0.0 || v[12] != 0.0)) segment["principal_axes_ypr"] = vector_of(v, 10);
     segment["ellipsoids"] = nlohmann::ordered_json::array({{{"name", name + "_ellipsoid"}, {"semi_axes", vector_of(v, 4)}, {"center", vector_of(v, 7)}}});
     segments.push_back(segment);
-  }, first, last);
-  state.notes.push_back("Cards B.2 (" + line_span(deck, first, last) + "): " + std::to_string(state.segment_names.size()) +
+  });
+  state.notes.push_back("Cards B.2 (" + line_span(deck, rows.first, rows.last) + "): " + std::to_string(state.segment_names.size()) +
                         " segments to /segments: weight (lb), principal moments (lb-s^2-in), one contact ellipsoid each, named <segment>_ellipsoid, its semi-axes and centre (in); the plot symbols are not used.");
-  return i;
+  return rows.next;
 }
 
 // CVS's joint code (Table 3-5's legend): |PIN| 1 a pin, 3 or 4 an Euler joint, else a ball;
 // negative: initially locked.
 int read_joints(ImportState& state, int i) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "joints (cards B.2)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
   auto& joints = state.json["joints"] = nlohmann::ordered_json::array();
-  int first = 0, last = 0;
   bool run_together = false, extra_column = false;
-  i = read_rows(state, i, card, [&](int row, int j) {
+  const TableRows rows = read_table(state, i, "joints (cards B.2)", [&](int row, int j) {
     const auto& tokens = deck.line(row).tokens;
     // Number, name, plot symbol, then JNT and PIN (or "JNT-PIN" run together), then the numbers.
     if (tokens.size() < 5) deck.fail(row, tokens.size(), "joint row: expected its number, name, plot symbol, JNT, PIN and 12 numbers");
@@ -178,13 +180,13 @@ int read_joints(ImportState& state, int i) {
     joint["frame_in_parent_ypr"] = vector_of(v, 6);
     joint["frame_in_child_ypr"] = vector_of(v, 9);
     joints.push_back(joint);
-  }, first, last);
-  std::string note = "Cards B.2 (" + line_span(deck, first, last) + "): " + std::to_string(state.joint_names.size()) +
+  });
+  std::string note = "Cards B.2 (" + line_span(deck, rows.first, rows.last) + "): " + std::to_string(state.joint_names.size()) +
                      " joints to /joints: joint J joins segment JNT(J) (parent) to segment J + 1 (child; the reference when J + 1 is past the last segment); PIN 1 a pin, 0 or 2 a ball, negative initially locked (Table 3-5); locations (in) and the joint frames' yaw, pitch, roll (deg) in both segments.";
   if (extra_column) note += " Its rows print 13 numbers; the 7th, 0 in every row, is not a field of the joint card and is not read.";
   if (run_together) note += " Its JNT and PIN are printed run together (\"1-1\"), read as JNT 1 and PIN -1, as Fortran's I fields would read them.";
   state.notes.push_back(note);
-  return i;
+  return rows.next;
 }
 
 int joint_row_index(ImportState& state, int row, const std::string& what) {
@@ -197,11 +199,7 @@ int joint_row_index(ImportState& state, int row, const std::string& what) {
 // Cards B.4: flexural and torsional springs (in-lb/deg^J, energy dissipation, stop deg).
 int read_springs(ImportState& state, int i) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "joint springs (cards B.4)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
-  int first = 0, last = 0;
-  i = read_rows(state, i, card, [&](int row, int) {
+  const TableRows rows = read_table(state, i, "joint springs (cards B.4)", [&](int row, int) {
     const int j = joint_row_index(state, row, "spring row");
     const std::vector<double> v = deck.numbers(row, 2, 10, "spring row (flexure: 3 coefficients, dissipation, stop; torsion: the same)");
     auto& joint = state.json["joints"][j];
@@ -212,39 +210,31 @@ int read_springs(ImportState& state, int i) {
     if (joint["type"] == "ball") joint["torsion"] = spring(5);
     else if (v[5] != 0.0 || v[6] != 0.0 || v[7] != 0.0 || v[8] != 0.0 || v[9] != 0.0)
       deck.report(row, "the torsional spring of pin joint " + joint["name"].get<std::string>() + " is not imported: a pin has no torsion", 7);
-  }, first, last);
-  state.notes.push_back("Cards B.4 (" + line_span(deck, first, last) + "): each joint's flexural and, for ball joints, torsional spring to /joints/*/flexure and /torsion (linear, quadratic, cubic in in-lb/deg^J, energy dissipation coefficient, stop in deg).");
-  return i;
+  });
+  state.notes.push_back("Cards B.4 (" + line_span(deck, rows.first, rows.last) + "): each joint's flexural and, for ball joints, torsional spring to /joints/*/flexure and /torsion (linear, quadratic, cubic in in-lb/deg^J, energy dissipation coefficient, stop in deg).");
+  return rows.next;
 }
 
 // Cards B.5: viscous and Coulomb damping and the locking conditions.
 int read_damping(ImportState& state, int i) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "joint damping (cards B.5)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
-  int first = 0, last = 0;
-  i = read_rows(state, i, card, [&](int row, int) {
+  const TableRows rows = read_table(state, i, "joint damping (cards B.5)", [&](int row, int) {
     const int j = joint_row_index(state, row, "damping row");
     const std::vector<double> v = deck.numbers(row, 2, 7, "damping row (viscous, Coulomb, full-friction speed, locked and unlocked torques, unlock speed, restitution)");
     state.json["joints"][j]["damping"] = {{"viscous", v[0]}, {"coulomb", v[1]}, {"full_coulomb_speed", v[2]}, {"locked_max_torque", v[3]},
                                           {"unlocked_min_torque", v[4]}, {"unlocked_min_speed", v[5] * degrees_per_radian}, {"restitution", v[6]}};
-  }, first, last);
-  state.notes.push_back("Cards B.5 (" + line_span(deck, first, last) + "): viscous (in-lb-s/deg) and Coulomb (in-lb) damping, full-friction speed (deg/s), locked and unlocked torques (in-lb), restitution to /joints/*/damping; the unlock speed, printed in rad/s, converted to deg/s.");
-  return i;
+  });
+  state.notes.push_back("Cards B.5 (" + line_span(deck, rows.first, rows.last) + "): viscous (in-lb-s/deg) and Coulomb (in-lb) damping, full-friction speed (deg/s), locked and unlocked torques (in-lb), restitution to /joints/*/damping; the unlock speed, printed in rad/s, converted to deg/s.");
+  return rows.next;
 }
 
 // Card B.6: CVS-IV's own convergence test per segment, which has no counterpart here.
 int read_convergence_test(ImportState& state, int i) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "convergence test (card B.6)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
-  int first = 0, last = 0;
-  i = read_rows(state, i, card, [&](int row, int) {
+  const TableRows rows = read_table(state, i, "convergence test (card B.6)", [&](int row, int) {
     deck.report(row, "CVS-IV's per-segment convergence test (card B.6) is not imported: the case's integrator (CVODE) works to the solver's relative and absolute tolerances instead", 2);
-  }, first, last);
-  return i;
+  });
+  return rows.next;
 }
 
 // Card A: units and gravity; the integration card.
@@ -278,7 +268,8 @@ void read_integration(ImportState& state, int i) {
     if (!number) deck.fail(i, 0, "integration card: expected " + key + " = <number>");
     return *number;
   };
-  const double steps = value("NSTEPS"), dt = value("DT"), h0 = value("H0"), hmax = value("HMAX"), hmin = value("HMIN");
+  const double steps = value("NSTEPS"), dt = value("DT"), h0 = value("H0"), hmax = value("HMAX");
+  value("HMIN"); // read, so that the card is checked whole; not used (below)
   auto& solver = state.json["solver"];
   solver["end_time"] = steps * dt;
   if (h0 > 0.0) solver["initial_step"] = h0;
@@ -290,25 +281,17 @@ void read_integration(ImportState& state, int i) {
 // Cards G.2 and G.3: positions and velocities (used for free segments only), attitudes.
 int read_positions(ImportState& state, int i, std::vector<std::vector<double>>& positions) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "initial positions (cards G.2)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
-  int first = 0, last = 0;
-  i = read_rows(state, i, card, [&](int row, int k) {
+  const TableRows rows = read_table(state, i, "initial positions (cards G.2)", [&](int row, int k) {
     segment_index(state, row, 0, k, "position row");
     positions.push_back(deck.numbers(row, 2, 6, "position row (x, y, z in, velocity x, y, z in/s)"));
-  }, first, last);
-  return i;
+  });
+  return rows.next;
 }
 
 int read_attitudes(ImportState& state, int i) {
   PrintedDeck& deck = state.deck;
-  const std::string card = "initial attitudes (cards G.3)";
-  deck.read(i, card);
-  i = skip_to_first_row(state, i + 1, card);
-  int first = 0, last = 0;
   auto& segments = state.json["initial_state"]["segments"];
-  i = read_rows(state, i, card, [&](int row, int k) {
+  const TableRows rows = read_table(state, i, "initial attitudes (cards G.3)", [&](int row, int k) {
     const int s = segment_index(state, row, 0, k, "attitude row");
     const std::vector<double> v = deck.numbers(row, 2, 6, "attitude row (yaw, pitch, roll deg, angular velocity x, y, z deg/s)");
     // IVPR: the order the angles turn the segment, 1 yaw, 2 pitch, 3 roll (default 1 2 3).
@@ -323,16 +306,15 @@ int read_attitudes(ImportState& state, int i) {
       const double angle = v[order[a] - 1] / degrees_per_radian;
       if (order[a] == 1) d = d * passive_z(angle);
       else if (order[a] == 2) d = d * passive_y(angle);
-      else if (order[a] == 3) d = d * passive_x(angle);
-      else deck.fail(row, 8 + a, "attitude row: IVPR entries are 1, 2 or 3");
+      else d = d * passive_x(angle);
     }
     const Eigen::Vector3d ypr = ypr_angles(d) * degrees_per_radian;
     auto rounded = [](double angle) { return std::abs(angle) < 1e-12 ? 0.0 : angle; };
     segments[state.segment_names[s]] = {{"orientation_ypr", {rounded(ypr[0]), rounded(ypr[1]), rounded(ypr[2])}},
                                         {"angular_velocity", vector_of(v, 3)}};
-  }, first, last);
-  state.notes.push_back("Cards G.3 (" + line_span(deck, first, last) + "): attitudes and angular velocities (deg/s) to /initial_state/segments. The printed angles turn the segment in the order IVPR gives (1 yaw, 2 pitch, 3 roll, default 1 2 3), D = R(first) R(second) R(third), and are rewritten as this format's yaw, pitch, roll (D = Rx(roll) Ry(pitch) Rz(yaw)): a roll of 180 deg flips the pitch's sign, as the deck's own time-zero printout shows (Appendix B: G.3 pitch +3.3852 deg for LT, MAIN3D -3.3852 deg).");
-  return i;
+  });
+  state.notes.push_back("Cards G.3 (" + line_span(deck, rows.first, rows.last) + "): attitudes and angular velocities (deg/s) to /initial_state/segments. The printed angles turn the segment in the order IVPR gives (1 yaw, 2 pitch, 3 roll, default 1 2 3), D = R(first) R(second) R(third), and are rewritten as this format's yaw, pitch, roll (D = Rx(roll) Ry(pitch) Rz(yaw)): a roll of 180 deg flips the pitch's sign, as the deck's own time-zero printout shows (Appendix B: G.3 pitch +3.3852 deg for LT, MAIN3D -3.3852 deg).");
+  return rows.next;
 }
 
 } // namespace
@@ -423,6 +405,7 @@ ImportedDeck import_printed_deck(std::string_view text, const std::string& file_
   std::vector<std::vector<double>> positions;
   bool title_next = false;
   bool has_units = false;
+  static const std::regex run_header(R"(^\d+ APR|^\d+ [A-Z]{3} \d{4} IRSIN)");
   for (int i = 0; i < printed.size();) {
     if (printed.is_blank(i)) {
       ++i;
@@ -463,7 +446,7 @@ ImportedDeck import_printed_deck(std::string_view text, const std::string& file_
         ++k;
       }
       i = k;
-    } else if (std::regex_search(line, std::regex(R"(^\d+ APR|^\d+ [A-Z]{3} \d{4} IRSIN)")) || line.find("IRSIN=") != std::string::npos) {
+    } else if (std::regex_search(line, run_header) || line.find("IRSIN=") != std::string::npos) {
       const auto restart = field_after(plain, "IRSIN");
       if (restart && read_fortran_number(*restart).value_or(0.0) != 0.0) printed.report(i, "a restart from a saved CVS-IV state (IRSIN) cannot be imported");
       else printed.read(i, "run header");

@@ -92,19 +92,23 @@ void PrintedDeck::fail(int index, std::size_t token, const std::string& message)
   throw DeckError(file_name_ + ":" + std::to_string(line.number) + ":" + std::to_string(column) + ": " + message);
 }
 
-double PrintedDeck::number(int index, std::size_t token, const std::string& what) const {
+const std::string& PrintedDeck::token_text(int index, std::size_t token, const std::string& what) const {
   const DeckLine& line = lines_[index];
   if (token >= line.tokens.size()) fail(index, token, what + ": missing (the line ends before it)");
-  const auto value = read_fortran_number(line.tokens[token].text);
-  if (!value) fail(index, token, what + ": \"" + line.tokens[token].text + "\" is not a number");
+  return line.tokens[token].text;
+}
+
+double PrintedDeck::number(int index, std::size_t token, const std::string& what) const {
+  const std::string& text = token_text(index, token, what);
+  const auto value = read_fortran_number(text);
+  if (!value) fail(index, token, what + ": \"" + text + "\" is not a number");
   return *value;
 }
 
 long PrintedDeck::integer(int index, std::size_t token, const std::string& what) const {
-  const DeckLine& line = lines_[index];
-  if (token >= line.tokens.size()) fail(index, token, what + ": missing (the line ends before it)");
-  const auto value = read_fortran_integer(line.tokens[token].text);
-  if (!value) fail(index, token, what + ": \"" + line.tokens[token].text + "\" is not an integer");
+  const std::string& text = token_text(index, token, what);
+  const auto value = read_fortran_integer(text);
+  if (!value) fail(index, token, what + ": \"" + text + "\" is not an integer");
   return *value;
 }
 

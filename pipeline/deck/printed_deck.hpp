@@ -69,6 +69,9 @@ public:
   [[noreturn]] void fail(int index, std::size_t token, const std::string& message) const;
 
 private:
+  // Token `token` of a line, or the error that the line ends before it.
+  const std::string& token_text(int index, std::size_t token, const std::string& what) const;
+
   std::string file_name_;
   std::vector<DeckLine> lines_;
   std::vector<std::string> read_as_;
