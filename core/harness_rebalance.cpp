@@ -29,8 +29,9 @@ double webbing_room(const BeltStretchWorkspace& stretch) {
 // full move gave the latch plate 5900 in of travel in 140 ms, half of it 127 in, a quarter 16 in,
 // with fewer balances stopping short (414, 236, 148 of 1400).
 constexpr double tie_relaxation = 0.25;
-// A tie pulled by less than this (N) stays put: the balance is indeterminate as the belts go slack.
-constexpr double smallest_tie_pull = 1.0;
+// A tie or point pulled by less than this (N) stays put: the balance is indeterminate as the belts
+// go slack, and a slack belt's points, moved by its geometry alone, crowd together.
+constexpr double smallest_belt_pull = 1.0;
 
 const Ellipsoid& point_ellipsoid(const Model& model, const BeltPoint& point) {
   return model.segments[point.segment].ellipsoids[point.ellipsoid];
@@ -169,6 +170,8 @@ double move_belt_points(const Model& model, State& state, const HarnessBelt& bel
     const Vec3& next = work.vertices[work.play[k + 1]].position;
     const double shortest = std::min(in.length, out.length);
     if (shortest <= 0.0) continue;
+    // A slack belt lies where it lies: nothing pulls its points along or across.
+    if (!settling && in.force + out.force < smallest_belt_pull) continue;
     // Along: Newton on the wrap asymmetry, its slope by a small trial move.
     double along_move = 0.0;
     const double asymmetry = wrap_asymmetry(previous, vertex.position, next, normal);
@@ -246,7 +249,7 @@ double move_ties(const Model& model, State& state, int h) {
     }
     if (!std::isfinite(shortest) || shortest <= 0.0) continue;
     // Belts all but slack hold the tie where it is: nothing worth a move pulls it.
-    if (pull.norm() < smallest_tie_pull) continue;
+    if (pull.norm() < smallest_belt_pull) continue;
     const Ellipsoid& ellipsoid = model.segments[tie.segment].ellipsoids[tie.ellipsoid];
     const SegmentWorkspace& segment = state.segments[tie.segment];
     const Vec3 normal = segment.attitude.transpose() * ellipsoid_outward_normal(ellipsoid, tie_work.local);

@@ -105,7 +105,7 @@ constexpr ComponentDescription component_descriptions[] = {
     {OutputRequest::Kind::airbag, "absolute_pressure", "absolute pressure of the bag's gas"},
     {OutputRequest::Kind::airbag, "volume", "gas volume: the bag ellipsoid's less the bodies pressed into it"},
     {OutputRequest::Kind::airbag, "volume_change", "gas volume less its value at the start"},
-    {OutputRequest::Kind::airbag, "relative_volume_change", "gas volume change over the gas volume at the start"},
+    {OutputRequest::Kind::airbag, "relative_volume_change", "gas volume change over the gas volume at the start (an inflating bag: over its full volume)"},
     {OutputRequest::Kind::airbag, "penetration_volume", "volume of the bodies inside the bag ellipsoid"},
     {OutputRequest::Kind::airbag, "scale", "the deploying bag's semi-axes over the full bag's (1 once full)"},
     {OutputRequest::Kind::airbag, "mass_in", "gas delivered by the supply (an inflating bag)"},
@@ -353,11 +353,14 @@ void OutputRecorder::record(const Model& model, const State& state, double time)
         const AirbagWorkspace& bag = state.airbags[request.airbag];
         const double gas_volume = bag.gas_volume;
         const Vec3 axis = model.airbags[request.airbag].orientation.row(0).transpose();
+        // An inflating bag starts with no gas: its change is taken over the full bag's volume.
+        const double start_volume = bag.start_gas_volume > 0.0 ? bag.start_gas_volume
+                                                               : ellipsoid_volume(model.airbags[request.airbag].semi_axes);
         const double values[] = {bag.gauge_pressure,
                                  bag.absolute_pressure,
                                  gas_volume,
                                  gas_volume - bag.start_gas_volume,
-                                 (gas_volume - bag.start_gas_volume) / bag.start_gas_volume,
+                                 (gas_volume - bag.start_gas_volume) / start_volume,
                                  bag.penetration_volume,
                                  (bag.center - bag.start_center).dot(axis),
                                  bag.scale,

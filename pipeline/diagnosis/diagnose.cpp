@@ -100,6 +100,34 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     context.screening = options.screening;
     DiagnosisSearch found = search_candidates(context, model, enabled, depth, options.threads, diagnosis.noise_floor,
                                               diagnosis.noise_floor_tolerance, options.ranks);
+    // A best fit short of the noise floor where the runs do not resolve the noise (their spread at
+    // half the tolerances): its residual is rugged there and the fits may have stopped in a minimum
+    // of the integration's making. The leading candidates are fitted again from coarse starts.
+    const CandidateDiagnosis* best = found.candidates.empty() ? nullptr : &found.candidates.front();
+    if (best && best->error.empty() && found.verdict != "nothing_missing" &&
+        best->objective_after > noise_objective_factor * context.noise_objective) {
+      std::vector<EnabledEffect> at_best = record_claims;
+      at_best.push_back(fitted_adjustment(*best, loaded.units));
+      const Results finer = run_with_effects(with_halved_tolerances(model), at_best);
+      const double spread = residual_spread(curve_residuals(channels, best->simulated), channel_residuals(channels, finer));
+      if (spread > numerical_spread_caution_fraction * context.noise_objective) {
+        std::set<std::string> not_again = enabled;
+        for (std::size_t k = coarse_refit_candidates; k < found.candidates.size(); ++k)
+          not_again.insert(found.candidates[k].effect + " " + found.candidates[k].on);
+        SearchContext coarse = context;
+        coarse.rugged = true;
+        DiagnosisSearch again = search_candidates(coarse, model, not_again, depth, options.threads, diagnosis.noise_floor,
+                                                  diagnosis.noise_floor_tolerance, options.ranks);
+        diagnosis.coarse_starts.push_back({depth, spread / std::max(context.noise_objective, 1e-300)});
+        if (!again.candidates.empty() && again.candidates.front().error.empty() &&
+            again.candidates.front().objective_after < best->objective_after) {
+          again.reason += format_numbers(" (the %.0f leading candidates fitted again from coarse starts: the runs at half "
+                                         "their tolerances moved by %.3g times the noise's residual at the first fit)",
+                                         static_cast<double>(coarse_refit_candidates), diagnosis.coarse_starts.back().spread);
+          found = std::move(again);
+        }
+      }
+    }
     const bool complete = found.verdict == "explained" || found.verdict == "parameter";
     const bool claimed = complete || found.verdict == "partly_explained";
     if (claimed) {

@@ -14,7 +14,10 @@
 //    the residual is significant (F test) and mends at least half of what the residual holds beyond
 //    the noise; others within 6 of its criterion that also reach the floor are alternatives the
 //    data cannot tell from it. Depth 2 repeats the search with the first claim in the model, each
-//    candidate starting from its first fit, then refits the claims together.
+//    candidate starting from its first fit, then refits the claims together. A search whose best
+//    fit stops short of the noise floor where the runs at half their tolerances move by more than
+//    a tenth of the noise's residual (a rugged residual, pipeline/diagnosis/numerical_spread)
+//    fits its three leading candidates again from a coarse sampling of their bounds.
 // 3. The verdict and the fix: "explained" (effects found) or "parameter" (model values corrected
 //    only) when the claims together bring the rating to the noise floor and the residual to the
 //    noise's; they are then the fix (the "effects" entries with their fitted values, the

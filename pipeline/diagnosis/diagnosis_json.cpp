@@ -89,6 +89,9 @@ nlohmann::json to_json(const Diagnosis& diagnosis) {
                           {"fix", diagnosis.fix},
                           {"jacobian", diagnosis.jacobian},
                           {"numerical_caution", diagnosis.numerical_caution}};
+  document["coarse_starts"] = nlohmann::json::array();
+  for (const Diagnosis::CoarseStart& start : diagnosis.coarse_starts)
+    document["coarse_starts"].push_back({{"depth", start.depth}, {"spread", start.spread}});
   document["leads"] = diagnosis.leads;
   // The ratings, objectives and wall time, each under its member's name.
   constexpr std::pair<const char*, double Diagnosis::*> numbers[] = {

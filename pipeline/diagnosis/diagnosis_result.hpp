@@ -146,6 +146,14 @@ struct Diagnosis {
   // claimed); the caution when that spread limits the fits (empty otherwise).
   double numerical_spread = 0.0;
   std::string numerical_caution;
+  // The searches whose best fit stopped short of the noise floor where the runs do not resolve the
+  // noise (their spread there over the noise's residual above numerical_spread_caution_fraction):
+  // their leading candidates were fitted again from a coarse sampling of their bounds.
+  struct CoarseStart {
+    int depth = 0;
+    double spread = 0.0; // over the noise's residual
+  };
+  std::vector<CoarseStart> coarse_starts;
   double wall_seconds = 0.0;
   // Where the fits' Jacobians came from, and why differences where sensitivities were asked for.
   std::string jacobian;

@@ -227,6 +227,7 @@ CandidateDiagnosis diagnose_candidate(const SearchContext& context, const Candid
                          .jacobian = context.jacobian};
     settings.max_iterations = max_iterations;
     settings.refine = resumed != nullptr;
+    settings.rugged = context.rugged;
     // The start's run is known: the base model's for a correction at no change, the screening fit's.
     std::vector<double> resumed_residuals;
     if (resumed) {

@@ -24,6 +24,8 @@ inline constexpr double least_floor_tolerance = 0.02;
 // A residual within this multiple of the noise's own sum of squares is noise (the lab's offsets
 // and the estimate's scatter take some of the margin).
 inline constexpr double noise_objective_factor = 2.0;
+// Candidates fitted again from coarse starts when a search's best fit is rugged (pipeline/diagnosis/diagnose).
+inline constexpr std::size_t coarse_refit_candidates = 3;
 
 // printf of up to three numbers, for the reasons and the evidence.
 std::string format_numbers(const char* pattern, double a, double b = 0.0, double c = 0.0);
@@ -52,6 +54,7 @@ struct SearchContext {
   int max_evaluations = 90;
   JacobianSource jacobian = JacobianSource::run_differences;
   bool screening = true; // candidates far behind after one iteration are not fitted further
+  bool rugged = false;    // the runs do not resolve the noise: every fit starts from a coarse sampling
   // The kinds of element the candidates attach to (the case's "diagnosis" targets); empty: all.
   std::vector<std::string> targets;
 };

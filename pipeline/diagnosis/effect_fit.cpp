@@ -456,7 +456,7 @@ EffectFit fit_effects(const Model& base, const std::vector<DiagnosisChannel>& ch
   for (const auto& seed : seeds) problem.objective(unit_point(seed));
   // (A time on a linear scale is a shift, which may match a curve a period off; a time constant,
   // on a logarithmic one, moves the residual one way.)
-  bool multimodal = false;
+  bool multimodal = settings.rugged;
   for (const Coordinate& coordinate : problem.coordinates) {
     const EffectParameter& parameter = adjustment_parameters(effects[coordinate.effect].type)[coordinate.parameter];
     multimodal = multimodal || parameter.dimension == "frequency" || (parameter.dimension == "time" && !parameter.logarithmic);

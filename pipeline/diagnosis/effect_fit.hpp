@@ -2,7 +2,7 @@
 // to measured curves: bounded nonlinear least squares on the normalised residuals of every
 // compared channel by Levenberg-Marquardt with forward-difference Jacobians of whole runs (a
 // coarse start sampling only where the residual may have several minima: frequencies, time
-// offsets), Powell's BOBYQA (NLopt) where a parameter has no smooth sensitivity, and the
+// offsets, runs that do not resolve the noise), Powell's BOBYQA (NLopt) where a parameter has no smooth sensitivity, and the
 // parameters' standard errors from the Jacobian at the optimum (Gauss-Newton covariance).
 #pragma once
 
@@ -84,6 +84,9 @@ struct FitSettings {
   const Results* base_run = nullptr; // the run of `base`: sensor effects and record offsets reuse it
   std::vector<EnabledEffect> fixed{}; // adjustments applied to every run unchanged, not fitted
   bool refine = false;               // the given values are near the optimum (a joint refit): no coarse start
+  // The runs do not resolve the data's noise (pipeline/diagnosis/numerical_spread): the residual is
+  // rugged and may have several minima, so the fit starts from a coarse sampling, as for a frequency.
+  bool rugged = false;
   int threads = 1;                   // the runs of a Jacobian in parallel
   JacobianSource jacobian = JacobianSource::run_differences;
   // The residuals and curves at the starting values when they are known without a run (both or neither).

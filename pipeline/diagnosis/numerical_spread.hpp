@@ -4,12 +4,14 @@
 // the measured samples, as a sum of squares in the objective's units (the normalised residuals
 // of pipeline/diagnosis/effect_fit). A converged model moves far less than the data's noise: the
 // pendulums by about 1e-9 of the noise's residual, the air-bag sled by 1.5e-4. A run can also
-// amplify its own integration error. The belted sled does: its latch plate snaps across the
-// pelvis about 50 ms in, and there a change of 1e-7 in one parameter moves the curves as much as
-// a change of 1 %. At its committed tolerances it moves by 44 times the noise's residual. Tighter
-// tolerances (1e-5 and a balance to 1e-6) bring that to 0.011 for the model as given, but to 76
-// with a stiffer chest fitted. Then the fits resolve parameters no more finely than this spread,
-// and the diagnosis cautions.
+// amplify its own integration error. The belted sled does: where its latch plate slides up the
+// pelvis, about 42 ms in, no equilibrium of the tie is near, and there a change of 1e-7 in one
+// parameter can move the curves as much as a change of 1 %. Balanced to 1e-3 in 60 passes its
+// belts stopped short of equilibrium and the model as given moved by 44 times the noise's
+// residual; balanced to 1e-6 it moves by less than a tenth of it, but a fitted chest or limiter
+// still moves it by up to 90 times. Then the fits resolve parameters no more finely than this
+// spread, the diagnosis cautions, and a search whose best fit stops short of the noise floor
+// there fits its leading candidates again from coarse starts (pipeline/diagnosis/diagnose).
 #pragma once
 
 #include "core/model.hpp"

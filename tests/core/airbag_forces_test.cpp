@@ -52,7 +52,7 @@ Model deploying_bag(double ball_radius, const Vec3& ball_at, bool accommodate, d
   contact.target = AirbagContact::Target::ellipsoid;
   bag.contacts.push_back(contact);
   model.airbags.push_back(bag);
-  model.outputs.push_back(test::bag_output("bag", OutputRequest::Kind::airbag, {"pressure", "volume", "travel"}));
+  model.outputs.push_back(test::bag_output("bag", OutputRequest::Kind::airbag, {"pressure", "volume", "travel", "relative_volume_change"}));
   model.outputs.push_back(test::bag_output("bag.ball", OutputRequest::Kind::airbag_contact, {"depth"}, 0));
   model.solver.method = IntegrationMethod::adams;
   model.solver.relative_tolerance = 1e-10;
@@ -98,6 +98,9 @@ TEST(AirbagForces, BagWithNothingInItsWayDeploysAndFillsAsItsSupplysClosedFormsS
     }
   }
   EXPECT_GT(pressure.back(), 0.0) << "the supply's last 2 % pressurise the full bag";
+  // It starts with no gas: its volume change is over the full bag's volume (not 0/0).
+  const std::vector<double>& change = test::channel(results, "bag.relative_volume_change");
+  for (std::size_t k = 0; k < results.time.size(); ++k) EXPECT_NEAR(change[k], volume[k] / full_volume, 1e-12);
   // Before the supply opens (2 ms) the bag is a point: the ball's depth is 0, not a NaN.
   EXPECT_EQ(test::channel(results, "bag.ball.depth").front(), 0.0);
 }

@@ -85,6 +85,27 @@ TEST(HarnessRebalance, FrictionlessBeltOverASphereEndsWithEqualStrainsAndPointFo
   for (int v = 1; v <= 6; ++v) EXPECT_NEAR(work.vertices[v].local.y(), 0.0, 1e-5);
 }
 
+// A slack belt carries nothing, so nothing moves its points: moved by the wrap's geometry alone
+// they crowded together, and a stretch of 1.6 mm drained to no webbing held 111 kN on the
+// belted sled's pelvis.
+TEST(HarnessRebalance, SlackBeltsPointsStayWhereTheyLieOnTheirSurface) {
+  const Model model = belt_over_sphere(0.5, 1.0, 0.2);
+  State state = test::settled_state(model);
+  const BeltWorkspace& work = state.harnesses[0].belts[0];
+  ASSERT_EQ(work.play.size(), 8u);
+  std::vector<Vec3> before;
+  for (const BeltVertexWorkspace& vertex : work.vertices) before.push_back(vertex.local);
+  // The sphere 1 cm aside, the belt still slack: a taut belt's points would slide to wrap it
+  // symmetrically again.
+  test::set_free_position(model, state, 0, Vec3(0.01, 0.0, 0.0));
+  double move = 0.0;
+  rebalance_harness(model, state, 0, 200, 1e-9, move);
+  for (std::size_t k = 0; k + 1 < work.play.size(); ++k) EXPECT_EQ(work.stretches[work.play[k]].force, 0.0);
+  for (int v = 1; v <= 6; ++v) EXPECT_EQ(work.vertices[v].local, before[v]) << "point " << v;
+  EXPECT_EQ(total_slip(work), 0.0);
+  EXPECT_EQ(move, 0.0);
+}
+
 TEST(HarnessRebalance, BelowTheFrictionLimitNothingSlips) {
   const Model model = capstan_rig(8, 0.5, -0.002);
   State state = test::settled_state(model);

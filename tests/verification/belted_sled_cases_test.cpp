@@ -89,10 +89,8 @@ TEST_F(BeltedSled, ReportsRejectedFrictionSlipsMoreAndMovesTheTiePointFurtherTha
   EXPECT_GT(slip_low, 1.2 * slip);
   EXPECT_GT(sled_channel(*low_friction, "latch_plate.travel").back(),
             1.2 * sled_channel(*harness, "latch_plate.travel").back());
-  // And its poor loading: the chest is loaded harder, over 20 % above R2050G's set.
-  const std::vector<double>& chest = sled_channel(*harness, "chest.accel.r");
-  const std::vector<double>& chest_low = sled_channel(*low_friction, "chest.accel.r");
-  EXPECT_GT(*std::max_element(chest_low.begin(), chest_low.end()), 1.2 * *std::max_element(chest.begin(), chest.end()));
+  // (The report says nothing of the chest. A harder chest load, 37.5 against 24.3 g, came with
+  // balances stopped short of their equilibrium; converged, the two sets load it alike.)
 }
 
 TEST_F(BeltedSled, LowerFrictionAlongTheBeltAloneSlipsMoreAndMovesTheTiePointFurther) {

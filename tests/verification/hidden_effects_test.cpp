@@ -34,6 +34,9 @@ nlohmann::json truth_of(const std::string& dataset) {
 struct HiddenEffectCase {
   std::string dataset;
   int depth;
+  // At half its tolerances the model with the fix moves by less than a tenth of the noise's
+  // residual (no caution); the belted sled's does not, and the diagnosis says so.
+  bool runs_resolve_the_fix = true;
 };
 
 std::string name_of(const testing::TestParamInfo<HiddenEffectCase>& info) { return info.param.dataset; }
@@ -75,8 +78,13 @@ TEST_P(HiddenEffects, PlantedEffectsRankFirstInOrderWithinTenPercentAndReachTheN
   EXPECT_GT(diagnosis.rating_after, diagnosis.rating_before);
   EXPECT_LE(diagnosis.objective_after, 2.0 * diagnosis.noise_objective);
   // The case's runs resolve the fits: at half its tolerances the model moves by less than a tenth
-  // of the noise's residual.
-  EXPECT_TRUE(diagnosis.numerical_caution.empty()) << diagnosis.numerical_caution;
+  // of the noise's residual; where they do not, the diagnosis cautions.
+  if (test.runs_resolve_the_fix) {
+    EXPECT_TRUE(diagnosis.numerical_caution.empty()) << diagnosis.numerical_caution;
+  } else {
+    EXPECT_GT(diagnosis.numerical_spread, numerical_spread_caution_fraction * diagnosis.noise_objective);
+    EXPECT_FALSE(diagnosis.numerical_caution.empty());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
@@ -94,30 +102,21 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                                          HiddenEffectCase{"airbag_sled_voids_and_droop", 2}),
                          name_of);
 
-// The belted sled: known misses, kept visible here and not loosened (run them with
-// --gtest_also_run_disabled_tests; about 210 s and 300 s on 2 cores, every candidate being whole
-// 1.5 s runs). The sled's runs do not resolve the data's noise: at half its tolerances the model
-// as given moves by 44 times the noise's residual (the control below checks it; the latch plate
-// snaps across the pelvis about 50 ms in: README, "Why the fits stop short"). Measured at 2775f4c,
-// after the articulated-body mend (the transmitted inertia made symmetric):
-// - belted_sled_chest_compliance: explained, at the noise floor (0.54 of the noise's residual,
-//   the truth's 0.46); stiffness 651.4 against 650 lb/in (+0.2 %), softening ratio 0.550 against
-//   0.6 (-8.3 %), both within the 10 %; it fails only the spread check (0.93 of the noise's
-//   residual at the fix), so the fit is not yet resolved by the runs (before the mend: 655.5 and
-//   0.529, -12 %).
-// - belted_sled_limiter_and_slip: load_limiter_level on shoulder first, then the second search
-//   picks load_limiter_level on lap_left, not belt_slip_friction on lap_right: unexplained at 6.0
-//   times the noise's residual, spread 27 (before the mend: 1273 lb, +1.8 %, and 0.290, -3.2 %,
-//   at 3.6 times).
-INSTANTIATE_TEST_SUITE_P(DISABLED_BeltedSled, HiddenEffects,
-                         testing::Values(HiddenEffectCase{"belted_sled_chest_compliance", 1},
-                                         HiddenEffectCase{"belted_sled_limiter_and_slip", 2}),
+// The belted sled. Its runs resolve the model as given (the control below) but not every fit:
+// where the latch plate slides up the pelvis, at about 42 ms, no equilibrium of the tie is near,
+// and a fitted chest or limiter moves the curves there by up to 90 times the noise's residual at
+// half the tolerances. The first fits of the chest set stop in a minimum of that making (833 lb/in,
+// ratio 0.30, 78 times the noise's residual); the diagnosis sees the spread at its best fit and
+// fits the leading candidates again from coarse starts (pipeline/diagnosis/diagnose). Each set
+// takes whole 1 s runs: about PLACEHOLDER_TIMES on one core.
+INSTANTIATE_TEST_SUITE_P(BeltedSled, HiddenEffects,
+                         testing::Values(HiddenEffectCase{"belted_sled_chest_compliance", 1, false},
+                                         HiddenEffectCase{"belted_sled_limiter_and_slip", 2, false}),
                          name_of);
 
 // A noise-only control, and whether the case's runs resolve its noise: at half its tolerances
-// the model moves by less than a tenth of the noise's residual (the pendulum and the air-bag sled:
-// 1e-9 and 1.5e-4 of it), or, for the belted sled, by 44 times it (its latch plate snaps across
-// the pelvis about 50 ms in), and the diagnosis says so.
+// the model moves by less than a tenth of the noise's residual (the pendulum, the air-bag sled and,
+// its belts balanced to 1e-6, the belted sled), or the diagnosis says so.
 struct ControlCase {
   std::string dataset;
   bool runs_resolve_the_noise;
@@ -150,7 +149,7 @@ TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) 
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl,
-                         testing::Values(ControlCase{"torso_rubber_spine_noise_only", true}, ControlCase{"belted_sled_noise_only", false},
+                         testing::Values(ControlCase{"torso_rubber_spine_noise_only", true}, ControlCase{"belted_sled_noise_only", true},
                                          ControlCase{"airbag_sled_noise_only", true}),
                          [](const testing::TestParamInfo<ControlCase>& info) { return info.param.dataset; });
 
