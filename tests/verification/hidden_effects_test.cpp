@@ -48,6 +48,8 @@ TEST_P(HiddenEffects, PlantedEffectsRankFirstInOrderWithinTenPercentAndReachTheN
   const nlohmann::json truth = truth_of(test.dataset);
   DiagnosisOptions options;
   options.depth = test.depth;
+  // The belted sled's whole 1 s runs on both cores: its two sets are the suite's longest tests.
+  if (!test.runs_resolve_the_fix) options.threads = 2;
   const Diagnosis diagnosis = diagnose(test::committed_case_file("hidden_effects/" + test.dataset), options);
   const nlohmann::json& planted = truth["effects"];
   ASSERT_GE(diagnosis.searches.size(), planted.size());
