@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
 // half the tolerances. The first fits of the chest set stop in a minimum of that making (833 lb/in,
 // ratio 0.30, 78 times the noise's residual); the diagnosis sees the spread at its best fit and
 // fits the leading candidates again from coarse starts (pipeline/diagnosis/diagnose). Each set
-// takes whole 1 s runs: about PLACEHOLDER_TIMES on one core.
+// takes whole 1 s runs: about 4 and 6 minutes on one core.
 INSTANTIATE_TEST_SUITE_P(BeltedSled, HiddenEffects,
                          testing::Values(HiddenEffectCase{"belted_sled_chest_compliance", 1, false},
                                          HiddenEffectCase{"belted_sled_limiter_and_slip", 2, false}),
