@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                          name_of);
 
 // The belted sled. Its runs resolve the model as given (the control below) but not every fit:
-// where the latch plate slides up the pelvis, at about 42 ms, no equilibrium of the tie is near,
+// where the latch plate slides up the pelvis, at about 50 ms (42 ms with a softer chest), no equilibrium of the tie is near,
 // and a fitted chest or limiter moves the curves there by up to 90 times the noise's residual at
 // half the tolerances. The first fits of the chest set stop in a minimum of that making (833 lb/in,
 // ratio 0.30, 78 times the noise's residual); the diagnosis sees the spread at its best fit and
