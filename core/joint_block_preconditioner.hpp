@@ -5,9 +5,10 @@
 // torques over D_j, the inertia its dofs see in the articulated-body algorithm with every other
 // joint free (Featherstone 2008, ch. 7). The derivatives come from differences of the joint
 // torques with one coordinate of every joint moved at once (each joint's torque and coordinate
-// rates depend on its own coordinates alone): one evaluation of the forward dynamics at y
-// and one per coordinate of the widest joint (at most 14 with a free joint) per setup, whatever the number of segments. Contacts, belts and bags are left to the Krylov
-// iterations. The blocks live in workspaces sized once (no allocation in setup or solve).
+// rates depend on its own coordinates alone): one evaluation of the forward dynamics at y and
+// one per coordinate of the widest joint (at most 14 with a free joint) per setup, whatever the
+// number of segments. Contacts, belts and bags are left to the Krylov iterations. The blocks
+// live in workspaces sized once (no allocation in setup or solve).
 #pragma once
 
 #include "core/model.hpp"

@@ -33,6 +33,13 @@ nlohmann::json adjustment_json(const Model& model, const EnabledEffect& adjustme
   return effect_to_json(adjustment, units);
 }
 
+// How far `model` with `adjustments`, run at half its tolerances, moves from the residuals
+// `nominal` of its nominal run (pipeline/diagnosis/numerical_spread).
+double half_tolerance_spread(const Model& model, const std::vector<EnabledEffect>& adjustments,
+                             const std::vector<DiagnosisChannel>& channels, const std::vector<double>& nominal) {
+  return residual_spread(nominal, channel_residuals(channels, run_with_effects(with_halved_tolerances(model), adjustments)));
+}
+
 } // namespace
 
 
@@ -104,19 +111,16 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     // half the tolerances): its residual is rugged there and the fits may have stopped in a minimum
     // of the integration's making. The leading candidates are fitted again from coarse starts.
     const CandidateDiagnosis* best = found.candidates.empty() ? nullptr : &found.candidates.front();
-    if (best && best->error.empty() && found.verdict != "nothing_missing" &&
-        best->objective_after > noise_objective_factor * context.noise_objective) {
+    if (best && best->error.empty() && best->objective_after > noise_objective_factor * context.noise_objective) {
       std::vector<EnabledEffect> at_best = record_claims;
       at_best.push_back(fitted_adjustment(*best, loaded.units));
-      const Results finer = run_with_effects(with_halved_tolerances(model), at_best);
-      const double spread = residual_spread(curve_residuals(channels, best->simulated), channel_residuals(channels, finer));
+      const double spread = half_tolerance_spread(model, at_best, channels, curve_residuals(channels, best->simulated));
       if (spread > numerical_spread_caution_fraction * context.noise_objective) {
         std::set<std::string> not_again = enabled;
         for (std::size_t k = coarse_refit_candidates; k < found.candidates.size(); ++k)
           not_again.insert(found.candidates[k].effect + " " + found.candidates[k].on);
-        SearchContext coarse = context;
-        coarse.rugged = true;
-        DiagnosisSearch again = search_candidates(coarse, model, not_again, depth, options.threads, diagnosis.noise_floor,
+        context.rugged = true;
+        DiagnosisSearch again = search_candidates(context, model, not_again, depth, options.threads, diagnosis.noise_floor,
                                                   diagnosis.noise_floor_tolerance, options.ranks);
         diagnosis.coarse_starts.push_back({depth, spread / std::max(context.noise_objective, 1e-300)});
         if (!again.candidates.empty() && again.candidates.front().error.empty() &&
@@ -206,8 +210,7 @@ Diagnosis diagnose(const LoadedCase& loaded, const DiagnosisOptions& options) {
     diagnosis.reason = last.reason;
   }
   // 4. How finely the runs resolve the fits: the same model at half its tolerances.
-  const Results finer = run_with_effects(with_halved_tolerances(loaded.model), run_claims);
-  diagnosis.numerical_spread = residual_spread(channel_residuals(channels, *nominal), channel_residuals(channels, finer));
+  diagnosis.numerical_spread = half_tolerance_spread(loaded.model, run_claims, channels, channel_residuals(channels, *nominal));
   diagnosis.numerical_caution = numerical_spread_caution(diagnosis.numerical_spread, diagnosis.noise_objective);
   nlohmann::json effects = nlohmann::json::array(), corrections = nlohmann::json::array();
   for (std::size_t e = 0; e < diagnosis.found.size(); ++e)

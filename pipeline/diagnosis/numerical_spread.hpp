@@ -5,8 +5,8 @@
 // of pipeline/diagnosis/effect_fit). A converged model moves far less than the data's noise: the
 // pendulums by about 1e-9 of the noise's residual, the air-bag sled by 1.5e-4. A run can also
 // amplify its own integration error. The belted sled does: where its latch plate slides up the
-// pelvis (about 50 ms in; 42 ms with a softer chest), no equilibrium of the tie is near, and there a change of 1e-7 in one
-// parameter can move the curves as much as a change of 1 %. Balanced to 1e-3 in 60 passes its
+// pelvis (about 50 ms in; 42 ms with a softer chest), no equilibrium of the tie is near, and there
+// a change of 1e-7 in one parameter can move the curves as much as a change of 1 %. Balanced to 1e-3 in 60 passes its
 // belts stopped short of equilibrium and the model as given moved by 44 times the noise's
 // residual; balanced to 1e-6 it moves by less than a tenth of it, but a fitted chest or limiter
 // still moves it by up to 90 times. Then the fits resolve parameters no more finely than this

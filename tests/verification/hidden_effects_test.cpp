@@ -105,9 +105,9 @@ INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffects,
                          name_of);
 
 // The belted sled. Its runs resolve the model as given (the control below) but not every fit:
-// where the latch plate slides up the pelvis, at about 50 ms (42 ms with a softer chest), no equilibrium of the tie is near,
-// and a fitted chest or limiter moves the curves there by up to 90 times the noise's residual at
-// half the tolerances. The first fits of the chest set stop in a minimum of that making (833 lb/in,
+// where the latch plate slides up the pelvis, at about 50 ms (42 ms with a softer chest), no
+// equilibrium of the tie is near, and a fitted chest or limiter moves the curves there by up to
+// 90 times the noise's residual at half the tolerances. The first fits of the chest set stop in a minimum of that making (833 lb/in,
 // ratio 0.30, 78 times the noise's residual); the diagnosis sees the spread at its best fit and
 // fits the leading candidates again from coarse starts (pipeline/diagnosis/diagnose). Each set
 // takes whole 1 s runs: about 4 and 6 minutes on one core.
@@ -116,18 +116,13 @@ INSTANTIATE_TEST_SUITE_P(BeltedSled, HiddenEffects,
                                          HiddenEffectCase{"belted_sled_limiter_and_slip", 2, false}),
                          name_of);
 
-// A noise-only control, and whether the case's runs resolve its noise: at half its tolerances
-// the model moves by less than a tenth of the noise's residual (the pendulum, the air-bag sled and,
-// its belts balanced to 1e-6, the belted sled), or the diagnosis says so.
-struct ControlCase {
-  std::string dataset;
-  bool runs_resolve_the_noise;
-};
-
-class HiddenEffectsControl : public testing::TestWithParam<ControlCase> {};
+// A noise-only control, and the case's runs resolve its noise: at half its tolerances the model
+// moves by less than a tenth of the noise's residual (the pendulum, the air-bag sled and, its
+// belts balanced to 1e-6, the belted sled).
+class HiddenEffectsControl : public testing::TestWithParam<std::string> {};
 
 TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) {
-  const std::string& dataset = GetParam().dataset;
+  const std::string& dataset = GetParam();
   ASSERT_TRUE(truth_of(dataset)["effects"].empty());
   DiagnosisOptions options;
   options.depth = 2;
@@ -140,20 +135,13 @@ TEST_P(HiddenEffectsControl, NoiseOnlyDataHaveNothingMissingAndNothingIsFitted) 
   EXPECT_TRUE(diagnosis.searches[0].candidates.empty()) << "nothing to explain: no candidate is fitted";
   // The residual is the noise's: the model is at the floor.
   EXPECT_LE(diagnosis.objective_before, 2.0 * diagnosis.noise_objective);
-  if (GetParam().runs_resolve_the_noise) {
-    EXPECT_LT(diagnosis.numerical_spread, numerical_spread_caution_fraction * diagnosis.noise_objective);
-    EXPECT_TRUE(diagnosis.numerical_caution.empty()) << diagnosis.numerical_caution;
-  } else {
-    EXPECT_GT(diagnosis.numerical_spread, 10.0 * diagnosis.noise_objective);
-    EXPECT_NE(diagnosis.numerical_caution.find("the model at half its tolerances moves its curves by"), std::string::npos)
-        << diagnosis.numerical_caution;
-  }
+  EXPECT_LT(diagnosis.numerical_spread, numerical_spread_caution_fraction * diagnosis.noise_objective);
+  EXPECT_TRUE(diagnosis.numerical_caution.empty()) << diagnosis.numerical_caution;
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, HiddenEffectsControl,
-                         testing::Values(ControlCase{"torso_rubber_spine_noise_only", true}, ControlCase{"belted_sled_noise_only", true},
-                                         ControlCase{"airbag_sled_noise_only", true}),
-                         [](const testing::TestParamInfo<ControlCase>& info) { return info.param.dataset; });
+                         testing::Values("torso_rubber_spine_noise_only", "belted_sled_noise_only", "airbag_sled_noise_only"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // The commonest error of a real model is a wrong value, not a missing mechanism. On committed data
 // made from a model with one value off (truth key "parameters"), the verdict is "parameter": the
